@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(mmc VERSION 0.1.0 DESCRIPTION "Magnetic modular cube assembly: simulator, planner, lab control"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MMC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MMC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MMC_SANITIZE)
+  # Stop on the first UB report so a sanitized test run fails instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(MMC_SANITIZED=1)
+endif()
+
+# Third-party dependencies, all from Debian packages (see tools/bootstrap.sh).
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+find_package(apriltag REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN lcm-gen REQUIRED)
+if(MMC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+
+# Every module includes headers by their path from the repository root: "core/polyomino.hpp".
+set(MMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(lcm_types)
+add_subdirectory(sim)
+add_subdirectory(vision)
+add_subdirectory(coil_driver)
+add_subdirectory(planner)
+add_subdirectory(tools)
+if(MMC_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

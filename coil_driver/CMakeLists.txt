@@ -1,0 +1,1 @@
+# mmc_coil_driver: not built yet (see the open issues).

@@ -1,0 +1,50 @@
+#include "core/motion.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/overloaded.hpp"
+
+namespace mmc {
+namespace {
+
+double degrees(double rad) { return rad * 180.0 / kPi; }
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, a, b);
+  return text;
+}
+
+}  // namespace
+
+double cost(const Motion& motion) {
+  return std::visit(Overloaded{
+                        [](const Rotate& r) { return std::abs(r.angle); },
+                        [](const PivotWalk& w) { return 2.0 * std::abs(w.alpha) * w.cycles; },
+                        [](const Wait&) { return 0.0; },
+                        [](const SetElevation&) { return 0.0; },
+                    },
+                    motion);
+}
+
+double total_cost(const std::vector<Motion>& motions) {
+  double sum = 0.0;
+  for (const Motion& m : motions) sum += cost(m);
+  return sum;
+}
+
+std::string describe(const Motion& motion) {
+  return std::visit(
+      Overloaded{
+          [](const Rotate& r) { return format("rotate %.1f deg", degrees(r.angle)); },
+          [](const PivotWalk& w) {
+            return format("walk %.0f x %.1f deg", static_cast<double>(w.cycles), degrees(w.alpha));
+          },
+          [](const Wait& w) { return format("wait %.2f s", w.seconds); },
+          [](const SetElevation& e) { return std::string(to_string(e.elevation)); },
+      },
+      motion);
+}
+
+}  // namespace mmc

@@ -1,0 +1,1 @@
+# mmc_planner: not built yet (see the open issues).

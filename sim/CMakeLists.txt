@@ -1,0 +1,1 @@
+# mmc_sim: not built yet (see the open issues).

@@ -1,0 +1,42 @@
+# One GoogleTest executable per module, each registered with CTest test by test.
+
+add_library(mmc_test_support support/private_network.cpp support/subprocess.cpp)
+target_include_directories(mmc_test_support PUBLIC ${MMC_SOURCE_ROOT})
+
+# mmc_add_test_suite(name SOURCES... LIBS ...): an executable `name` run by CTest.
+function(mmc_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE mmc_test_support GTest::gtest_main GTest::gmock ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    MMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MMC_BINARY="$<TARGET_FILE:mmc>")
+  add_dependencies(${name} mmc)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+mmc_add_test_suite(mmc_core_tests
+  SOURCES
+    core/cube_test.cpp
+    core/geometry_test.cpp
+    core/json_io_test.cpp
+    core/motion_test.cpp
+    core/multiset_test.cpp
+    core/polyomino_test.cpp
+    core/structures_test.cpp
+  LIBS mmc_core nlohmann_json::nlohmann_json)
+
+add_executable(lcm_probe lcm/lcm_probe.cpp)
+target_link_libraries(lcm_probe PRIVATE mmc_lcm_bridge)
+mmc_add_test_suite(mmc_lcm_tests
+  SOURCES
+    lcm/bridge_test.cpp
+    lcm/messages_test.cpp
+    lcm/multiprocess_test.cpp
+  LIBS mmc_lcm_bridge)
+target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
+add_dependencies(mmc_lcm_tests lcm_probe)
+
+mmc_add_test_suite(mmc_tools_tests
+  SOURCES tools/describe_test.cpp
+  LIBS nlohmann_json::nlohmann_json)

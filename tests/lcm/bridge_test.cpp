@@ -1,0 +1,41 @@
+// Conversions between LCM messages and core types.
+
+#include <gtest/gtest.h>
+
+#include "tests/support/shapes.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+
+namespace mmc {
+namespace {
+
+TEST(LcmBridge, ConfigurationRoundTripsThroughWorkspaceState) {
+  Configuration c;
+  c.workspace = {0.05, 0.04};
+  c.cube_radius = 0.001;
+  c.field = {0.3, Elevation::kNorthUp};
+  c.cubes = {{CubeType::kRed, {{0.01, 0.01}, 0.3}, Twist2{{1e-4, 0}, 0.1}},
+             {CubeType::kBlue, {{0.01 + 0.002 * std::cos(0.3), 0.01 + 0.002 * std::sin(0.3)}, 0.3},
+              Twist2{}}};
+  const auto structures = find_structures(c);
+  ASSERT_EQ(structures.size(), 1u);
+  const workspace_state_t m = lcm_bridge::to_lcm(c, structures, {10, 11});
+  EXPECT_EQ(m.seq, 11);
+  EXPECT_EQ(m.num_structures, 1);
+  EXPECT_EQ(m.structures[0].num_cells, 2);
+  EXPECT_EQ(lcm_bridge::configuration_from_lcm(m), c);
+}
+
+TEST(LcmBridge, TargetAndMotionsRoundTrip) {
+  const Target t{testing::shape_from_rows({"RB", ".R"}), "hook"};
+  EXPECT_EQ(lcm_bridge::target_from_lcm(lcm_bridge::to_lcm(t, {1, 2})), t);
+  for (const Motion& m : std::vector<Motion>{Rotate{0.5}, PivotWalk{-0.2, 3}, Wait{1.5},
+                                            SetElevation{Elevation::kSouthUp}}) {
+    EXPECT_EQ(lcm_bridge::motion_from_lcm(lcm_bridge::to_lcm(m)), m);
+  }
+  motion_t bad{};
+  bad.kind = 99;
+  EXPECT_THROW(lcm_bridge::motion_from_lcm(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mmc

@@ -1,0 +1,27 @@
+#pragma once
+// Running multi-process LCM tests in a private network namespace, so that their multicast
+// traffic never leaves this machine's loopback (ARCHITECTURE §9).
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace mmc::testing {
+
+/// Moves the calling process into a new network namespace with the loopback interface up,
+/// multicast on and 224.0.0.0/4 routed to it. Returns the reason when that is not permitted.
+/// Call it only in a child process: it changes the namespace of the whole process.
+std::optional<std::string> enter_private_network();
+
+struct NamespacedRun {
+  std::optional<std::string> skipped;  // set when the namespace could not be made
+  int exit_code = -1;                  // of `body`, when it ran
+};
+
+/// Forks; the child enters a private network and exits with body()'s result.
+NamespacedRun run_in_private_network(const std::function<int()>& body);
+
+/// The LCM URL of multi-process tests (only valid inside a private network).
+inline constexpr const char* kTestLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+}  // namespace mmc::testing

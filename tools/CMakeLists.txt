@@ -1,0 +1,18 @@
+# tools: thin executables that parse, wire and run. Only tools (and integration tests) know LCM.
+
+add_library(mmc_cli cli/arg_parser.cpp)
+target_include_directories(mmc_cli PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_cli PUBLIC mmc_core)
+
+# Conversions between LCM messages and core types: the one place that knows both.
+add_library(mmc_lcm_bridge lcm_bridge/convert.cpp)
+target_include_directories(mmc_lcm_bridge PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_lcm_bridge PUBLIC mmc_core mmc_lcm_types)
+
+configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
+add_executable(mmc
+  mmc/main.cpp
+  mmc/describe_command.cpp
+)
+target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge)

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine and builds mmc, then runs the main job or the tests.
+#
+#   tools/bootstrap.sh main   install what is missing, build, run the main job
+#   tools/bootstrap.sh test   install what is missing, build, run the whole suite twice:
+#                             normally (build/) and with ASan+UBSan (build-asan/)
+#   tools/bootstrap.sh build  install what is missing and build build/ only
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+
+packages=(
+  g++ cmake ninja-build pkg-config
+  libeigen3-dev nlohmann-json3-dev libbox2d-dev
+  libopencv-dev libapriltag-dev
+  liblcm-dev liblcm-bin libglib2.0-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg
+)
+
+install_missing() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "== installing: ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake args...]
+  local dir=$1
+  shift
+  echo "== building $dir"
+  cmake -S "$root" -B "$root/$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$root/$dir" -j "$jobs"
+}
+
+run_tests() {  # run_tests DIR
+  echo "== testing $1"
+  ctest --test-dir "$root/$1" -j "$jobs" --output-on-failure --timeout 600
+}
+
+main_job() {
+  local mmc="$root/build/tools/mmc"
+  echo "== main job: describe the example targets (tools/examples/targets)"
+  for target in "$root"/tools/examples/targets/*.json; do
+    echo
+    "$mmc" describe "$target"
+  done
+}
+
+case "${1:-}" in
+  main)
+    install_missing
+    build build
+    main_job
+    ;;
+  test)
+    install_missing
+    build build
+    run_tests build
+    build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
+    run_tests build-asan
+    ;;
+  build)
+    install_missing
+    build build
+    ;;
+  *)
+    echo "usage: tools/bootstrap.sh main|test|build" >&2
+    exit 2
+    ;;
+esac

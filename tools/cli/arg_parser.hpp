@@ -1,0 +1,77 @@
+#pragma once
+// Command-line parsing for the `mmc` subcommands: flags, options with values, positionals,
+// and a generated --help. Bad arguments throw UsageError, whose message names the argument.
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace mmc::cli {
+
+class UsageError : public UserError {
+ public:
+  using UserError::UserError;
+};
+
+/// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  // ran, but the job did not succeed (a plan failed, ...)
+inline constexpr int kExitUsage = 2;    // bad arguments or input files
+inline constexpr int kExitInternal = 70;
+
+class ArgParser {
+ public:
+  /// `program` is the full command ("mmc describe"); `summary` one line of what it does.
+  ArgParser(std::string program, std::string summary);
+
+  /// A switch such as --json.
+  void add_flag(const std::string& name, const std::string& help);
+  /// An option with a value (--alpha 40 or --alpha=40); without a default it is optional and
+  /// `has` tells whether it was given.
+  void add_option(const std::string& name, const std::string& metavar, const std::string& help,
+                  std::optional<std::string> default_value = std::nullopt);
+  /// A required positional argument.
+  void add_positional(const std::string& name, const std::string& help);
+  /// Free text appended to --help (examples, notes).
+  void set_epilog(std::string text) { epilog_ = std::move(text); }
+
+  /// Parses `args` (without the program name). Returns false when --help was asked for; the
+  /// help has then been written to `out`.
+  bool parse(const std::vector<std::string>& args, std::ostream& out);
+
+  bool flag(const std::string& name) const;
+  bool has(const std::string& name) const;
+  std::string get(const std::string& name) const;
+  double get_double(const std::string& name) const;
+  long long get_int(const std::string& name) const;
+  std::string positional(const std::string& name) const;
+  std::string help() const;
+
+ private:
+  struct Spec {
+    std::string name;
+    std::string metavar;  // empty for a flag
+    std::string help;
+    std::optional<std::string> default_value;
+  };
+  const Spec* find_spec(const std::string& name) const;
+  [[noreturn]] void usage_error(const std::string& what) const;
+
+  std::string program_;
+  std::string summary_;
+  std::string epilog_;
+  std::vector<Spec> options_;
+  std::vector<Spec> positionals_;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, bool> flags_;
+  std::map<std::string, std::string> positional_values_;
+};
+
+/// Parses "50x40" into two positive numbers; `what` names the argument in errors.
+std::pair<double, double> parse_size(const std::string& text, const std::string& what);
+
+}  // namespace mmc::cli

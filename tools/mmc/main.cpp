@@ -1,0 +1,61 @@
+// mmc: the lab's command line. `mmc <command> [args]`; `mmc <command> --help` for each.
+
+#include <exception>
+#include <iostream>
+#include <string_view>
+
+#include "core/error.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/mmc/commands.hpp"
+#include "tools/mmc/version.hpp"
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(const mmc::tools::Args&);
+};
+
+constexpr Command kCommands[] = {
+    {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
+     mmc::tools::run_describe},
+};
+
+void print_usage(std::ostream& out) {
+  out << "usage: mmc <command> [arguments]   (mmc <command> --help for details)\n\n"
+         "Magnetic modular cubes: simulate, plan and run assembly.\n\ncommands:\n";
+  for (const Command& c : kCommands) {
+    out << "  " << c.name << std::string(16 - c.name.size(), ' ') << c.summary << "\n";
+  }
+  out << "\n  --version       print the version\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const mmc::tools::Args all(argv + 1, argv + argc);
+  if (all.empty() || all[0] == "--help" || all[0] == "-h" || all[0] == "help") {
+    print_usage(std::cout);
+    return all.empty() ? mmc::cli::kExitUsage : mmc::cli::kExitOk;
+  }
+  if (all[0] == "--version") {
+    std::cout << "mmc " << mmc::tools::kVersion << "\n";
+    return mmc::cli::kExitOk;
+  }
+  for (const Command& c : kCommands) {
+    if (all[0] != c.name) continue;
+    try {
+      return c.run(mmc::tools::Args(all.begin() + 1, all.end()));
+    } catch (const mmc::UserError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return mmc::cli::kExitUsage;
+    } catch (const std::exception& e) {
+      std::cerr << "internal error in mmc " << c.name << ": " << e.what() << "\n";
+      return mmc::cli::kExitInternal;
+    }
+  }
+  std::cerr << "mmc: unknown command \"" << all[0] << "\"\n\n";
+  print_usage(std::cerr);
+  return mmc::cli::kExitUsage;
+}

@@ -1,0 +1,1 @@
+# mmc_vision: not built yet (see the open issues).
