@@ -33,7 +33,8 @@ mmc_add_test_suite(mmc_lcm_tests
     lcm/bridge_test.cpp
     lcm/messages_test.cpp
     lcm/multiprocess_test.cpp
-  LIBS mmc_lcm_bridge)
+    lcm/node_loop_test.cpp
+  LIBS mmc_lcm_bridge mmc_node)
 target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
 add_dependencies(mmc_lcm_tests lcm_probe)
 

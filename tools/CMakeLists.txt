@@ -9,6 +9,11 @@ add_library(mmc_lcm_bridge lcm_bridge/convert.cpp)
 target_include_directories(mmc_lcm_bridge PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lcm_bridge PUBLIC mmc_core mmc_lcm_types)
 
+# The event loop, heartbeat and stop-signal handling shared by every LCM node.
+add_library(mmc_node node/node_loop.cpp node/stop_signal.cpp)
+target_include_directories(mmc_node PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_node PUBLIC mmc_lcm_types)
+
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
   mmc/main.cpp

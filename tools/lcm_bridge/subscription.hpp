@@ -1,8 +1,10 @@
 #pragma once
 // Typed LCM subscriptions with RAII: unsubscribed when destroyed.
 //
-// LCM's C++ API (1.3) takes member-function handlers only; this wraps a std::function. The
-// handler runs inside lcm.handle() on the caller's thread.
+// LCM 1.3's C++ API takes member-function handlers only, and its typed dispatch corrupts its
+// own stack under UBSan builds; this subscribes through the C API and decodes the message
+// itself. A message that does not decode is dropped and counted. The handler runs inside
+// lcm.handle() on the caller's thread.
 
 #include <functional>
 #include <optional>
@@ -20,23 +22,33 @@ class Subscription {
   using Handler = std::function<void(const Message&)>;
 
   Subscription(lcm::LCM& lcm, const std::string& channel, Handler handler)
-      : lcm_(lcm), handler_(std::move(handler)) {
-    subscription_ = lcm_.subscribe(channel, &Subscription::on_message, this);
+      : lcm_(lcm.getUnderlyingLCM()), handler_(std::move(handler)) {
+    subscription_ = lcm_subscribe(lcm_, channel.c_str(), &Subscription::on_message, this);
   }
   ~Subscription() {
-    if (subscription_ != nullptr) lcm_.unsubscribe(subscription_);
+    if (subscription_ != nullptr) lcm_unsubscribe(lcm_, subscription_);
   }
   Subscription(const Subscription&) = delete;
   Subscription& operator=(const Subscription&) = delete;
 
+  /// Messages on the channel that failed to decode as Message.
+  std::size_t undecodable() const { return undecodable_; }
+
  private:
-  void on_message(const lcm::ReceiveBuffer*, const std::string&, const Message* message) {
-    handler_(*message);
+  static void on_message(const lcm_recv_buf_t* buffer, const char*, void* self_ptr) {
+    auto* self = static_cast<Subscription*>(self_ptr);
+    Message message;
+    if (message.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) {
+      ++self->undecodable_;
+      return;
+    }
+    self->handler_(message);
   }
 
-  lcm::LCM& lcm_;
+  lcm_t* lcm_;
   Handler handler_;
-  lcm::Subscription* subscription_ = nullptr;
+  lcm_subscription_t* subscription_ = nullptr;
+  std::size_t undecodable_ = 0;
 };
 
 /// Collects every message of one channel until taken.
