@@ -38,6 +38,15 @@ mmc_add_test_suite(mmc_lcm_tests
 target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
 add_dependencies(mmc_lcm_tests lcm_probe)
 
+mmc_add_test_suite(mmc_sim_tests
+  SOURCES
+    sim/magnets_test.cpp
+    sim/neighbor_grid_test.cpp
+    sim/physics_test.cpp
+    sim/snapshot_test.cpp
+    sim/table_friction_test.cpp
+  LIBS mmc_sim nlohmann_json::nlohmann_json)
+
 mmc_add_test_suite(mmc_tools_tests
   SOURCES tools/describe_test.cpp
   LIBS nlohmann_json::nlohmann_json)

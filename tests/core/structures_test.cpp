@@ -20,13 +20,8 @@ Configuration workspace_with(std::vector<CubeState> cubes, double azimuth = 0.0)
   return c;
 }
 
-// Cubes of `shape` placed with their polyomino frame at `frame`.
 std::vector<CubeState> place(const Polyomino& shape, const Pose2& frame) {
-  std::vector<CubeState> cubes;
-  for (const Cell& c : shape.cells()) {
-    cubes.push_back({c.type, frame.compose(Pose2{Polyomino::cell_center(c.pos, kR), 0.0}), std::nullopt});
-  }
-  return cubes;
+  return testing::place_shape(shape, frame, kR);
 }
 
 TEST(Structures, RecoversAPlacedShapeAtAnyHeading) {

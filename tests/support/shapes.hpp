@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/configuration.hpp"
 #include "core/polyomino.hpp"
 
 namespace mmc::testing {
@@ -19,6 +20,24 @@ inline Polyomino shape_from_rows(const std::vector<std::string>& rows) {
     }
   }
   return Polyomino(std::move(cells));
+}
+
+/// The cubes of `shape` with its frame (the centre of cell (0, 0)) at `frame`.
+inline std::vector<CubeState> place_shape(const Polyomino& shape, const Pose2& frame, double cube_radius) {
+  std::vector<CubeState> cubes;
+  for (const Cell& c : shape.cells()) {
+    cubes.push_back({c.type, frame.compose(Pose2{Polyomino::cell_center(c.pos, cube_radius), 0.0}), std::nullopt});
+  }
+  return cubes;
+}
+
+/// An empty workspace of width × height cube radii, the field at `azimuth`.
+inline Configuration empty_workspace(double width_rc, double height_rc, double cube_radius, double azimuth = 0.0) {
+  Configuration c;
+  c.workspace = {width_rc * cube_radius, height_rc * cube_radius};
+  c.cube_radius = cube_radius;
+  c.field = {azimuth, Elevation::kNeutral};
+  return c;
 }
 
 }  // namespace mmc::testing

@@ -1,0 +1,559 @@
+#include "sim/simulator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <box2d/box2d.h>
+
+#include "sim/magnets.hpp"
+#include "sim/neighbor_grid.hpp"
+#include "sim/table_friction.hpp"
+
+namespace mmc::sim {
+namespace {
+
+// Internal units: r_C = 1, cube mass = 1 (sim/sim_params.hpp).
+constexpr double kCubeMass = 1.0;
+constexpr double kCubeInertia = kCubeMass * (2.0 * 2.0 + 2.0 * 2.0) / 12.0;  // square of side 2
+constexpr double kWallThickness = 4.0;
+
+// Sets the Coulomb friction of each new contact: cube–wall or cube–cube.
+class ContactFriction : public b2ContactListener {
+ public:
+  ContactFriction(double cube_cube, double cube_wall) : cube_cube_(cube_cube), cube_wall_(cube_wall) {}
+  void BeginContact(b2Contact* contact) override {
+    const bool wall = contact->GetFixtureA()->GetBody()->GetType() == b2_staticBody ||
+                      contact->GetFixtureB()->GetBody()->GetType() == b2_staticBody;
+    contact->SetFriction(static_cast<float>(wall ? cube_wall_ : cube_cube_));
+  }
+
+ private:
+  double cube_cube_;
+  double cube_wall_;
+};
+
+bool before(const Connection& a, const Connection& b) {
+  return std::tie(a.a, a.b, a.face_a) < std::tie(b.a, b.b, b.face_a);
+}
+
+// A connection held rigidly by a weld joint.
+struct Bond {
+  Connection connection;
+  b2Joint* joint = nullptr;  // owned by the world
+};
+
+struct Rebond {
+  int a = 0;
+  int b = 0;
+  double after = 0.0;  // simulated time from which the pair may bond again
+};
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[static_cast<std::size_t>(i)] != i) {
+    parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    i = parent[static_cast<std::size_t>(i)];
+  }
+  return i;
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+  Impl(const Configuration& snapshot, const SimParams& p)
+      : params(p),
+        cube_radius(snapshot.cube_radius),
+        workspace(snapshot.workspace),
+        field(snapshot.field),
+        friction_listener(p.friction.cube_cube, p.friction.cube_wall),
+        world(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
+        grid(snapshot.workspace.width / snapshot.cube_radius, snapshot.workspace.height / snapshot.cube_radius,
+             p.magnet.critical_distance) {
+    world->SetAllowSleeping(false);
+    world->SetContactListener(&friction_listener);
+    add_walls();
+    for (const CubeState& c : snapshot.cubes) add_cube(c);
+    read_state();
+    update_connections();
+    update_bonds();
+    events.clear();  // connections present at load were not made by the simulation
+  }
+
+  void add_walls() {
+    b2BodyDef def;
+    def.type = b2_staticBody;
+    b2Body* walls = world->CreateBody(&def);
+    const auto w = static_cast<float>(workspace.width / cube_radius);
+    const auto h = static_cast<float>(workspace.height / cube_radius);
+    const auto t = static_cast<float>(kWallThickness);
+    const std::array<std::array<float, 4>, 4> boxes = {{
+        {w / 2, -t / 2, w / 2 + t, t / 2},     // south: centre x, y, half width, half height
+        {w / 2, h + t / 2, w / 2 + t, t / 2},  // north
+        {-t / 2, h / 2, t / 2, h / 2 + t},     // west
+        {w + t / 2, h / 2, t / 2, h / 2 + t},  // east
+    }};
+    for (const auto& b : boxes) {
+      b2PolygonShape shape;
+      shape.SetAsBox(b[2], b[3], b2Vec2(b[0], b[1]), 0.0f);
+      walls->CreateFixture(&shape, 0.0f);
+    }
+  }
+
+  void add_cube(const CubeState& c) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(c.pose.position.x() / cube_radius),
+                     static_cast<float>(c.pose.position.y() / cube_radius));
+    def.angle = static_cast<float>(c.pose.theta);
+    if (c.velocity) {
+      def.linearVelocity.Set(static_cast<float>(c.velocity->linear.x() / cube_radius),
+                             static_cast<float>(c.velocity->linear.y() / cube_radius));
+      def.angularVelocity = static_cast<float>(c.velocity->angular);
+    }
+    b2Body* body = world->CreateBody(&def);
+    // Shrink the box by Box2D's skin so that the collision surface is exactly r_C out.
+    b2PolygonShape shape;
+    const float half = 1.0f - b2_polygonRadius;
+    shape.SetAsBox(half, half);
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = 1.0f;
+    fixture.restitution = 0.0f;
+    body->CreateFixture(&fixture);
+    b2MassData mass;
+    mass.mass = static_cast<float>(kCubeMass);
+    mass.center.SetZero();
+    mass.I = static_cast<float>(kCubeInertia);
+    body->SetMassData(&mass);
+    bodies.push_back(body);
+    types.push_back(c.type);
+  }
+
+  void read_state() {
+    const std::size_t n = bodies.size();
+    positions.resize(n);
+    angles.resize(n);
+    velocities.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Body* b = bodies[i];
+      positions[i] = {b->GetPosition().x, b->GetPosition().y};
+      angles[i] = b->GetAngle();
+      velocities[i] = {{b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity()};
+    }
+    grid.find_pairs(positions, pairs);
+  }
+
+  // Connections among the near pairs, the events against the previous set, and each cube's
+  // structure and grid row (for the pivot rows).
+  void update_connections() {
+    previous.swap(connections);
+    connections.clear();
+    const double reach = 2.0 + params.connection.position;
+    for (const auto& [i, j] : pairs) {
+      const auto si = static_cast<std::size_t>(i);
+      const auto sj = static_cast<std::size_t>(j);
+      if ((positions[sj] - positions[si]).squaredNorm() > reach * reach) continue;
+      const CubeState a{types[si], {positions[si], angles[si]}, std::nullopt};
+      const CubeState b{types[sj], {positions[sj], angles[sj]}, std::nullopt};
+      if (const auto face = connected_face(a, b, 1.0, params.connection)) connections.push_back({i, *face, j});
+    }
+    std::sort(connections.begin(), connections.end(), before);
+    record_events();
+    label_rows();
+  }
+
+  // Breaks the bonds that carry more than the magnets hold (or whose faces parted), bonds the
+  // new connections, and groups the cubes that move rigidly together.
+  void update_bonds() {
+    const double max_force = bond_force_limit();
+    const double max_torque = bond_torque_limit();
+    const double inv_h = 1.0 / params.time_step;
+    std::erase_if(rebond_wait, [&](const Rebond& r) { return r.after <= time; });
+    std::vector<Bond> kept;
+    kept.reserve(bonds.size());
+    for (const Bond& b : bonds) {
+      const bool touching = std::binary_search(connections.begin(), connections.end(), b.connection, before);
+      const double force = b.joint->GetReactionForce(static_cast<float>(inv_h)).Length();
+      const double torque = std::abs(b.joint->GetReactionTorque(static_cast<float>(inv_h)));
+      if (touching && force <= max_force && torque <= max_torque) {
+        kept.push_back(b);
+        continue;
+      }
+      world->DestroyJoint(b.joint);
+      if (touching) {
+        ++bonds_broken;
+        rebond_wait.push_back({b.connection.a, b.connection.b, time + params.bonds.rebond_delay});
+      }
+    }
+    bonds.swap(kept);
+    // New bonds, kept in connection order.
+    std::vector<Bond> merged;
+    merged.reserve(connections.size());
+    std::size_t k = 0;
+    for (const Connection& c : connections) {
+      while (k < bonds.size() && before(bonds[k].connection, c)) merged.push_back(bonds[k++]);
+      if (k < bonds.size() && !before(c, bonds[k].connection)) {
+        merged.push_back(bonds[k++]);
+        continue;
+      }
+      const bool waiting = std::any_of(rebond_wait.begin(), rebond_wait.end(),
+                                       [&](const Rebond& r) { return r.a == c.a && r.b == c.b; });
+      if (!waiting) merged.push_back({c, weld(c)});
+    }
+    while (k < bonds.size()) merged.push_back(bonds[k++]);
+    bonds.swap(merged);
+    group_bonded();
+  }
+
+  // A weld at the ideal relative pose: B's opposite face on A's face, headings equal (up to
+  // whole turns, which Box2D's unwrapped angles may differ by).
+  b2Joint* weld(const Connection& c) {
+    b2Body* a = bodies[static_cast<std::size_t>(c.a)];
+    b2Body* b = bodies[static_cast<std::size_t>(c.b)];
+    const Vec2 n = face_normal(c.face_a);
+    b2WeldJointDef def;
+    def.bodyA = a;
+    def.bodyB = b;
+    def.localAnchorA.Set(static_cast<float>(n.x()), static_cast<float>(n.y()));
+    def.localAnchorB.Set(static_cast<float>(-n.x()), static_cast<float>(-n.y()));
+    const double turns = std::round((b->GetAngle() - a->GetAngle()) / (2.0 * kPi));
+    def.referenceAngle = static_cast<float>(turns * 2.0 * kPi);
+    def.collideConnected = false;
+    return world->CreateJoint(&def);
+  }
+
+  void group_bonded() {
+    const auto n = static_cast<int>(bodies.size());
+    bond_group.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) bond_group[static_cast<std::size_t>(i)] = i;
+    for (const Bond& b : bonds) {
+      const int ra = find_root(bond_group, b.connection.a);
+      const int rb = find_root(bond_group, b.connection.b);
+      bond_group[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+    for (int i = 0; i < n; ++i) bond_group[static_cast<std::size_t>(i)] = find_root(bond_group, i);
+  }
+
+  void record_events() {
+    std::size_t p = 0;
+    std::size_t c = 0;
+    while (p < previous.size() || c < connections.size()) {
+      if (c == connections.size() || (p < previous.size() && before(previous[p], connections[c]))) {
+        events.push_back({time, previous[p++], false});
+      } else if (p == previous.size() || before(connections[c], previous[p])) {
+        events.push_back({time, connections[c++], true});
+      } else {
+        ++p;
+        ++c;
+      }
+    }
+  }
+
+  // Breadth first over the connections: structure index and grid row (y in the structure's
+  // own frame) of every cube, and per structure its size and top and bottom rows.
+  void label_rows() {
+    const std::size_t n = bodies.size();
+    adjacency_start.assign(n + 1, 0);
+    for (const Connection& c : connections) {
+      ++adjacency_start[static_cast<std::size_t>(c.a) + 1];
+      ++adjacency_start[static_cast<std::size_t>(c.b) + 1];
+    }
+    for (std::size_t i = 1; i <= n; ++i) adjacency_start[i] += adjacency_start[i - 1];
+    adjacency.resize(2 * connections.size());
+    fill.assign(adjacency_start.begin(), adjacency_start.end() - 1);
+    for (const Connection& c : connections) {
+      const int dy = face_offset(c.face_a).dy;
+      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(c.a)]++)] = {c.b, dy};
+      adjacency[static_cast<std::size_t>(fill[static_cast<std::size_t>(c.b)]++)] = {c.a, -dy};
+    }
+    structure.assign(n, -1);
+    row.assign(n, 0);
+    structure_size.clear();
+    structure_top.clear();
+    structure_bottom.clear();
+    for (std::size_t seed = 0; seed < n; ++seed) {
+      if (structure[seed] >= 0) continue;
+      const int id = static_cast<int>(structure_size.size());
+      int size = 0;
+      int top = 0;
+      int bottom = 0;
+      queue.assign(1, static_cast<int>(seed));
+      structure[seed] = id;
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const auto cube = static_cast<std::size_t>(queue[head]);
+        ++size;
+        top = std::max(top, row[cube]);
+        bottom = std::min(bottom, row[cube]);
+        for (int k = adjacency_start[cube]; k < adjacency_start[cube + 1]; ++k) {
+          const auto [other, dy] = adjacency[static_cast<std::size_t>(k)];
+          const auto o = static_cast<std::size_t>(other);
+          if (structure[o] >= 0) continue;
+          structure[o] = id;
+          row[o] = row[cube] + dy;
+          queue.push_back(other);
+        }
+      }
+      structure_size.push_back(size);
+      structure_top.push_back(top);
+      structure_bottom.push_back(bottom);
+    }
+    // Cubes in each structure's pivot rows.
+    top_count.assign(structure_size.size(), 0);
+    bottom_count.assign(structure_size.size(), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto s = static_cast<std::size_t>(structure[i]);
+      if (row[i] == structure_top[s]) ++top_count[s];
+      if (row[i] == structure_bottom[s]) ++bottom_count[s];
+    }
+  }
+
+  // Where the table holds cube i under the current elevation.
+  void table_contacts(std::size_t i, std::vector<TableContact>& out) const {
+    out.clear();
+    const double gamma = params.friction.rate * kCubeMass;
+    if (field.elevation == Elevation::kNeutral) {
+      out.push_back({Vec2::Zero(), gamma});
+      return;
+    }
+    const double w = params.friction.nominal_fraction;
+    out.push_back({Vec2::Zero(), gamma * w});
+    const auto s = static_cast<std::size_t>(structure[i]);
+    const bool south_up = field.elevation == Elevation::kSouthUp;
+    const bool on_edge = row[i] == (south_up ? structure_top[s] : structure_bottom[s]);
+    if (!on_edge) return;
+    const int contacts = south_up ? top_count[s] : bottom_count[s];
+    const double share = static_cast<double>(structure_size[s]) / contacts;
+    // The pivot edge is the outer face of the row: north faces when the south pole is up.
+    const Vec2 edge = face_direction(south_up ? Face::kNorth : Face::kSouth, angles[i]);
+    out.push_back({edge, gamma * share * (1.0 - w)});
+  }
+
+  void step() {
+    const std::size_t n = bodies.size();
+    const double h = params.time_step;
+    magnets.resize(n);
+    for (std::size_t i = 0; i < n; ++i) magnets[i] = cube_magnets(types[i], {positions[i], angles[i]}, params.magnet.offset);
+    // Each rigid group moves as one body. A cube the group could only carry with more force
+    // than its bonds hold breaks loose, and the groups are solved again: every round removes
+    // a bond, so this ends.
+    while (true) {
+      accumulate_wrenches();
+      overloaded.clear();
+      new_velocities.resize(n);
+      for (std::size_t g = 0; g < n; ++g) {
+        if (bond_group[g] == static_cast<int>(g)) solve_group_velocity(static_cast<int>(g));
+      }
+      if (overloaded.empty()) break;
+      for (int cube : overloaded) release(cube);
+      group_bonded();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Twist2& v = new_velocities[i];
+      bodies[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.linear.x()), static_cast<float>(v.linear.y())));
+      bodies[i]->SetAngularVelocity(static_cast<float>(v.angular));
+    }
+    world->Step(static_cast<float>(h), params.velocity_iterations, params.position_iterations);
+    time += h;
+    ++steps;
+    read_state();
+    update_connections();
+    update_bonds();
+  }
+
+  // Magnet forces between rigid groups (within one, the bonds carry them) and the alignment
+  // torque of every cube.
+  void accumulate_wrenches() {
+    wrenches.assign(bodies.size(), Wrench{});
+    for (const auto& [i, j] : pairs) {
+      const auto si = static_cast<std::size_t>(i);
+      const auto sj = static_cast<std::size_t>(j);
+      if (bond_group[si] == bond_group[sj]) continue;
+      add_magnet_forces(magnets[si], positions[si], magnets[sj], positions[sj], params.magnet, wrenches[si], wrenches[sj]);
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      wrenches[i].torque += params.alignment.stiffness * std::sin(field.azimuth - angles[i]);
+    }
+  }
+
+  double bond_force_limit() const {
+    const double pull = 2.0 * params.magnet.strength / std::pow(2.0 * (1.0 - params.magnet.offset), 4.0);
+    return params.bonds.break_force * pull;
+  }
+  double bond_torque_limit() const {
+    return params.bonds.break_torque / params.bonds.break_force * bond_force_limit();
+  }
+
+  // Destroys every bond of `cube`; it may bond again after the rebond delay.
+  void release(int cube) {
+    std::erase_if(bonds, [&](const Bond& b) {
+      if (b.connection.a != cube && b.connection.b != cube) return false;
+      world->DestroyJoint(b.joint);
+      ++bonds_broken;
+      rebond_wait.push_back({b.connection.a, b.connection.b, time + params.bonds.rebond_delay});
+      return true;
+    });
+  }
+
+  // One implicit friction step for the rigid group whose root cube is `root`: the cubes'
+  // wrenches, table contacts and alignment springs gathered about the group's centre of mass,
+  // and the resulting rigid velocity given to every cube. Cubes whose share of that motion
+  // needs more force or torque than a bond holds are marked overloaded.
+  void solve_group_velocity(int root) {
+    members.clear();
+    for (std::size_t i = static_cast<std::size_t>(root); i < bodies.size(); ++i) {
+      if (bond_group[i] == root) members.push_back(i);
+    }
+    const double m = static_cast<double>(members.size()) * kCubeMass;
+    Vec2 center = Vec2::Zero();
+    Vec2 momentum = Vec2::Zero();
+    for (std::size_t i : members) {
+      center += positions[i];
+      momentum += kCubeMass * velocities[i].linear;
+    }
+    center /= static_cast<double>(members.size());
+    double inertia = 0.0;
+    double angular_momentum = 0.0;
+    double spring = 0.0;
+    Wrench total;
+    group_contacts.clear();
+    contact_owner.clear();
+    for (std::size_t i : members) {
+      const Vec2 r = positions[i] - center;
+      inertia += kCubeInertia + kCubeMass * r.squaredNorm();
+      angular_momentum += kCubeInertia * velocities[i].angular + kCubeMass * cross(r, velocities[i].linear);
+      total.force += wrenches[i].force;
+      total.torque += wrenches[i].torque + cross(r, wrenches[i].force);
+      spring += alignment_spring(i);
+      table_contacts(i, contacts);
+      for (const TableContact& c : contacts) {
+        group_contacts.push_back({c.offset + r, c.coefficient});
+        contact_owner.push_back(i);
+      }
+    }
+    const double h = params.time_step;
+    const double drag = params.friction.angular_rate * kCubeInertia;
+    const Twist2 u = implicit_velocity_step({momentum / m, angular_momentum / inertia}, {m, inertia}, total,
+                                            group_contacts, drag * static_cast<double>(members.size()), spring, h);
+    for (std::size_t i : members) new_velocities[i] = {u.linear + u.angular * perp(positions[i] - center), u.angular};
+    if (members.size() < 2) return;
+    // What the bonds must supply to each cube: its change of momentum minus the forces it
+    // feels itself (applied, table friction, drag and the implicit part of its spring).
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const std::size_t i = members[k];
+      Vec2 force = kCubeMass * (new_velocities[i].linear - velocities[i].linear) / h - wrenches[i].force;
+      double torque = kCubeInertia * (u.angular - velocities[i].angular) / h - wrenches[i].torque +
+                      (drag + h * alignment_spring(i)) * u.angular;
+      for (std::size_t c = 0; c < group_contacts.size(); ++c) {
+        if (contact_owner[c] != i) continue;
+        const Vec2 offset = group_contacts[c].offset - (positions[i] - center);
+        const Vec2 friction = -group_contacts[c].coefficient * (new_velocities[i].linear + u.angular * perp(offset));
+        force -= friction;
+        torque -= cross(offset, friction);
+      }
+      if (force.norm() > bond_force_limit() || std::abs(torque) > bond_torque_limit()) {
+        overloaded.push_back(static_cast<int>(i));
+      }
+    }
+  }
+
+  double alignment_spring(std::size_t i) const {
+    return params.alignment.stiffness * std::max(0.0, std::cos(field.azimuth - angles[i]));
+  }
+
+  CubeState cube(std::size_t i) const {
+    const double r = cube_radius;
+    return {types[i], {positions[i] * r, angles[i]}, Twist2{velocities[i].linear * r, velocities[i].angular}};
+  }
+
+  SimParams params;
+  double cube_radius;
+  Workspace workspace;
+  FieldState field;
+  double time = 0.0;
+  std::int64_t steps = 0;
+  ContactFriction friction_listener;  // outlives the world that points to it
+  std::unique_ptr<b2World> world;
+  std::vector<b2Body*> bodies;  // owned by the world
+  std::vector<CubeType> types;
+  NeighborGrid grid;
+
+  // State read back after each step, in internal units.
+  std::vector<Vec2> positions;
+  std::vector<double> angles;
+  std::vector<Twist2> velocities;
+  std::vector<std::pair<int, int>> pairs;  // cubes within the critical distance
+
+  std::vector<Connection> connections;
+  std::vector<Connection> previous;
+  std::vector<Bond> bonds;                 // sorted by connection
+  std::vector<Rebond> rebond_wait;         // pairs whose bond broke recently
+  std::vector<int> bond_group;             // per cube: rigid group (cubes joined by bonds)
+  std::int64_t bonds_broken = 0;
+  std::vector<ConnectionEvent> events;
+  std::vector<int> structure;  // per cube
+  std::vector<int> row;        // per cube, grid y within its structure
+  std::vector<int> structure_size, structure_top, structure_bottom, top_count, bottom_count;
+
+  // Scratch buffers kept to avoid allocating every step.
+  std::vector<std::array<Magnet, 4>> magnets;
+  std::vector<Wrench> wrenches;
+  std::vector<TableContact> contacts, group_contacts;
+  std::vector<std::size_t> members, contact_owner;
+  std::vector<Twist2> new_velocities;
+  std::vector<int> overloaded;
+  std::vector<int> adjacency_start, fill, queue;
+  std::vector<std::pair<int, int>> adjacency;  // (neighbour, row step)
+};
+
+Simulator::Simulator(const Configuration& snapshot, const SimParams& params)
+    : impl_(std::make_unique<Impl>(snapshot, params)) {}
+Simulator::~Simulator() = default;
+Simulator::Simulator(Simulator&&) noexcept = default;
+Simulator& Simulator::operator=(Simulator&&) noexcept = default;
+
+const SimParams& Simulator::params() const { return impl_->params; }
+double Simulator::cube_radius() const { return impl_->cube_radius; }
+const Workspace& Simulator::workspace() const { return impl_->workspace; }
+const FieldState& Simulator::field() const { return impl_->field; }
+void Simulator::set_field(const FieldState& field) { impl_->field = field; }
+void Simulator::step() { impl_->step(); }
+
+void Simulator::advance(double seconds) {
+  const double end = impl_->time + seconds - 1e-12;
+  while (impl_->time < end) impl_->step();
+}
+
+double Simulator::time() const { return impl_->time; }
+std::int64_t Simulator::step_count() const { return impl_->steps; }
+std::size_t Simulator::cube_count() const { return impl_->bodies.size(); }
+CubeState Simulator::cube(std::size_t i) const { return impl_->cube(i); }
+
+Configuration Simulator::snapshot() const {
+  Configuration c{impl_->workspace, impl_->cube_radius, impl_->field, {}};
+  c.cubes.reserve(cube_count());
+  for (std::size_t i = 0; i < cube_count(); ++i) c.cubes.push_back(impl_->cube(i));
+  return c;
+}
+
+const std::vector<Connection>& Simulator::connections() const { return impl_->connections; }
+
+std::vector<Structure> Simulator::structures() const { return find_structures(snapshot(), impl_->connections); }
+
+PolyominoMultiset Simulator::shapes() const { return shapes_of(structures()); }
+
+std::vector<ConnectionEvent> Simulator::take_connection_events() { return std::exchange(impl_->events, {}); }
+
+std::int64_t Simulator::bonds_broken() const { return impl_->bonds_broken; }
+
+bool Simulator::is_aligned() const {
+  const SettleParams& s = impl_->params.settle;
+  for (std::size_t i = 0; i < cube_count(); ++i) {
+    if (std::abs(wrap_angle(impl_->field.azimuth - impl_->angles[i])) > s.angle_tolerance) return false;
+    if (std::abs(impl_->velocities[i].angular) > s.angular_speed_tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace mmc::sim

@@ -1,0 +1,99 @@
+// Snapshots: exact save and load, and bit-identical replays, also across threads.
+
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/json_io.hpp"
+#include "sim/motion_executor.hpp"
+#include "sim/simulator.hpp"
+#include "tests/support/shapes.hpp"
+
+namespace mmc::sim {
+namespace {
+
+using testing::shape_from_rows;
+
+constexpr double kR = 0.0005;
+
+// A busy scene: structures close enough to interact while walking and turning.
+Configuration scene() {
+  Configuration c = testing::empty_workspace(40, 40, kR, 0.4);
+  const auto add = [&](const Polyomino& p, Vec2 at_rc) {
+    const auto cubes = testing::place_shape(p, {at_rc * kR, 0.4}, kR);
+    c.cubes.insert(c.cubes.end(), cubes.begin(), cubes.end());
+  };
+  add(shape_from_rows({"R.", "BR"}), {10, 10});
+  add(Polyomino::single(CubeType::kBlue), {16, 11});
+  add(shape_from_rows({"RB"}), {12, 18});
+  add(Polyomino::single(CubeType::kRed), {30, 30});
+  return c;
+}
+
+const std::vector<Motion> kMotions = {PivotWalk{0.5, 3}, Rotate{-1.0}, Wait{0.5}, PivotWalk{-0.3, 2}};
+
+Configuration run(const Configuration& start) {
+  Simulator sim(start);
+  execute(sim, kMotions);
+  return sim.snapshot();
+}
+
+TEST(Snapshot, SameSnapshotAndMotionsGiveBitIdenticalStates) {
+  Simulator first(scene());
+  first.advance(1.0);
+  const Configuration mid = first.snapshot();
+  const Configuration a = run(mid);
+  const Configuration b = run(mid);
+  EXPECT_EQ(a, b);  // exact double equality of every pose and velocity
+  EXPECT_NE(a, mid);
+}
+
+TEST(Snapshot, ThreadsDoNotChangeResults) {
+  const Configuration start = scene();
+  const Configuration alone = run(start);
+  Configuration in_thread_1;
+  Configuration in_thread_2;
+  std::thread t1([&] { in_thread_1 = run(start); });
+  std::thread t2([&] { in_thread_2 = run(start); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(in_thread_1, alone);
+  EXPECT_EQ(in_thread_2, alone);
+}
+
+TEST(Snapshot, JsonRoundTripIsExactAndReloadKeepsTheState) {
+  Simulator sim(scene());
+  execute(sim, {PivotWalk{0.4, 1}});
+  const Configuration snap = sim.snapshot();
+  ASSERT_TRUE(snap.cubes[0].velocity.has_value());
+  const nlohmann::json j = to_json(snap);
+  const Configuration back = configuration_from_json(JsonReader(j, "snapshot"));
+  EXPECT_EQ(back, snap);
+  // Loading the snapshot reproduces it (Box2D stores floats: the values survive exactly).
+  EXPECT_EQ(Simulator(snap).snapshot(), snap);
+  EXPECT_EQ(Simulator(snap).connections(), sim.connections());
+}
+
+TEST(SimParams, JsonRoundTripAndStrictKeys) {
+  SimParams p;
+  p.magnet.nearest_pairs = 16;
+  p.friction.rate = 7.5;
+  const nlohmann::json j = to_json(p);
+  const SimParams back = sim_params_from_json(JsonReader(j, "sim.json"));
+  EXPECT_EQ(back.magnet.nearest_pairs, 16);
+  EXPECT_EQ(back.friction.rate, 7.5);
+  EXPECT_EQ(to_json(back), j);
+  const nlohmann::json bad = {{"magnet", {{"strenght", 1.0}}}};
+  try {
+    sim_params_from_json(JsonReader(bad, "sim.json"));
+    FAIL() << "accepted a misspelt key";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("sim.json: /magnet: unknown key \"strenght\""), std::string::npos) << e.what();
+  }
+  const nlohmann::json out_of_range = {{"magnet", {{"nearest_pairs", 17}}}};
+  EXPECT_THROW(sim_params_from_json(JsonReader(out_of_range, "sim.json")), UserError);
+}
+
+}  // namespace
+}  // namespace mmc::sim
