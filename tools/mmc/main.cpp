@@ -20,6 +20,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
+    {"simulate", "run field motions on a configuration in the simulator", mmc::tools::run_simulate},
 };
 
 void print_usage(std::ostream& out) {
