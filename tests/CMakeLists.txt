@@ -47,6 +47,11 @@ mmc_add_test_suite(mmc_sim_tests
     sim/table_friction_test.cpp
   LIBS mmc_sim nlohmann_json::nlohmann_json)
 
+mmc_add_test_suite(mmc_planner_tests
+  SOURCES
+    planner/local_planner_test.cpp
+  LIBS mmc_planner)
+
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/describe_test.cpp

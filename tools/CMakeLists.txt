@@ -19,6 +19,7 @@ add_executable(mmc
   mmc/main.cpp
   mmc/describe_command.cpp
   mmc/simulate_command.cpp
+  mmc/connect_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim mmc_planner)

@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
 int run_simulate(const Args& args);
+int run_connect(const Args& args);
 
 }  // namespace mmc::tools

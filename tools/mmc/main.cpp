@@ -21,6 +21,7 @@ constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
     {"simulate", "run field motions on a configuration in the simulator", mmc::tools::run_simulate},
+    {"connect", "plan the join of two faces of two structures (local planner)", mmc::tools::run_connect},
 };
 
 void print_usage(std::ostream& out) {

@@ -1,0 +1,84 @@
+#include "planner/join_checks.hpp"
+
+namespace mmc::planner {
+namespace {
+
+// Whether A, shifted by `step` grid cells at a time from its joined place, meets B anywhere
+// along the way (A's cells are at p + a_shift in the joined frame, B's at q + b_shift).
+bool path_blocked(const Polyomino& a, const Polyomino& b, const JoinResult& placed, GridOffset step) {
+  const GridBox box_a = a.bounding_box();
+  const GridBox box_b = b.bounding_box();
+  const int reach = box_a.width() + box_a.height() + box_b.width() + box_b.height();
+  for (int s = 1; s <= reach; ++s) {
+    for (const Cell& c : a.cells()) {
+      const GridPos p{c.pos.x + placed.a_shift.dx + s * step.dx - placed.b_shift.dx,
+                      c.pos.y + placed.a_shift.dy + s * step.dy - placed.b_shift.dy};
+      if (b.contains(p)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string_view to_string(JoinFailure failure) {
+  switch (failure) {
+    case JoinFailure::kNone: return "none";
+    case JoinFailure::kFaceNotFree: return "face not free";
+    case JoinFailure::kNotOpposite: return "faces not opposite";
+    case JoinFailure::kOverlap: return "joined shapes overlap";
+    case JoinFailure::kInvalidResult: return "joined shape invalid";
+    case JoinFailure::kCave: return "face in a cave";
+    case JoinFailure::kNoSlideIn: return "no free slide-in";
+  }
+  return "?";
+}
+
+std::string_view to_string(SlideIn slide_in) {
+  switch (slide_in) {
+    case SlideIn::kStraight: return "straight";
+    case SlideIn::kFromWest: return "from west";
+    case SlideIn::kFromEast: return "from east";
+  }
+  return "?";
+}
+
+bool in_cave(const Polyomino& shape, CellFace face) {
+  const GridPos front = face.cell.neighbour(face.face);
+  const Face side = is_north_south(face.face) ? Face::kEast : Face::kNorth;
+  return shape.contains(front.neighbour(side)) && shape.contains(front.neighbour(opposite(side)));
+}
+
+JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b) {
+  JoinCheck check;
+  const JoinResult placed = join(a, face_a, b, face_b);
+  switch (placed.status) {
+    case JoinStatus::kOk: break;
+    case JoinStatus::kNoSuchCell:
+    case JoinStatus::kFaceNotFree: check.failure = JoinFailure::kFaceNotFree; return check;
+    case JoinStatus::kNotOpposite: check.failure = JoinFailure::kNotOpposite; return check;
+    case JoinStatus::kOverlap: check.failure = JoinFailure::kOverlap; return check;
+  }
+  check.joined = placed.shape;
+  if (!placed.shape.is_valid()) {
+    check.failure = JoinFailure::kInvalidResult;
+    return check;
+  }
+  if (in_cave(a, face_a) || in_cave(b, face_b)) {
+    check.failure = JoinFailure::kCave;
+    return check;
+  }
+  if (!is_north_south(face_a.face)) {
+    // A comes straight at B: from B's side of A's face, A moves along face_a's normal, so
+    // before that it sat farther back, opposite to the normal.
+    const GridOffset n = face_offset(face_a.face);
+    if (!path_blocked(a, b, placed, {-n.dx, -n.dy})) check.slide_ins.push_back(SlideIn::kStraight);
+  } else {
+    if (!path_blocked(a, b, placed, {-1, 0})) check.slide_ins.push_back(SlideIn::kFromWest);
+    if (!path_blocked(a, b, placed, {1, 0})) check.slide_ins.push_back(SlideIn::kFromEast);
+  }
+  if (check.slide_ins.empty()) check.failure = JoinFailure::kNoSlideIn;
+  return check;
+}
+
+}  // namespace mmc::planner

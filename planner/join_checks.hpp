@@ -1,0 +1,47 @@
+#pragma once
+// Grid checks of a requested join, made before any simulation (ARCHITECTURE §6, step 1).
+//
+// Joining face `face_a` of structure A to face `face_b` of structure B can be impossible on
+// the grid alone: the faces are taken or do not face each other, the joined shapes would
+// overlap or form an invalid polyomino, a face sits in a cave, or A has no free way in.
+// Each of these is a named failure, so a planner knows why without simulating a step.
+
+#include <string_view>
+#include <vector>
+
+#include "core/polyomino.hpp"
+
+namespace mmc::planner {
+
+enum class JoinFailure {
+  kNone,
+  kFaceNotFree,     // a face already has a neighbour (or names no cell)
+  kNotOpposite,     // the faces are not N–S or E–W opposites
+  kOverlap,         // the joined shapes would put two cubes in one cell
+  kInvalidResult,   // the joined shape has same-type east–west neighbours
+  kCave,            // a face is recessed between cubes of its own structure
+  kNoSlideIn,       // no free straight way for A into place
+};
+std::string_view to_string(JoinFailure failure);
+
+/// How A enters its place relative to B. East–west joins approach straight along the face
+/// normal; north–south joins slide in sideways from the west or the east, so that the
+/// magnets pull the faces together only once they are level.
+enum class SlideIn { kStraight, kFromWest, kFromEast };
+std::string_view to_string(SlideIn slide_in);
+
+struct JoinCheck {
+  JoinFailure failure = JoinFailure::kNone;
+  Polyomino joined;               // the result, when the faces can be joined at all
+  std::vector<SlideIn> slide_ins;  // the admissible ways in (empty on failure)
+};
+
+/// Whether `face` of a cell is recessed: the empty cell in front of it has cubes of the same
+/// polyomino on both of its sides across the face direction.
+bool in_cave(const Polyomino& shape, CellFace face);
+
+/// Runs every grid check of joining A's `face_a` to B's `face_b`, in the order of
+/// JoinFailure, and lists the admissible slide-in directions.
+JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b);
+
+}  // namespace mmc::planner

@@ -1,0 +1,314 @@
+#include "planner/local_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <optional>
+#include <thread>
+
+#include "core/structures.hpp"
+#include "planner/alignment.hpp"
+#include "sim/motion_executor.hpp"
+#include "sim/simulator.hpp"
+
+namespace mmc::planner {
+namespace {
+
+struct Variant {
+  bool toward = true;
+  SlideIn slide_in = SlideIn::kStraight;
+};
+
+// The structures holding the two connection cubes, and the faces in their own frames.
+struct Parties {
+  const Structure* a = nullptr;
+  const Structure* b = nullptr;
+  CellFace face_a;
+  CellFace face_b;
+};
+
+Parties parties_of(const std::vector<Structure>& structures, const LocalRequest& r) {
+  Parties p;
+  for (const Structure& s : structures) {
+    if (s.contains_cube(r.cube_a)) p.a = &s;
+    if (s.contains_cube(r.cube_b)) p.b = &s;
+  }
+  p.face_a = {p.a->cell_of(r.cube_a), r.face_a};
+  p.face_b = {p.b->cell_of(r.cube_b), r.face_b};
+  return p;
+}
+
+bool desired_connection(const std::vector<Connection>& connections, const LocalRequest& r) {
+  const Connection want = r.cube_a < r.cube_b ? Connection{r.cube_a, r.face_a, r.cube_b}
+                                              : Connection{r.cube_b, r.face_b, r.cube_a};
+  return std::find(connections.begin(), connections.end(), want) != connections.end();
+}
+
+// Appends a motion, folding it into the previous one when they are the same kind of motion
+// (walks with the same α, consecutive waits), so plans read as the hardware runs them.
+void append(std::vector<Motion>& motions, const Motion& m) {
+  if (!motions.empty()) {
+    if (auto* w = std::get_if<PivotWalk>(&motions.back()); w && std::holds_alternative<PivotWalk>(m) &&
+                                                           std::get<PivotWalk>(m).alpha == w->alpha) {
+      w->cycles += std::get<PivotWalk>(m).cycles;
+      return;
+    }
+    if (auto* w = std::get_if<Wait>(&motions.back()); w && std::holds_alternative<Wait>(m)) {
+      w->seconds += std::get<Wait>(m).seconds;
+      return;
+    }
+  }
+  motions.push_back(m);
+}
+
+LocalPlan failed(LocalOutcome outcome, JoinFailure why, const Configuration& state) {
+  LocalPlan plan;
+  plan.outcome = outcome;
+  plan.join_failure = why;
+  plan.final_state = state;
+  return plan;
+}
+
+// One variant of the plan, run to its end in its own simulator.
+class VariantRun {
+ public:
+  VariantRun(const Configuration& start, const LocalRequest& request, Variant variant,
+             const LocalPlannerOptions& options, const sim::SimParams& sim_params, const MultisetFilter& accept)
+      : request_(request), variant_(variant), options_(options), accept_(accept), sim_(start, sim_params),
+        r_(start.cube_radius), budget_(options.budget_factor * (start.workspace.width + start.workspace.height)) {}
+
+  LocalPlan run() {
+    for (int round = 0; round < options_.max_rounds; ++round) {
+      if (const auto end = verdict()) return *end;
+      if (walked_ > budget_) return finish(LocalOutcome::kBudget);
+      align(goal_for(variant_));
+      if (const auto end = verdict()) return *end;
+      const double distance = remaining_distance();
+      const bool near = distance < options_.critical_distance * r_;
+      const double alpha = near ? options_.alpha_near : options_.alpha_far;
+      const int cycles = near ? 1 : cycles_for(distance, alpha);
+      if (const auto end = walk(signed_alpha(alpha), cycles)) return *end;
+      if (near && options_.wait_near > 0.0) run_motion(Wait{options_.wait_near});
+      if (stuck()) {
+        // Straight at B, then let the magnets try.
+        Variant straight = variant_;
+        straight.slide_in = SlideIn::kStraight;
+        align(goal_for(straight));
+        run_motion(Wait{options_.stuck_wait});
+        if (const auto end = verdict()) return *end;
+        return finish(LocalOutcome::kStuck);
+      }
+    }
+    return finish(LocalOutcome::kBudget);
+  }
+
+ private:
+  // Success, or a reason to stop, from the current structures; nothing when the plan goes on.
+  std::optional<LocalPlan> verdict() {
+    const std::vector<Structure> structures = sim_.structures();
+    const PolyominoMultiset shapes = shapes_of(structures);
+    for (const auto& entry : shapes.entries()) {
+      if (!entry.shape.is_valid()) return finish(LocalOutcome::kInvalidPolyomino);
+    }
+    if (accept_ && !accept_(shapes)) return finish(LocalOutcome::kRejected);
+    if (desired_connection(sim_.connections(), request_)) return finish(LocalOutcome::kSuccess);
+    const Parties p = parties_of(structures, request_);
+    if (p.a == p.b) return finish(LocalOutcome::kConnectedElsewhere);
+    const JoinCheck check = check_join(p.a->shape, p.face_a, p.b->shape, p.face_b);
+    if (check.failure != JoinFailure::kNone) return finish(LocalOutcome::kImpossible, check.failure);
+    if (std::find(check.slide_ins.begin(), check.slide_ins.end(), variant_.slide_in) == check.slide_ins.end()) {
+      return finish(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn);
+    }
+    return std::nullopt;
+  }
+
+  LocalPlan finish(LocalOutcome outcome, JoinFailure why = JoinFailure::kNone) {
+    LocalPlan plan;
+    plan.outcome = outcome;
+    plan.join_failure = why;
+    plan.motions = motions_;
+    plan.cost = total_cost(motions_);
+    plan.final_state = sim_.snapshot();
+    plan.stats.sim_steps = sim_.step_count();
+    plan.stats.motions = motions_.size();
+    plan.stats.distance_walked = walked_;
+    plan.slide_in = variant_.slide_in;
+    plan.toward = variant_.toward;
+    return plan;
+  }
+
+  AlignmentGoal goal_for(const Variant& v) const {
+    const std::vector<Structure> structures = sim_.structures();
+    const Parties p = parties_of(structures, request_);
+    AlignmentGoal g;
+    g.center_a = p.a->center_of_mass(r_);
+    g.center_b = p.b->center_of_mass(r_);
+    g.cube_a = sim_.cube(static_cast<std::size_t>(request_.cube_a)).pose.position;
+    g.cube_b = sim_.cube(static_cast<std::size_t>(request_.cube_b)).pose.position;
+    g.azimuth = sim_.field().azimuth;
+    if (v.slide_in == SlideIn::kStraight) {
+      g.direction = face_normal(request_.face_a);
+    } else {
+      g.aim_offset = options_.offset * r_ * face_normal(request_.face_b);
+      g.direction = {v.slide_in == SlideIn::kFromWest ? 1.0 : -1.0, 0.0};
+    }
+    return g;
+  }
+
+  void align(const AlignmentGoal& goal) {
+    const Alignment a = best_alignment(goal);
+    if (std::abs(a.beta) >= options_.min_rotation) run_motion(Rotate{a.beta});
+  }
+
+  // How far cube A still has to go relative to B: to touching for straight joins, to the aim
+  // point beside B for sideways ones.
+  double remaining_distance() const {
+    const AlignmentGoal g = goal_for(variant_);
+    const double d = aim_vector_after(g, 0.0).norm();
+    return variant_.slide_in == SlideIn::kStraight ? std::max(0.0, d - 2.0 * r_) : d;
+  }
+
+  // The sign of α that moves A along the aim direction (toward) or against it (away).
+  double signed_alpha(double alpha) const {
+    const std::vector<Structure> structures = sim_.structures();
+    const Parties p = parties_of(structures, request_);
+    const AlignmentGoal g = goal_for(variant_);
+    const Vec2 direction = rotate(g.direction, g.azimuth);
+    const Vec2 left = perp(rotate(p.a->shape.pivot_axis(r_), p.a->frame.theta));  // where α > 0 walks
+    const double sign = left.dot(direction) >= 0.0 ? 1.0 : -1.0;
+    return (variant_.toward ? sign : -sign) * alpha;
+  }
+
+  int cycles_for(double distance, double alpha) const {
+    const std::vector<Structure> structures = sim_.structures();
+    const Parties p = parties_of(structures, request_);
+    const double step = p.a->shape.walk_displacement(alpha, r_).norm();
+    const int estimate = static_cast<int>(std::ceil(options_.walk_fraction * distance / step));
+    return std::clamp(estimate, 1, options_.max_cycles_per_walk);
+  }
+
+  // Walks cycle by cycle so that the plan stops as soon as the workspace decides it.
+  std::optional<LocalPlan> walk(double alpha, int cycles) {
+    for (int c = 0; c < cycles; ++c) {
+      run_motion(PivotWalk{alpha, 1});
+      if (const auto end = verdict()) return end;
+    }
+    history_.push_back({cube_position(request_.cube_a), cube_position(request_.cube_b)});
+    if (history_.size() > static_cast<std::size_t>(options_.stuck_window) + 1) history_.pop_front();
+    return std::nullopt;
+  }
+
+  bool stuck() const {
+    if (history_.size() <= static_cast<std::size_t>(options_.stuck_window)) return false;
+    const double limit = options_.stuck_distance * r_;
+    for (const auto& [a, b] : history_) {
+      if ((a - history_.front().first).norm() > limit || (b - history_.front().second).norm() > limit) return false;
+    }
+    return true;
+  }
+
+  void run_motion(const Motion& m) {
+    const Vec2 before = cube_position(request_.cube_a);
+    const sim::Execution e = sim::execute(sim_, {m});
+    for (const Motion& done : e.executed) append(motions_, done);
+    if (std::holds_alternative<PivotWalk>(m)) walked_ += (cube_position(request_.cube_a) - before).norm();
+  }
+
+  Vec2 cube_position(int cube) const { return sim_.cube(static_cast<std::size_t>(cube)).pose.position; }
+
+  LocalRequest request_;
+  Variant variant_;
+  const LocalPlannerOptions& options_;
+  const MultisetFilter& accept_;
+  sim::Simulator sim_;
+  double r_;
+  double budget_;
+  double walked_ = 0.0;
+  std::vector<Motion> motions_;
+  std::deque<std::pair<Vec2, Vec2>> history_;  // connection cubes after each walk
+};
+
+// Lower is more useful to the caller.
+int usefulness(const LocalPlan& p) { return static_cast<int>(p.outcome); }
+
+}  // namespace
+
+std::string_view to_string(LocalOutcome outcome) {
+  switch (outcome) {
+    case LocalOutcome::kSuccess: return "success";
+    case LocalOutcome::kImpossible: return "impossible";
+    case LocalOutcome::kBadRequest: return "bad request";
+    case LocalOutcome::kInvalidPolyomino: return "invalid polyomino created";
+    case LocalOutcome::kRejected: return "workspace left the assembly graph";
+    case LocalOutcome::kConnectedElsewhere: return "connected at other faces";
+    case LocalOutcome::kStuck: return "stuck";
+    case LocalOutcome::kBudget: return "movement budget exceeded";
+  }
+  return "?";
+}
+
+std::string LocalPlan::failure_reason() const {
+  std::string text(to_string(outcome));
+  if (outcome == LocalOutcome::kImpossible) text += ": " + std::string(to_string(join_failure));
+  return text;
+}
+
+LocalPlan plan_local(const Configuration& start, const LocalRequest& request, const LocalPlannerOptions& options,
+                     const sim::SimParams& sim_params, const MultisetFilter& accept) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto with_time = [&](LocalPlan plan) {
+    plan.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return plan;
+  };
+  const auto n = static_cast<int>(start.cubes.size());
+  if (request.cube_a < 0 || request.cube_a >= n || request.cube_b < 0 || request.cube_b >= n ||
+      request.cube_a == request.cube_b) {
+    return with_time(failed(LocalOutcome::kBadRequest, JoinFailure::kNone, start));
+  }
+  // Grid checks on the structures as they are: no simulation yet.
+  const std::vector<Structure> structures = find_structures(start, sim_params.connection);
+  if (desired_connection(find_connections(start, sim_params.connection), request)) {
+    LocalPlan done = failed(LocalOutcome::kSuccess, JoinFailure::kNone, start);
+    return with_time(done);
+  }
+  const Parties p = parties_of(structures, request);
+  if (p.a == p.b) return with_time(failed(LocalOutcome::kBadRequest, JoinFailure::kNone, start));
+  const JoinCheck check = check_join(p.a->shape, p.face_a, p.b->shape, p.face_b);
+  if (check.failure != JoinFailure::kNone) return with_time(failed(LocalOutcome::kImpossible, check.failure, start));
+
+  std::vector<Variant> variants;
+  for (const bool toward : {true, false}) {
+    for (const SlideIn s : check.slide_ins) {
+      if (!request.slide_in || *request.slide_in == s) variants.push_back({toward, s});
+    }
+  }
+  if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));
+  std::vector<LocalPlan> plans(variants.size());
+  const auto run_one = [&](std::size_t k) {
+    plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept).run();
+  };
+  if (options.parallel && variants.size() > 1) {
+    std::vector<std::thread> threads;
+    for (std::size_t k = 1; k < variants.size(); ++k) threads.emplace_back(run_one, k);
+    run_one(0);
+    for (std::thread& t : threads) t.join();
+  } else {
+    for (std::size_t k = 0; k < variants.size(); ++k) run_one(k);
+  }
+  // Cheapest success, else the most useful failure; ties go to the earlier variant.
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < plans.size(); ++k) {
+    const LocalPlan& a = plans[k];
+    const LocalPlan& b = plans[best];
+    const bool better = a.success() && b.success() ? a.cost < b.cost : usefulness(a) < usefulness(b);
+    if (better) best = k;
+  }
+  LocalPlan chosen = plans[best];
+  chosen.stats.variants = static_cast<int>(plans.size());
+  chosen.stats.sim_steps = 0;
+  for (const LocalPlan& plan : plans) chosen.stats.sim_steps += plan.stats.sim_steps;
+  return with_time(chosen);
+}
+
+}  // namespace mmc::planner

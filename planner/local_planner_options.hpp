@@ -1,0 +1,50 @@
+#pragma once
+// Every constant of the local planner, with its unit and default (ARCHITECTURE §6).
+// Lengths are in cube radii r_C, angles in radians, times in seconds.
+
+#include <filesystem>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/geometry.hpp"
+#include "core/json_reader.hpp"
+
+namespace mmc::planner {
+
+struct LocalPlannerOptions {
+  /// Within this distance (r_C) of the aim the planner walks in small steps and waits, so
+  /// that the magnets pull the faces together.
+  double critical_distance = 5.0;
+  /// North–south joins aim A at a point this far (r_C) from B's cube across B's face: a bit
+  /// more than touching, so A slides in level with B before the magnets close the gap.
+  double offset = 2.3;
+  /// Pivot-walking angle far from the aim, and near it.
+  double alpha_far = 40.0 * kPi / 180.0;
+  double alpha_near = 15.0 * kPi / 180.0;
+  /// Wait after each walk near the aim (s).
+  double wait_near = 0.5;
+  /// Each walk covers this fraction of the estimated cycles to the aim before realigning...
+  double walk_fraction = 0.5;
+  /// ...and at most this many cycles.
+  int max_cycles_per_walk = 12;
+  /// Rotations smaller than this (rad) are skipped: realigning would cost more than it gains.
+  double min_rotation = 2.0 * kPi / 180.0;
+  /// Stuck: neither connection cube moved more than `stuck_distance` (r_C) over the last
+  /// `stuck_window` walks. The planner then aligns straight and waits `stuck_wait` before
+  /// giving up.
+  int stuck_window = 4;
+  double stuck_distance = 0.3;
+  double stuck_wait = 3.0;
+  /// Movement budget: connection cube A may travel at most this times (width + height).
+  double budget_factor = 2.0;
+  /// Hard cap on align–walk rounds, a guard behind the budget.
+  int max_rounds = 300;
+  /// Run the variants on threads (the result does not depend on it).
+  bool parallel = true;
+};
+
+LocalPlannerOptions local_planner_options_from_json(const JsonReader& in);
+LocalPlannerOptions read_local_planner_options_file(const std::filesystem::path& path);
+nlohmann::json to_json(const LocalPlannerOptions& options);
+
+}  // namespace mmc::planner
