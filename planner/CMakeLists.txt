@@ -7,3 +7,9 @@ add_library(mmc_planner
 )
 target_include_directories(mmc_planner PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_planner PUBLIC mmc_core mmc_sim PRIVATE Threads::Threads)
+
+if(MMC_BUILD_BENCHMARKS)
+  # A seeded suite of random local problems: success rate, failure reasons, times and costs.
+  add_executable(mmc_local_planner_bench bench/local_planner_bench.cpp)
+  target_link_libraries(mmc_local_planner_bench PRIVATE mmc_planner)
+endif()

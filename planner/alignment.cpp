@@ -22,7 +22,7 @@ Vec2 aim_vector_after(const AlignmentGoal& goal, double beta) {
 
 Alignment best_alignment(const AlignmentGoal& goal) {
   // A coarse scan finds the basin, golden-section search polishes it.
-  constexpr int kSamples = 720;
+  constexpr int kSamples = 180;
   double best_beta = 0.0;
   double best_error = angular_error(goal, 0.0);
   for (int k = 1 - kSamples / 2; k <= kSamples / 2; ++k) {

@@ -1,6 +1,8 @@
 #include "planner/local_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -74,9 +76,11 @@ LocalPlan failed(LocalOutcome outcome, JoinFailure why, const Configuration& sta
 class VariantRun {
  public:
   VariantRun(const Configuration& start, const LocalRequest& request, Variant variant,
-             const LocalPlannerOptions& options, const sim::SimParams& sim_params, const MultisetFilter& accept)
-      : request_(request), variant_(variant), options_(options), accept_(accept), sim_(start, sim_params),
-        r_(start.cube_radius), budget_(options.budget_factor * (start.workspace.width + start.workspace.height)) {}
+             const LocalPlannerOptions& options, const sim::SimParams& sim_params, const MultisetFilter& accept,
+             const std::atomic<double>& best_success, std::optional<std::chrono::steady_clock::time_point> deadline)
+      : request_(request), variant_(variant), options_(options), accept_(accept), best_success_(best_success),
+        deadline_(deadline), sim_(start, sim_params), r_(start.cube_radius),
+        budget_(options.budget_factor * (start.workspace.width + start.workspace.height)) {}
 
   LocalPlan run() {
     for (int round = 0; round < options_.max_rounds; ++round) {
@@ -106,6 +110,8 @@ class VariantRun {
  private:
   // Success, or a reason to stop, from the current structures; nothing when the plan goes on.
   std::optional<LocalPlan> verdict() {
+    if (total_cost(motions_) > best_success_.load()) return finish(LocalOutcome::kOutbid);
+    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return finish(LocalOutcome::kTimeout);
     const std::vector<Structure> structures = sim_.structures();
     const PolyominoMultiset shapes = shapes_of(structures);
     for (const auto& entry : shapes.entries()) {
@@ -221,6 +227,8 @@ class VariantRun {
   Variant variant_;
   const LocalPlannerOptions& options_;
   const MultisetFilter& accept_;
+  const std::atomic<double>& best_success_;  // cheapest success of any variant so far
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
   sim::Simulator sim_;
   double r_;
   double budget_;
@@ -244,6 +252,8 @@ std::string_view to_string(LocalOutcome outcome) {
     case LocalOutcome::kConnectedElsewhere: return "connected at other faces";
     case LocalOutcome::kStuck: return "stuck";
     case LocalOutcome::kBudget: return "movement budget exceeded";
+    case LocalOutcome::kTimeout: return "time limit";
+    case LocalOutcome::kOutbid: return "outbid by a cheaper variant";
   }
   return "?";
 }
@@ -255,7 +265,8 @@ std::string LocalPlan::failure_reason() const {
 }
 
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request, const LocalPlannerOptions& options,
-                     const sim::SimParams& sim_params, const MultisetFilter& accept) {
+                     const sim::SimParams& sim_params, const MultisetFilter& accept,
+                     std::optional<std::chrono::steady_clock::time_point> deadline) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto with_time = [&](LocalPlan plan) {
     plan.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -285,8 +296,15 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   }
   if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));
   std::vector<LocalPlan> plans(variants.size());
+  std::atomic<double> best_success{std::numeric_limits<double>::infinity()};
   const auto run_one = [&](std::size_t k) {
-    plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept).run();
+    plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept, best_success, deadline).run();
+    if (plans[k].success()) {
+      // Lower the bound to this cost unless another variant already beat it.
+      double current = best_success.load();
+      while (plans[k].cost < current && !best_success.compare_exchange_weak(current, plans[k].cost)) {
+      }
+    }
   };
   if (options.parallel && variants.size() > 1) {
     std::vector<std::thread> threads;
@@ -306,8 +324,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   }
   LocalPlan chosen = plans[best];
   chosen.stats.variants = static_cast<int>(plans.size());
-  chosen.stats.sim_steps = 0;
-  for (const LocalPlan& plan : plans) chosen.stats.sim_steps += plan.stats.sim_steps;
+  for (const LocalPlan& plan : plans) chosen.stats.sim_steps_total += plan.stats.sim_steps;
   return with_time(chosen);
 }
 

@@ -7,9 +7,11 @@
 // up) × each admissible slide-in direction — runs in its own simulator from the same
 // snapshot: align by rotating the field, walk part of the estimated way, realign, repeat;
 // near the aim walk small and wait for the magnets; give up when stuck or over the movement
-// budget. The cheapest success wins; without one, the most useful failure. The choice never
-// depends on which variant finished first, so the result is the same with or without threads.
+// budget. The cheapest success wins; without one, the most useful failure. A variant stops as
+// soon as it costs more than a success already found: it could not have won. The choice never
+// depends on which variant finished first, so the plan is the same with or without threads.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -45,10 +47,13 @@ enum class LocalOutcome {
   kConnectedElsewhere,  // A and B joined, but at other faces
   kStuck,               // no progress, even after a straight align and a wait
   kBudget,              // movement budget spent
+  kTimeout,             // the caller's deadline passed
+  kOutbid,              // a variant stopped once it cost more than another's success (never returned)
 };
 
 struct LocalStats {
-  std::int64_t sim_steps = 0;  // over all variants
+  std::int64_t sim_steps = 0;        // of the returned variant
+  std::int64_t sim_steps_total = 0;  // over all variants (fewer when cheap successes cut others short)
   double wall_time_s = 0.0;
   std::size_t motions = 0;     // of the returned plan
   double distance_walked = 0.0;  // m, path of cube A in the returned plan
@@ -74,9 +79,11 @@ struct LocalPlan {
 /// global planner passes "is still a node of the assembly graph").
 using MultisetFilter = std::function<bool(const PolyominoMultiset&)>;
 
+/// Plans the join. `deadline`, when given, ends every variant (outcome kTimeout) once passed.
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request,
                      const LocalPlannerOptions& options = {}, const sim::SimParams& sim_params = {},
-                     const MultisetFilter& accept = {});
+                     const MultisetFilter& accept = {},
+                     std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
 
 std::string_view to_string(LocalOutcome outcome);
 

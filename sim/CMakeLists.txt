@@ -9,3 +9,9 @@ add_library(mmc_sim
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_sim PUBLIC mmc_core PRIVATE box2d::box2d)
+
+if(MMC_BUILD_BENCHMARKS)
+  # Wall time per motion for 2-20 cubes, and the cost of the magnet-pair count k.
+  add_executable(mmc_sim_bench bench/sim_bench.cpp)
+  target_link_libraries(mmc_sim_bench PRIVATE mmc_sim)
+endif()

@@ -10,12 +10,16 @@ double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 }  // namespace
 
 std::array<Magnet, 4> cube_magnets(CubeType type, const Pose2& pose, double offset) {
+  return cube_magnets(type, pose.position, face_direction(Face::kNorth, pose.theta), offset);
+}
+
+std::array<Magnet, 4> cube_magnets(CubeType type, const Vec2& center, const Vec2& north, double offset) {
+  const Vec2 east(north.y(), -north.x());
+  const std::array<Vec2, 4> normals = {north, east, -north, -east};  // N, E, S, W
   std::array<Magnet, 4> magnets;
   for (std::size_t k = 0; k < kAllFaces.size(); ++k) {
-    const Face face = kAllFaces[k];
-    const Vec2 normal = face_direction(face, pose.theta);
-    const double sign = magnet_pole(type, face) == Pole::kNorth ? 1.0 : -1.0;
-    magnets[k] = {pose.position + offset * normal, sign * normal};
+    const double sign = magnet_pole(type, kAllFaces[k]) == Pole::kNorth ? 1.0 : -1.0;
+    magnets[k] = {center + offset * normals[k], sign * normals[k]};
   }
   return magnets;
 }

@@ -20,6 +20,9 @@ struct Magnet {
 /// A cube's four magnets in face order N, E, S, W: each sits `offset` from the centre on its
 /// face normal, its moment pointing out of the face when it shows a north pole, in otherwise.
 std::array<Magnet, 4> cube_magnets(CubeType type, const Pose2& pose, double offset);
+/// The same from the cube's centre and the unit direction of its north face (saves the
+/// trigonometry when the caller has it).
+std::array<Magnet, 4> cube_magnets(CubeType type, const Vec2& center, const Vec2& north, double offset);
 
 /// Force on magnet `b` from magnet `a`:
 ///   F = μ/r⁴ · ( m_b (m_a·r̂) + m_a (m_b·r̂) + r̂ (m_a·m_b) − 5 r̂ (m_a·r̂)(m_b·r̂) ),

@@ -25,10 +25,7 @@ class NeighborGrid {
   double distance_;
   int columns_;
   int rows_;
-  std::vector<int> cell_start_;  // counting-sort buckets: cubes of cell c at [start[c], start[c+1])
-  std::vector<int> sorted_;
-  std::vector<int> cube_cell_;
-  std::vector<int> fill_;
+  std::vector<std::pair<int, int>> by_cell_;  // (cell, cube), sorted: work grows with cubes, not cells
 };
 
 }  // namespace mmc::sim

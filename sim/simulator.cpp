@@ -72,6 +72,9 @@ struct Simulator::Impl {
         grid(snapshot.workspace.width / snapshot.cube_radius, snapshot.workspace.height / snapshot.cube_radius,
              p.magnet.critical_distance) {
     world->SetAllowSleeping(false);
+    // Cubes never move far in one step (friction caps their speed), so the costly
+    // time-of-impact pass against the walls buys nothing.
+    world->SetContinuousPhysics(false);
     world->SetContactListener(&friction_listener);
     add_walls();
     for (const CubeState& c : snapshot.cubes) add_cube(c);
@@ -135,11 +138,13 @@ struct Simulator::Impl {
     const std::size_t n = bodies.size();
     positions.resize(n);
     angles.resize(n);
+    norths.resize(n);
     velocities.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const b2Body* b = bodies[i];
       positions[i] = {b->GetPosition().x, b->GetPosition().y};
       angles[i] = b->GetAngle();
+      norths[i] = face_direction(Face::kNorth, angles[i]);
       velocities[i] = {{b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity()};
     }
     grid.find_pairs(positions, pairs);
@@ -234,6 +239,16 @@ struct Simulator::Impl {
       bond_group[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
     }
     for (int i = 0; i < n; ++i) bond_group[static_cast<std::size_t>(i)] = find_root(bond_group, i);
+    // Members of each group, listed by root: group_start[root] .. group_start[root + 1].
+    group_start.assign(static_cast<std::size_t>(n) + 1, 0);
+    for (int i = 0; i < n; ++i) ++group_start[static_cast<std::size_t>(bond_group[static_cast<std::size_t>(i)]) + 1];
+    for (std::size_t i = 1; i < group_start.size(); ++i) group_start[i] += group_start[i - 1];
+    group_members.resize(static_cast<std::size_t>(n));
+    fill.assign(group_start.begin(), group_start.end() - 1);
+    for (int i = 0; i < n; ++i) {
+      group_members[static_cast<std::size_t>(fill[static_cast<std::size_t>(bond_group[static_cast<std::size_t>(i)])]++)] =
+          static_cast<std::size_t>(i);
+    }
   }
 
   void record_events() {
@@ -326,15 +341,21 @@ struct Simulator::Impl {
     const int contacts = south_up ? top_count[s] : bottom_count[s];
     const double share = static_cast<double>(structure_size[s]) / contacts;
     // The pivot edge is the outer face of the row: north faces when the south pole is up.
-    const Vec2 edge = face_direction(south_up ? Face::kNorth : Face::kSouth, angles[i]);
+    const Vec2 edge = south_up ? norths[i] : Vec2(-norths[i]);
     out.push_back({edge, gamma * share * (1.0 - w)});
   }
 
   void step() {
     const std::size_t n = bodies.size();
     const double h = params.time_step;
+    // Magnets only matter for cubes near another one.
     magnets.resize(n);
-    for (std::size_t i = 0; i < n; ++i) magnets[i] = cube_magnets(types[i], {positions[i], angles[i]}, params.magnet.offset);
+    for (const auto& [i, j] : pairs) {
+      for (const int k : {i, j}) {
+        const auto c = static_cast<std::size_t>(k);
+        magnets[c] = cube_magnets(types[c], positions[c], norths[c], params.magnet.offset);
+      }
+    }
     // Each rigid group moves as one body. A cube the group could only carry with more force
     // than its bonds hold breaks loose, and the groups are solved again: every round removes
     // a bond, so this ends.
@@ -377,13 +398,13 @@ struct Simulator::Impl {
     }
   }
 
-  double bond_force_limit() const {
-    const double pull = 2.0 * params.magnet.strength / std::pow(2.0 * (1.0 - params.magnet.offset), 4.0);
-    return params.bonds.break_force * pull;
+  // The pull of two touching face magnets, 2μ/(2·(1 − r_M))⁴, scaled by the break factors.
+  static double touching_pull(const MagnetParams& m) {
+    const double gap = 2.0 * (1.0 - m.offset);
+    return 2.0 * m.strength / (gap * gap * gap * gap);
   }
-  double bond_torque_limit() const {
-    return params.bonds.break_torque / params.bonds.break_force * bond_force_limit();
-  }
+  double bond_force_limit() const { return params.bonds.break_force * touching_pull(params.magnet); }
+  double bond_torque_limit() const { return params.bonds.break_torque * touching_pull(params.magnet); }
 
   // Destroys every bond of `cube`; it may bond again after the rebond delay.
   void release(int cube) {
@@ -401,10 +422,8 @@ struct Simulator::Impl {
   // and the resulting rigid velocity given to every cube. Cubes whose share of that motion
   // needs more force or torque than a bond holds are marked overloaded.
   void solve_group_velocity(int root) {
-    members.clear();
-    for (std::size_t i = static_cast<std::size_t>(root); i < bodies.size(); ++i) {
-      if (bond_group[i] == root) members.push_back(i);
-    }
+    members.assign(group_members.begin() + group_start[static_cast<std::size_t>(root)],
+                   group_members.begin() + group_start[static_cast<std::size_t>(root) + 1]);
     const double m = static_cast<double>(members.size()) * kCubeMass;
     Vec2 center = Vec2::Zero();
     Vec2 momentum = Vec2::Zero();
@@ -482,6 +501,7 @@ struct Simulator::Impl {
   // State read back after each step, in internal units.
   std::vector<Vec2> positions;
   std::vector<double> angles;
+  std::vector<Vec2> norths;  // unit direction of each cube's north face
   std::vector<Twist2> velocities;
   std::vector<std::pair<int, int>> pairs;  // cubes within the critical distance
 
@@ -490,6 +510,8 @@ struct Simulator::Impl {
   std::vector<Bond> bonds;                 // sorted by connection
   std::vector<Rebond> rebond_wait;         // pairs whose bond broke recently
   std::vector<int> bond_group;             // per cube: rigid group (cubes joined by bonds)
+  std::vector<int> group_start;            // group members by root cube, see group_bonded
+  std::vector<std::size_t> group_members;
   std::int64_t bonds_broken = 0;
   std::vector<ConnectionEvent> events;
   std::vector<int> structure;  // per cube

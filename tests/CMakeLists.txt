@@ -57,9 +57,3 @@ mmc_add_test_suite(mmc_tools_tests
     tools/describe_test.cpp
     tools/simulate_test.cpp
   LIBS mmc_core nlohmann_json::nlohmann_json)
-
-# Benchmarks: programs that print figures, never tests.
-if(MMC_BUILD_BENCHMARKS)
-  add_executable(bench_sim bench/sim_bench.cpp)
-  target_link_libraries(bench_sim PRIVATE mmc_sim)
-endif()

@@ -41,6 +41,7 @@ nlohmann::json to_json(const planner::LocalPlan& plan) {
           {"cost", plan.cost},
           {"planning_time_s", plan.stats.wall_time_s},
           {"sim_steps", plan.stats.sim_steps},
+          {"sim_steps_total", plan.stats.sim_steps_total},
           {"variants", plan.stats.variants},
           {"distance_walked", plan.stats.distance_walked},
           {"slide_in", planner::to_string(plan.slide_in)},
@@ -71,9 +72,10 @@ int run_connect(const Args& args) {
 
   const planner::LocalPlan plan = planner::plan_local(start, {cube_a, face_a, cube_b, face_b}, options, params);
   if (p.has("--out")) write_json_file(p.get("--out"), to_json(plan));
-  std::printf("%s  cost %.3f rad  planning %.1f ms  %zu motions  %lld sim steps over %d variants\n",
+  std::printf("%s  cost %.3f rad  planning %.1f ms  %zu motions  %lld sim steps (%lld over %d variants)\n",
               plan.success() ? "success" : plan.failure_reason().c_str(), plan.cost, plan.stats.wall_time_s * 1e3,
-              plan.motions.size(), static_cast<long long>(plan.stats.sim_steps), plan.stats.variants);
+              plan.motions.size(), static_cast<long long>(plan.stats.sim_steps),
+              static_cast<long long>(plan.stats.sim_steps_total), plan.stats.variants);
   return plan.success() ? cli::kExitOk : cli::kExitFailure;
 }
 

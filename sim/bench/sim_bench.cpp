@@ -1,7 +1,7 @@
 // Simulator benchmark: wall time per pivot-walking cycle and per 90° rotation, simulated
 // seconds per wall second and step rate, for 2, 10 and 20 cubes spread out and in a clump;
 // then what the number of magnet pairs per cube pair (k = 1, 4, 16) costs and changes.
-// One thread. Usage: bench_sim [--quick]
+// One thread. Usage: mmc_sim_bench [--quick]
 
 #include <chrono>
 #include <cmath>

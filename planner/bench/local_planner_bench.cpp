@@ -1,0 +1,162 @@
+// Local planner benchmark: a fixed, seeded suite of random local problems — two structures of
+// 1–4 cubes at random poses in a 50 × 50 r_C workspace and a random admissible face pair —
+// with the success rate, the failure reasons, median and 90th-percentile wall time and the
+// median cost; and the reference job, two single cubes 10 r_C apart joined east–west.
+// Usage: mmc_local_planner_bench [PROBLEMS] [SEED]   (defaults 200, 1)
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+#include <string>
+
+#include "core/structures.hpp"
+#include "planner/local_planner.hpp"
+
+namespace {
+
+using namespace mmc;
+constexpr double kR = 0.0005;
+constexpr double kWorkspace = 50.0;  // r_C
+
+// Deterministic draws on every standard library: the distributions of <random> are not.
+class Draw {
+ public:
+  explicit Draw(std::uint64_t seed) : rng_(seed) {}
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+  int below(int n) { return static_cast<int>(uniform() * n); }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+// A random valid polyomino of `n` cubes grown cell by cell, with random colours.
+Polyomino random_shape(Draw& draw, int n) {
+  while (true) {
+    std::vector<Cell> cells = {{{0, 0}, draw.below(2) ? CubeType::kRed : CubeType::kBlue}};
+    while (static_cast<int>(cells.size()) < n) {
+      const Cell& from = cells[static_cast<std::size_t>(draw.below(static_cast<int>(cells.size())))];
+      const GridPos next = from.pos.neighbour(kAllFaces[static_cast<std::size_t>(draw.below(4))]);
+      if (std::none_of(cells.begin(), cells.end(), [&](const Cell& c) { return c.pos == next; })) {
+        cells.push_back({next, draw.below(2) ? CubeType::kRed : CubeType::kBlue});
+      }
+    }
+    const Polyomino p(cells);
+    if (p.is_valid()) return p;
+  }
+}
+
+struct Problem {
+  Configuration start;
+  planner::LocalRequest request;
+};
+
+// Two shapes at random non-overlapping places, aligned with a random field, and a random
+// face pair that passes the grid checks.
+Problem random_problem(Draw& draw) {
+  while (true) {
+    const Polyomino a = random_shape(draw, 1 + draw.below(4));
+    const Polyomino b = random_shape(draw, 1 + draw.below(4));
+    const double azimuth = (draw.uniform() * 2.0 - 1.0) * kPi;
+    Configuration c;
+    c.workspace = {kWorkspace * kR, kWorkspace * kR};
+    c.cube_radius = kR;
+    c.field = {azimuth, Elevation::kNeutral};
+    const auto place = [&](const Polyomino& p) {
+      const Vec2 at{(5.0 + draw.uniform() * (kWorkspace - 10.0)) * kR, (5.0 + draw.uniform() * (kWorkspace - 10.0)) * kR};
+      for (const Cell& cell : p.cells()) {
+        const Vec2 local = Polyomino::cell_center(cell.pos, kR) - p.center_of_mass(kR);
+        c.cubes.push_back({cell.type, {at + rotate(local, azimuth), azimuth}, std::nullopt});
+      }
+    };
+    place(a);
+    place(b);
+    bool clear = true;
+    for (std::size_t i = 0; i < c.cubes.size(); ++i) {
+      const Vec2& p = c.cubes[i].pose.position;
+      if (p.x() < 1.5 * kR || p.y() < 1.5 * kR || p.x() > (kWorkspace - 1.5) * kR || p.y() > (kWorkspace - 1.5) * kR) clear = false;
+      for (std::size_t j = i + 1; j < c.cubes.size(); ++j) {
+        if (i < a.size() && j >= a.size() && (p - c.cubes[j].pose.position).norm() < 6.0 * kR) clear = false;
+      }
+    }
+    if (!clear) continue;
+    const auto structures = find_structures(c);
+    if (structures.size() != 2) continue;
+    const auto faces_a = structures[0].shape.free_faces();
+    const CellFace fa = faces_a[static_cast<std::size_t>(draw.below(static_cast<int>(faces_a.size())))];
+    std::vector<CellFace> matches;
+    for (const CellFace& fb : structures[1].shape.free_faces()) {
+      if (fb.face == opposite(fa.face) &&
+          planner::check_join(structures[0].shape, fa, structures[1].shape, fb).failure == planner::JoinFailure::kNone) {
+        matches.push_back(fb);
+      }
+    }
+    if (matches.empty()) continue;
+    const CellFace fb = matches[static_cast<std::size_t>(draw.below(static_cast<int>(matches.size())))];
+    return {c, {structures[0].cube_at(fa.cell), fa.face, structures[1].cube_at(fb.cell), fb.face}};
+  }
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
+}
+
+void reference_job() {
+  Configuration c;
+  c.workspace = {kWorkspace * kR, kWorkspace * kR};
+  c.cube_radius = kR;
+  c.field = {0.0, Elevation::kNeutral};
+  c.cubes = {{CubeType::kRed, {{20 * kR, 25 * kR}, 0.0}, std::nullopt},
+             {CubeType::kBlue, {{30 * kR, 25 * kR}, 0.0}, std::nullopt}};
+  for (const bool parallel : {false, true}) {
+    planner::LocalPlannerOptions options;
+    options.parallel = parallel;
+    std::vector<double> times;
+    planner::LocalPlan plan;
+    for (int k = 0; k < 20; ++k) {
+      plan = planner::plan_local(c, {0, Face::kEast, 1, Face::kWest}, options);
+      times.push_back(plan.stats.wall_time_s);
+    }
+    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad, median %.1f ms "
+                "(min %.1f) over 20 runs, %lld sim steps\n",
+                parallel ? "variants on threads" : "one thread", plan.success() ? "success" : plan.failure_reason().c_str(),
+                plan.cost, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0),
+                static_cast<long long>(plan.stats.sim_steps));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int problems = argc > 1 ? std::atoi(argv[1]) : 200;
+  const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  reference_job();
+  Draw draw(seed);
+  std::map<std::string, int> outcomes;
+  std::vector<double> times, costs, success_times;
+  planner::LocalPlannerOptions options;
+  options.parallel = false;  // one core per problem: the figures are single-thread
+  for (int k = 0; k < problems; ++k) {
+    const Problem problem = random_problem(draw);
+    const planner::LocalPlan plan = planner::plan_local(problem.start, problem.request, options);
+    ++outcomes[plan.success() ? "success" : plan.failure_reason()];
+    times.push_back(plan.stats.wall_time_s);
+    if (plan.success()) {
+      costs.push_back(plan.cost);
+      success_times.push_back(plan.stats.wall_time_s);
+    }
+  }
+  std::printf("\nsuite: %d random problems (seed %llu), structures of 1-4 cubes, %g x %g r_C, one thread\n", problems,
+              static_cast<unsigned long long>(seed), kWorkspace, kWorkspace);
+  for (const auto& [what, n] : outcomes) std::printf("  %-40s %4d  (%.1f %%)\n", what.c_str(), n, 100.0 * n / problems);
+  std::printf("wall time: median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(times, 0.5),
+              1e3 * percentile(times, 0.9), 1e3 * percentile(times, 1.0));
+  std::printf("successes: median cost %.2f rad, median time %.1f ms\n", percentile(costs, 0.5),
+              1e3 * percentile(success_times, 0.5));
+  return 0;
+}
