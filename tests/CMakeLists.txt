@@ -38,6 +38,15 @@ mmc_add_test_suite(mmc_lcm_tests
 target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
 add_dependencies(mmc_lcm_tests lcm_probe)
 
+mmc_add_test_suite(mmc_planner_tests
+  SOURCES
+    planner/instance_generators_test.cpp
+    planner/portable_random_test.cpp
+    planner/shape_library_test.cpp
+    planner/tcsa_graph_test.cpp
+    planner/two_cuts_test.cpp
+  LIBS mmc_planner nlohmann_json::nlohmann_json)
+
 mmc_add_test_suite(mmc_tools_tests
   SOURCES tools/describe_test.cpp
   LIBS nlohmann_json::nlohmann_json)

@@ -1,0 +1,26 @@
+#include "planner/portable_random.hpp"
+
+#include <cassert>
+#include <limits>
+
+namespace mmc {
+
+std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
+  assert(n > 0);
+  // Draws at or above `limit` would make the low residues more likely; draw again.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  const std::uint64_t limit = kMax - kMax % n;
+  std::uint64_t draw = rng();
+  while (draw >= limit) draw = rng();
+  return draw % n;
+}
+
+double uniform_unit(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+double uniform_real(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * uniform_unit(rng);
+}
+
+}  // namespace mmc

@@ -1,0 +1,161 @@
+#include "planner/tcsa_graph.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <limits>
+#include <stdexcept>
+
+namespace mmc {
+namespace {
+
+constexpr TcsaNodeId kEmpty = std::numeric_limits<TcsaNodeId>::max();
+constexpr std::uint32_t kNotComputed = std::numeric_limits<std::uint32_t>::max();
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h ^= h >> 31;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 29;
+  return h;
+}
+
+// A face of a piece's cell, given in the original polyomino's frame, in the piece's own frame.
+CellFace in_piece(const CutPiece& piece, const CellFace& face) {
+  return {piece.to_piece(face.cell), face.face};
+}
+
+std::size_t hash_parts(std::span<const std::uint32_t> parts) {
+  std::uint64_t h = parts.size();
+  for (const std::uint32_t s : parts) h = mix(h, s);
+  return static_cast<std::size_t>(h);
+}
+
+}  // namespace
+
+TcsaGraph::TcsaGraph(const Polyomino& target) {
+  if (target.empty()) throw std::invalid_argument("TcsaGraph: the target is empty");
+  if (!target.is_connected()) throw std::invalid_argument("TcsaGraph: the target is not connected");
+  intern(target);
+  build();
+}
+
+TcsaGraph::ShapeId TcsaGraph::intern(const Polyomino& shape) {
+  const auto [it, added] = shape_ids_.try_emplace(shape, static_cast<ShapeId>(shapes_.size()));
+  if (added) {
+    shapes_.push_back(shape);
+    shape_joins_.emplace_back(kNotComputed, kNotComputed);
+  }
+  return it->second;
+}
+
+std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id) {
+  if (shape_joins_[id].first != kNotComputed) return shape_joins_[id];
+  const Polyomino shape = shapes_[id];  // interning the pieces may move shapes_
+  const auto begin = static_cast<std::uint32_t>(joins_.size());
+  for (const TwoCut& cut : monotone_two_cuts(shape)) {
+    const auto& [p, q] = cut.pieces;
+    TcsaJoin join{p.shape, q.shape, shape, {}};
+    join.face_pairs.reserve(cut.face_pairs.size());
+    for (const FacePair& pair : cut.face_pairs) {
+      join.face_pairs.push_back({in_piece(p, pair.first), in_piece(q, pair.second)});
+    }
+    joins_.push_back(std::move(join));
+    join_parts_.push_back(intern(p.shape));
+    join_parts_.push_back(intern(q.shape));
+  }
+  shape_joins_[id] = {begin, static_cast<std::uint32_t>(joins_.size())};
+  return shape_joins_[id];
+}
+
+std::span<const TcsaGraph::ShapeId> TcsaGraph::parts(TcsaNodeId id) const {
+  return {node_parts_.data() + node_begin_[id], node_begin_[id + 1] - node_begin_[id]};
+}
+
+std::optional<TcsaNodeId> TcsaGraph::find_parts(std::span<const ShapeId> parts) const {
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t slot = hash_parts(parts) & mask;; slot = (slot + 1) & mask) {
+    const TcsaNodeId id = table_[slot];
+    if (id == kEmpty) return std::nullopt;
+    const auto candidate = this->parts(id);
+    if (std::equal(candidate.begin(), candidate.end(), parts.begin(), parts.end())) return id;
+  }
+}
+
+TcsaNodeId TcsaGraph::find_or_add(const std::vector<ShapeId>& parts) {
+  if (const auto found = find_parts(parts)) return *found;
+  const auto id = static_cast<TcsaNodeId>(node_count());
+  node_parts_.insert(node_parts_.end(), parts.begin(), parts.end());
+  node_begin_.push_back(node_parts_.size());
+  if (2 * node_count() > table_.size()) {
+    grow_table();  // re-inserts every node, the new one too
+  } else {
+    const std::size_t mask = table_.size() - 1;
+    std::size_t slot = hash_parts(parts) & mask;
+    while (table_[slot] != kEmpty) slot = (slot + 1) & mask;
+    table_[slot] = id;
+  }
+  return id;
+}
+
+void TcsaGraph::grow_table() {
+  table_.assign(std::bit_ceil(std::max<std::size_t>(64, 4 * node_count())), kEmpty);
+  const std::size_t mask = table_.size() - 1;
+  for (TcsaNodeId id = 0; id < node_count(); ++id) {
+    std::size_t slot = hash_parts(parts(id)) & mask;
+    while (table_[slot] != kEmpty) slot = (slot + 1) & mask;
+    table_[slot] = id;
+  }
+}
+
+void TcsaGraph::build() {
+  node_begin_ = {0};
+  table_.assign(64, kEmpty);
+  find_or_add({0});
+  // Breadth first: cutting one part of a node adds one part, so each level of the search holds
+  // the nodes with one more part than the level before, and node ids follow the levels.
+  std::vector<ShapeId> current;
+  std::vector<ShapeId> child;
+  for (TcsaNodeId node = 0; node < node_count(); ++node) {
+    const auto node_parts = parts(node);
+    current.assign(node_parts.begin(), node_parts.end());  // adding nodes may move node_parts_
+    for (std::size_t k = 0; k < current.size(); ++k) {
+      if (k > 0 && current[k] == current[k - 1]) continue;  // each distinct shape once
+      const auto [begin, end] = joins_making(current[k]);
+      for (std::uint32_t j = begin; j < end; ++j) {
+        child = current;
+        child[k] = join_parts_[2 * j];
+        child.push_back(join_parts_[2 * j + 1]);
+        std::sort(child.begin(), child.end());
+        edges_.push_back({find_or_add(child), node, j});
+      }
+    }
+  }
+  std::sort(edges_.begin(), edges_.end());
+  edge_begin_.assign(node_count() + 1, 0);
+  for (const TcsaEdge& e : edges_) ++edge_begin_[e.from + 1];
+  for (std::size_t k = 0; k < node_count(); ++k) edge_begin_[k + 1] += edge_begin_[k];
+}
+
+PolyominoMultiset TcsaGraph::node(TcsaNodeId id) const {
+  PolyominoMultiset shapes;
+  for (const ShapeId s : parts(id)) shapes.add(shapes_[s]);
+  return shapes;
+}
+
+std::optional<TcsaNodeId> TcsaGraph::find(const PolyominoMultiset& shapes) const {
+  if (shapes.cube_count() != target().size()) return std::nullopt;
+  std::vector<ShapeId> wanted;
+  for (const PolyominoMultiset::Entry& e : shapes.entries()) {
+    const auto it = shape_ids_.find(e.shape);
+    if (it == shape_ids_.end()) return std::nullopt;
+    wanted.insert(wanted.end(), static_cast<std::size_t>(e.count), it->second);
+  }
+  std::sort(wanted.begin(), wanted.end());
+  return find_parts(wanted);
+}
+
+std::span<const TcsaEdge> TcsaGraph::assembly_edges(TcsaNodeId from) const {
+  return {edges_.data() + edge_begin_[from], edge_begin_[from + 1] - edge_begin_[from]};
+}
+
+}  // namespace mmc

@@ -1,0 +1,122 @@
+#pragma once
+// The two-cut sub-assembly (TCSA) graph of a target (ARCHITECTURE §6, global planner step 2).
+//
+// Nodes are multisets of polyominoes (by canonical form, with counts) that a workspace may hold
+// on the way to the target. The graph is built breadth first from the node {target}: every
+// polyomino of a node is cut along every monotone two-cut (planner/two_cuts.hpp), and each cut
+// gives the node in which that polyomino is replaced by its two pieces. The edge points from the
+// cut node to the uncut one and means "join part P and part Q along this cut": it is an
+// *assembly* edge, the way a planner moves through the graph. Different cuts of one polyomino
+// that leave the same pieces give parallel edges (a column of three red cubes splits into a cube
+// and a column of two in two ways, so two edges join them). A node with k polyominoes is k − 1
+// joins from the target along every path; the last node holds the n single cubes.
+//
+// Typical use by the global planner:
+//
+//   const TcsaGraph graph(target);
+//   if (const auto node = graph.find(shapes_of(structures))) {
+//     for (const TcsaEdge& edge : graph.assembly_edges(*node)) {
+//       const TcsaJoin& join = graph.join(edge);  // join.part_p + join.part_q -> join.joined
+//       ... join.face_pairs (north–south first), graph.node(edge.to) ...
+//     }
+//   }
+//
+// Node and join identities are indices, stable for the life of the graph and the same for equal
+// targets (the build is deterministic).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include "core/polyomino.hpp"
+#include "core/polyomino_multiset.hpp"
+#include "planner/two_cuts.hpp"
+
+namespace mmc {
+
+using TcsaNodeId = std::uint32_t;
+
+/// Joining two parts along one cut. Shared by every edge that makes the same join, in whatever
+/// node the two parts are.
+struct TcsaJoin {
+  Polyomino part_p;  // pieces[0] of the cut of `joined` (the piece with joined's first cell)
+  Polyomino part_q;  // pieces[1]
+  Polyomino joined;
+  /// The faces to bring together: `first` a CellFace of part_p in part_p's canonical frame,
+  /// `second` the touching CellFace of part_q in part_q's frame, so that
+  /// join(part_p, pair.first, part_q, pair.second).shape == joined for every pair. North–south
+  /// pairs come first.
+  std::vector<FacePair> face_pairs;
+};
+
+/// An assembly edge: in node `from`, joining the parts of join `join` gives node `to`.
+struct TcsaEdge {
+  TcsaNodeId from = 0;
+  TcsaNodeId to = 0;
+  std::uint32_t join = 0;  // index for TcsaGraph::join
+  auto operator<=>(const TcsaEdge&) const = default;
+};
+
+class TcsaGraph {
+ public:
+  /// Builds the whole graph. `target` must be non-empty and connected (throws
+  /// std::invalid_argument otherwise); validity (same-type east–west neighbours) is not checked.
+  explicit TcsaGraph(const Polyomino& target);
+
+  const Polyomino& target() const { return shapes_[0]; }
+  std::size_t node_count() const { return node_begin_.size() - 1; }
+  std::size_t edge_count() const { return edges_.size(); }
+  std::size_t join_count() const { return joins_.size(); }
+
+  /// The node {target}: always 0. Nodes are numbered breadth first, so a node with k parts comes
+  /// before every node with k + 1 parts.
+  TcsaNodeId target_node() const { return 0; }
+  /// The node of the n single cubes: the last one.
+  TcsaNodeId singles_node() const { return static_cast<TcsaNodeId>(node_count() - 1); }
+
+  /// The multiset a node stands for.
+  PolyominoMultiset node(TcsaNodeId id) const;
+  /// Number of polyominoes in a node, counting repeats.
+  std::size_t part_count(TcsaNodeId id) const { return node_begin_[id + 1] - node_begin_[id]; }
+  /// The node holding exactly `shapes`, if there is one (a hashed look-up).
+  std::optional<TcsaNodeId> find(const PolyominoMultiset& shapes) const;
+  bool contains(const PolyominoMultiset& shapes) const { return find(shapes).has_value(); }
+
+  /// The joins that can be made in node `from`, sorted by (to, join); empty for the target node.
+  std::span<const TcsaEdge> assembly_edges(TcsaNodeId from) const;
+  /// Every edge, sorted by (from, to, join).
+  std::span<const TcsaEdge> edges() const { return edges_; }
+  const TcsaJoin& join(const TcsaEdge& edge) const { return joins_[edge.join]; }
+  const TcsaJoin& join(std::uint32_t id) const { return joins_[id]; }
+
+ private:
+  using ShapeId = std::uint32_t;
+
+  ShapeId intern(const Polyomino& shape);
+  // The joins that make shape `id`, one per monotone two-cut, computed on first use.
+  std::pair<std::uint32_t, std::uint32_t> joins_making(ShapeId id);
+  std::span<const ShapeId> parts(TcsaNodeId id) const;
+  std::optional<TcsaNodeId> find_parts(std::span<const ShapeId> parts) const;
+  TcsaNodeId find_or_add(const std::vector<ShapeId>& parts);
+  void grow_table();
+  void build();
+
+  std::vector<Polyomino> shapes_;  // shapes_[0] is the target
+  std::unordered_map<Polyomino, ShapeId> shape_ids_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> shape_joins_;  // [begin, end) into joins_
+  std::vector<TcsaJoin> joins_;
+  std::vector<ShapeId> join_parts_;  // for join j: part_p at 2j, part_q at 2j + 1
+
+  // Node k holds the sorted shape ids node_parts_[node_begin_[k] .. node_begin_[k + 1]).
+  std::vector<ShapeId> node_parts_;
+  std::vector<std::size_t> node_begin_;
+  std::vector<TcsaNodeId> table_;  // open-addressing hash set of node ids; kEmpty where free
+
+  std::vector<TcsaEdge> edges_;         // sorted by (from, to, join)
+  std::vector<std::size_t> edge_begin_;  // edges of node k: [edge_begin_[k], edge_begin_[k + 1])
+};
+
+}  // namespace mmc
