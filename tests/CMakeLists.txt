@@ -48,5 +48,5 @@ mmc_add_test_suite(mmc_planner_tests
   LIBS mmc_planner nlohmann_json::nlohmann_json)
 
 mmc_add_test_suite(mmc_tools_tests
-  SOURCES tools/describe_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  SOURCES tools/describe_test.cpp tools/planner_commands_test.cpp
+  LIBS mmc_core nlohmann_json::nlohmann_json)

@@ -10,5 +10,7 @@ namespace mmc::tools {
 using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
+int run_generate(const Args& args);
+int run_tcsa(const Args& args);
 
 }  // namespace mmc::tools

@@ -20,6 +20,10 @@ struct Command {
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
+    {"generate", "random targets, random initial configurations and named shapes as JSON",
+     mmc::tools::run_generate},
+    {"tcsa", "size of a target's two-cut sub-assembly graph, and its two-cuts",
+     mmc::tools::run_tcsa},
 };
 
 void print_usage(std::ostream& out) {
