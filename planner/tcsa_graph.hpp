@@ -22,7 +22,8 @@
 //   }
 //
 // Node and join identities are indices, stable for the life of the graph and the same for equal
-// targets (the build is deterministic).
+// targets (the build is deterministic). A built graph is never changed, so its const functions
+// may be called from several threads at once.
 
 #include <cstddef>
 #include <cstdint>

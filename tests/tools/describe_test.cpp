@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "tests/support/subprocess.hpp"
+#include "tests/support/mmc_command.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc {
@@ -15,12 +15,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::filesystem::path kExamples = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/targets";
-
-testing::ProcessResult mmc(std::vector<std::string> args) {
-  args.insert(args.begin(), MMC_BINARY);
-  return testing::run_process(args);
-}
+const std::filesystem::path kExamples = testing::example_targets();
+constexpr auto mmc = testing::run_mmc;
 
 TEST(MmcDescribe, EveryExampleTargetIsDescribed) {
   int seen = 0;

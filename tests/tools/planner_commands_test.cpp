@@ -10,7 +10,7 @@
 
 #include "core/json_io.hpp"
 #include "core/structures.hpp"
-#include "tests/support/subprocess.hpp"
+#include "tests/support/mmc_command.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc {
@@ -18,12 +18,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::filesystem::path kExamples = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/targets";
+using testing::run_mmc;
 
-testing::ProcessResult mmc(std::vector<std::string> args) {
-  args.insert(args.begin(), MMC_BINARY);
-  return testing::run_process(args);
-}
+const std::filesystem::path kExamples = testing::example_targets();
 
 std::string file_text(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -34,16 +31,16 @@ std::string file_text(const std::filesystem::path& path) {
 
 TEST(MmcTcsa, PrintsNodesAndEdges) {
   // Hand counts: the checkerboard 2x2 square has 12 nodes and 22 edges, the T-tetromino 8 and 12.
-  const auto square = mmc({"tcsa", "--target", (kExamples / "square.json").string()});
+  const auto square = run_mmc({"tcsa", "--target", (kExamples / "square.json").string()});
   ASSERT_EQ(square.exit_code, 0) << square.err;
   EXPECT_EQ(nlohmann::json::parse(square.out), nlohmann::json({{"nodes", 12}, {"edges", 22}}));
-  const auto t = mmc({"tcsa", "--target", (kExamples / "t_tetromino.json").string()});
+  const auto t = run_mmc({"tcsa", "--target", (kExamples / "t_tetromino.json").string()});
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_EQ(nlohmann::json::parse(t.out), nlohmann::json({{"nodes", 8}, {"edges", 12}}));
 }
 
 TEST(MmcTcsa, ListsTheTwoCutsOfTheTarget) {
-  const auto r = mmc({"tcsa", "--target", (kExamples / "square.json").string(), "--two-cuts"});
+  const auto r = run_mmc({"tcsa", "--target", (kExamples / "square.json").string(), "--two-cuts"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["nodes"], 12);
@@ -63,11 +60,11 @@ TEST(MmcTcsa, InvalidTargetsAndMissingOptionsExitTwo) {
   testing::TempDir dir;
   const auto path = dir.path() / "rr.json";
   std::ofstream(path) << R"({"cubes": [{"x": 0, "y": 0, "type": "red"}, {"x": 1, "y": 0, "type": "red"}]})";
-  const auto invalid = mmc({"tcsa", "--target", path.string()});
+  const auto invalid = run_mmc({"tcsa", "--target", path.string()});
   EXPECT_EQ(invalid.exit_code, 2);
   EXPECT_THAT(invalid.err, HasSubstr(path.string()));
   EXPECT_THAT(invalid.err, HasSubstr("not a valid polyomino"));
-  const auto missing = mmc({"tcsa"});
+  const auto missing = run_mmc({"tcsa"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("--target"));
 }
@@ -76,8 +73,8 @@ TEST(MmcGenerate, TargetFileIsValidAndDeterministic) {
   testing::TempDir dir;
   const auto a = dir.path() / "a.json";
   const auto b = dir.path() / "b.json";
-  ASSERT_EQ(mmc({"generate", "target", "--cubes", "12", "--red", "5", "--seed", "9", "--out", a.string()}).exit_code, 0);
-  ASSERT_EQ(mmc({"generate", "target", "--cubes", "12", "--red", "5", "--seed", "9", "--out", b.string()}).exit_code, 0);
+  ASSERT_EQ(run_mmc({"generate", "target", "--cubes", "12", "--red", "5", "--seed", "9", "--out", a.string()}).exit_code, 0);
+  ASSERT_EQ(run_mmc({"generate", "target", "--cubes", "12", "--red", "5", "--seed", "9", "--out", b.string()}).exit_code, 0);
   EXPECT_EQ(file_text(a), file_text(b));
   const Target t = read_target_file(a);
   EXPECT_EQ(t.shape.size(), 12u);
@@ -85,7 +82,7 @@ TEST(MmcGenerate, TargetFileIsValidAndDeterministic) {
   EXPECT_TRUE(t.shape.is_valid());
   EXPECT_EQ(t.name, "random n=12 red=5 seed=9");
   // To standard output without --out, and red defaults to half.
-  const auto out = mmc({"generate", "target", "--cubes", "7", "--seed", "1"});
+  const auto out = run_mmc({"generate", "target", "--cubes", "7", "--seed", "1"});
   ASSERT_EQ(out.exit_code, 0) << out.err;
   const auto j = nlohmann::json::parse(out.out);
   EXPECT_EQ(target_from_json(JsonReader(j, "stdout")).shape.count(CubeType::kRed), 3u);
@@ -94,7 +91,7 @@ TEST(MmcGenerate, TargetFileIsValidAndDeterministic) {
 TEST(MmcGenerate, ConfigFileHoldsTheTargetsCubesInTheWorkspace) {
   testing::TempDir dir;
   const auto config = dir.path() / "c.json";
-  const auto r = mmc({"generate", "config", "--target", (kExamples / "plus.json").string(), "--workspace",
+  const auto r = run_mmc({"generate", "config", "--target", (kExamples / "plus.json").string(), "--workspace",
                       "40x30", "--seed", "5", "--cube-radius", "0.001", "--no-contacts", "--out",
                       config.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -107,7 +104,7 @@ TEST(MmcGenerate, ConfigFileHoldsTheTargetsCubesInTheWorkspace) {
   const Target plus = read_target_file(kExamples / "plus.json");
   for (std::size_t i = 0; i < c.cubes.size(); ++i) EXPECT_EQ(c.cubes[i].type, plus.shape.cells()[i].type);
   // The default workspace is 50x50 r_C with r_C = 0.5 mm.
-  const auto d = mmc({"generate", "config", "--target", (kExamples / "plus.json").string(), "--seed", "5"});
+  const auto d = run_mmc({"generate", "config", "--target", (kExamples / "plus.json").string(), "--seed", "5"});
   ASSERT_EQ(d.exit_code, 0) << d.err;
   const Configuration dc = configuration_from_json(JsonReader(nlohmann::json::parse(d.out), "stdout"));
   EXPECT_DOUBLE_EQ(dc.workspace.width, 0.025);
@@ -115,7 +112,7 @@ TEST(MmcGenerate, ConfigFileHoldsTheTargetsCubesInTheWorkspace) {
 }
 
 TEST(MmcGenerate, NamedShapes) {
-  const auto r = mmc({"generate", "shape", "10x1", "--colouring", "columns"});
+  const auto r = run_mmc({"generate", "shape", "10x1", "--colouring", "columns"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Target t = target_from_json(JsonReader(nlohmann::json::parse(r.out), "stdout"));
   EXPECT_EQ(t.shape.bounding_box().height(), 10);
@@ -138,7 +135,7 @@ TEST(MmcGenerate, BadRequestsExitTwoAndSayWhy) {
        "--cube-radius must be positive"},
   };
   for (const auto& [args, message] : cases) {
-    const auto r = mmc(args);
+    const auto r = run_mmc(args);
     EXPECT_EQ(r.exit_code, 2) << args.back();
     EXPECT_THAT(r.err, HasSubstr(message));
     EXPECT_TRUE(r.out.empty()) << r.out;
