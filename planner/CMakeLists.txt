@@ -1,14 +1,25 @@
-# mmc_planner: the local planner (and, to come, the assembly graph and the global planner).
+# mmc_planner: two-cuts and the TCSA graph, instance generators and named shapes, the local
+# planner (Align-Walk-Realign) and the global planner.
 add_library(mmc_planner
   alignment.cpp
+  connection_options.cpp
+  global_planner.cpp
+  instance_generators.cpp
   join_checks.cpp
   local_planner.cpp
   local_planner_options.cpp
+  portable_random.cpp
+  shape_library.cpp
+  tcsa_graph.cpp
+  two_cuts.cpp
 )
 target_include_directories(mmc_planner PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_planner PUBLIC mmc_core mmc_sim PRIVATE Threads::Threads)
 
 if(MMC_BUILD_BENCHMARKS)
+  # Prints nodes, edges and build time of TCSA graphs.
+  add_executable(mmc_tcsa_bench bench/tcsa_bench.cpp)
+  target_link_libraries(mmc_tcsa_bench PRIVATE mmc_planner)
   # A seeded suite of random local problems: success rate, failure reasons, times and costs.
   add_executable(mmc_local_planner_bench bench/local_planner_bench.cpp)
   target_link_libraries(mmc_local_planner_bench PRIVATE mmc_planner)

@@ -49,11 +49,17 @@ mmc_add_test_suite(mmc_sim_tests
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
+    planner/instance_generators_test.cpp
     planner/local_planner_test.cpp
-  LIBS mmc_planner)
+    planner/portable_random_test.cpp
+    planner/shape_library_test.cpp
+    planner/tcsa_graph_test.cpp
+    planner/two_cuts_test.cpp
+  LIBS mmc_planner nlohmann_json::nlohmann_json)
 
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/describe_test.cpp
+    tools/planner_commands_test.cpp
     tools/simulate_test.cpp
   LIBS mmc_core nlohmann_json::nlohmann_json)

@@ -20,6 +20,8 @@ add_executable(mmc
   mmc/describe_command.cpp
   mmc/simulate_command.cpp
   mmc/connect_command.cpp
+  mmc/generate_command.cpp
+  mmc/tcsa_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim mmc_planner)

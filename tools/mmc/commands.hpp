@@ -12,5 +12,7 @@ using Args = std::vector<std::string>;
 int run_describe(const Args& args);
 int run_simulate(const Args& args);
 int run_connect(const Args& args);
+int run_generate(const Args& args);
+int run_tcsa(const Args& args);
 
 }  // namespace mmc::tools

@@ -1,0 +1,109 @@
+#include "planner/global_planner.hpp"
+
+#include <chrono>
+
+#include "core/structures.hpp"
+#include "planner/tcsa_graph.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Frame {
+  Configuration config;
+  std::vector<ConnectionOption> options;
+  std::size_t next = 0;
+  std::optional<PlanStep> arrival;  // the local plan that led here (none for the start)
+};
+
+// Where the plan stands after a local plan: success, or a clean failure that still moved the
+// workspace to another node of the graph, can be built on.
+bool worth_keeping(const LocalPlan& plan, const TcsaGraph& graph, TcsaNodeId from, std::optional<TcsaNodeId> to) {
+  if (!to) return false;
+  if (plan.success()) return true;
+  switch (plan.outcome) {
+    case LocalOutcome::kImpossible:
+    case LocalOutcome::kConnectedElsewhere:
+    case LocalOutcome::kStuck:
+    case LocalOutcome::kBudget: return *to != from && graph.part_count(*to) < graph.part_count(from);
+    default: return false;
+  }
+}
+
+std::string count_text(std::size_t red, std::size_t blue) {
+  return std::to_string(red) + " red and " + std::to_string(blue) + " blue";
+}
+
+}  // namespace
+
+GlobalPlan plan_global(const Configuration& start, const Polyomino& target, const GlobalPlannerOptions& options,
+                       const sim::SimParams& sim_params) {
+  const auto began = Clock::now();
+  const auto deadline = began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  GlobalPlan result;
+  result.final_state = start;
+  const auto done = [&](std::string failure) {
+    result.success = failure.empty();
+    result.failure = std::move(failure);
+    result.planning_time_s = std::chrono::duration<double>(Clock::now() - began).count();
+    return result;
+  };
+
+  std::size_t red = 0;
+  for (const CubeState& c : start.cubes) red += c.type == CubeType::kRed;
+  const std::size_t blue = start.cubes.size() - red;
+  if (red != target.count(CubeType::kRed) || blue != target.count(CubeType::kBlue)) {
+    return done("the workspace holds " + count_text(red, blue) + " cubes, the target needs " +
+                count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue)));
+  }
+  const TcsaGraph graph(target);
+  result.tcsa_nodes = graph.node_count();
+  result.tcsa_edges = graph.edge_count();
+  const auto node_of = [&](const Configuration& c) {
+    return graph.find(shapes_of(find_structures(c, sim_params.connection)));
+  };
+  const auto start_node = node_of(start);
+  if (!start_node) return done("the initial structures are not a node of the assembly graph");
+  const MultisetFilter in_graph = [&](const PolyominoMultiset& m) { return graph.contains(m); };
+
+  std::vector<Frame> stack;
+  const auto push = [&](Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
+    const auto structures = find_structures(config, sim_params.connection);
+    std::vector<ConnectionOption> choices = connection_options(graph, node, config, structures, options.strategy);
+    stack.push_back({std::move(config), std::move(choices), 0, std::move(arrival)});
+    ++result.n_config;
+  };
+  push(start, *start_node, std::nullopt);
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    const TcsaNodeId node = *node_of(top.config);
+    if (node == graph.target_node()) {
+      for (const Frame& f : stack) {
+        if (!f.arrival) continue;
+        result.steps.push_back(*f.arrival);
+        result.motions.insert(result.motions.end(), f.arrival->plan.motions.begin(), f.arrival->plan.motions.end());
+      }
+      result.cost = total_cost(result.motions);
+      result.final_state = top.config;
+      return done("");
+    }
+    if (Clock::now() > deadline) return done("time limit");
+    if (top.next >= top.options.size()) {
+      stack.pop_back();
+      continue;
+    }
+    const ConnectionOption option = top.options[top.next++];
+    LocalPlan plan = plan_local(top.config, option.request, options.local, sim_params, in_graph, deadline);
+    if (plan.stats.sim_steps_total > 0) ++result.n_local;
+    ++result.local_outcomes[plan.success() ? "success" : plan.failure_reason()];
+    if (plan.outcome == LocalOutcome::kTimeout) return done("time limit");
+    const auto reached = node_of(plan.final_state);
+    if (!worth_keeping(plan, graph, node, reached)) continue;
+    Configuration next = plan.final_state;
+    push(std::move(next), *reached, PlanStep{option, std::move(plan)});
+  }
+  return done("no connection option left to try");
+}
+
+}  // namespace mmc::planner
