@@ -18,6 +18,7 @@ configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mm
 add_executable(mmc
   mmc/main.cpp
   mmc/describe_command.cpp
+  mmc/render_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim)

@@ -10,5 +10,6 @@ namespace mmc::tools {
 using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
+int run_render(const Args& args);
 
 }  // namespace mmc::tools

@@ -20,6 +20,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
+    {"render", "draw a configuration as a PNG picture", mmc::tools::run_render},
 };
 
 void print_usage(std::ostream& out) {

@@ -1,0 +1,97 @@
+#pragma once
+// Videos of simulations and plans.
+//
+// VideoRecorder owns an open video file and takes frames of one size at a fixed frame rate;
+// the file is finished when the recorder is destroyed. ".mp4" files use the MPEG-4 Part 2
+// codec (fourcc mp4v, through OpenCV's FFmpeg backend), ".avi" files Motion JPEG (fourcc
+// MJPG, OpenCV's own writer, always available).
+//
+// ConfigurationVideo renders configurations as they come from a simulation, one frame every
+// 1/fps of video time, with the cube paths drawn as traces:
+//
+//   ConfigurationVideo video("plan.mp4", start.workspace, {.fps = 30, .speedup = 4});
+//   video.record(0.0, start);
+//   ... after every simulator step: video.record(sim.time(), sim.configuration(), {.motion = ...});
+//   video.hold(1.0);  // a still of the end
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/configuration.hpp"
+#include "sim/picture.hpp"
+
+namespace cv {
+class VideoWriter;
+}
+
+namespace mmc::sim {
+
+class VideoRecorder {
+ public:
+  /// Opens `path` for frames of `frame_size` at `fps` frames per second. Throws UserError,
+  /// naming the file, for an extension other than .mp4 / .avi, a missing folder, a codec
+  /// this OpenCV lacks, or a file that cannot be opened; std::invalid_argument for a
+  /// non-positive size or frame rate.
+  VideoRecorder(const std::filesystem::path& path, cv::Size frame_size, double fps);
+  ~VideoRecorder();  // finishes the file
+  VideoRecorder(const VideoRecorder&) = delete;
+  VideoRecorder& operator=(const VideoRecorder&) = delete;
+
+  /// Appends one 8-bit BGR frame of frame_size(); throws std::invalid_argument otherwise.
+  void write(const cv::Mat& frame);
+
+  cv::Size frame_size() const { return frame_size_; }
+  double fps() const { return fps_; }
+  int frames_written() const { return frames_; }
+
+ private:
+  std::filesystem::path path_;
+  cv::Size frame_size_;
+  double fps_;
+  int frames_ = 0;
+  std::unique_ptr<cv::VideoWriter> writer_;
+};
+
+struct VideoOptions {
+  double fps = 30.0;            // frames per second of video
+  double speedup = 1.0;         // simulated seconds per second of video
+  bool traces = true;           // draw each cube's path so far
+  double trace_spacing = 0.25;  // keep path points this far apart, in cube radii
+  PictureOptions picture;
+};
+
+class ConfigurationVideo {
+ public:
+  /// Opens `path` (see VideoRecorder) for pictures of `workspace`. Throws std::invalid_argument
+  /// for a non-positive speedup or trace spacing.
+  ConfigurationVideo(const std::filesystem::path& path, const Workspace& workspace,
+                     VideoOptions options = {});
+
+  /// Records the workspace at simulated time `time` (s, never decreasing): appends to the
+  /// traces and writes every frame that falls due up to `time`, each showing `config`; the
+  /// first call writes the first frame. The panel shows `text` with its time set to `time`.
+  /// Calls between two frames only extend the traces, so calling after every simulator step
+  /// is cheap; calling rarely repeats the picture, so the video keeps the simulated pace.
+  void record(double time, const Configuration& config, const PictureText& text = {});
+  /// Repeats the last frame for `seconds` of video (a still at the end of a run).
+  void hold(double seconds);
+
+  /// Cubes drawn with a halo and a bold trace from now on (for example the two cubes a local
+  /// plan connects).
+  void set_highlighted_cubes(std::vector<int> cubes) { overlay_.highlighted_cubes = std::move(cubes); }
+
+  int frames_written() const { return recorder_.frames_written(); }
+  cv::Size frame_size() const { return recorder_.frame_size(); }
+
+ private:
+  VideoOptions options_;
+  VideoRecorder recorder_;
+  PictureOverlay overlay_;
+  cv::Mat last_frame_;
+  double last_time_ = 0.0;
+};
+
+}  // namespace mmc::sim
