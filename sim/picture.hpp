@@ -8,8 +8,9 @@
 // panel with text (title, time, motion, cost), a field compass (azimuth), a side view of the
 // elevation, a legend and a scale bar. Geometry comes from sim/picture_layout.hpp.
 //
-//   const cv::Mat image = render_picture(config, {.width = 1200});
-//   write_png("final.png", image);
+//   PictureOptions options;
+//   options.width = 1200;
+//   write_png("final.png", render_picture(config, options));
 
 #include <filesystem>
 #include <optional>

@@ -21,8 +21,8 @@ constexpr double kMaxHeightPerWidth = 1.5;
 
 // The side panel's sections, in rows, top to bottom.
 constexpr double kTextRows = 5.0;       // title, cube count, time, motion, cost
-constexpr double kCompassRows = 6.0;    // the dial with N/E/S/W labels, and the azimuth line
-constexpr double kElevationRows = 3.0;  // the side view, and its caption
+constexpr double kCompassRows = 6.5;    // the dial with N/E/S/W labels, and the azimuth line
+constexpr double kElevationRows = 3.6;  // the side view, and its caption
 constexpr double kLegendRows = 7.0;     // one per legend entry
 constexpr double kScaleRows = 3.5;      // the bar with its label, and the workspace size
 constexpr double kGapRows = 0.6;        // between sections
@@ -69,7 +69,9 @@ PictureLayout layout_picture(const Workspace& workspace, int width) {
 
   const double content_height = top + ws_height + l.wall + std::round(kMarginBottom * s);
   const double panel_height = kPanelRows * l.row + 2.0 * kPanelPadding * s;
-  const int height = static_cast<int>(std::ceil(std::max(content_height, panel_height)));
+  // Even, because MPEG-4 video needs even frame sizes.
+  int height = static_cast<int>(std::ceil(std::max(content_height, panel_height)));
+  height += height % 2;
   l.size = {width, height};
 
   // Centre the workspace vertically when the panel is the taller part.
@@ -92,7 +94,7 @@ PictureLayout layout_picture(const Workspace& workspace, int width) {
   l.text = section(kTextRows);
   const cv::Rect compass = section(kCompassRows);
   l.compass_radius = 1.9 * l.row;
-  l.compass_centre = {compass.x + compass.width / 2.0, compass.y + 2.5 * l.row};
+  l.compass_centre = {compass.x + compass.width / 2.0, compass.y + 2.7 * l.row};
   l.elevation = section(kElevationRows);
   l.legend = section(kLegendRows);
   l.scale = section(kScaleRows);

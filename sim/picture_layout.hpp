@@ -11,7 +11,8 @@
 //   +------------------------------------------+-------------+
 //
 // The workspace fills the width left of the side panel (pixels per metre follow from that),
-// and the height follows from the workspace's aspect ratio. Sizes of text and lines scale
+// and the height follows from the workspace's aspect ratio, rounded up to an even number of
+// pixels (MPEG-4 video needs even frame sizes; so pick an even width for .mp4). Sizes of text and lines scale
 // with the width, so a picture looks the same at any resolution. Every frame of a video of
 // one workspace has the same layout.
 

@@ -75,7 +75,7 @@ void draw_compass(cv::Mat& image, const PictureLayout& l, const FieldState& fiel
   draw_arrow(image, c - needle * (0.55 * radius), c + needle * (0.82 * radius), palette.field,
              std::max(2.0, 3.0 * s), 0.32 * radius);
   fill_circle(image, c, std::max(2.0, 0.08 * radius), palette.ink);
-  const double caption_y = c.y + radius + 1.6 * l.row;
+  const double caption_y = c.y + radius + 1.65 * l.row;
   draw_text(image, "field azimuth " + format("%.1f", degrees(wrap_angle(field.azimuth))) + "\xC2\xB0",
             {c.x, caption_y}, 0.5 * l.row, palette.ink, TextAlign::kCentre);
 }
@@ -87,7 +87,7 @@ void draw_elevation(cv::Mat& image, const PictureLayout& l, Elevation elevation,
                     const PicturePalette& palette) {
   const double row = l.row;
   const cv::Rect& box = l.elevation;
-  const double table_y = box.y + 2.35 * row;
+  const double table_y = box.y + 2.8 * row;
   const double icon_w = 3.4 * row;
   const double cx = box.x + icon_w / 2.0;
   const double edge = 1.3 * row;
@@ -110,23 +110,21 @@ void draw_elevation(cv::Mat& image, const PictureLayout& l, Elevation elevation,
   const cv::Point2d axis(c, sigma * sn);
   const cv::Point2d centre = pivot + (edge / 2.0) * (along + up);
   const double h = 0.42 * row;
-  const double reach = 0.5 * edge + 0.45 * row;  // just outside the south and north faces
-  draw_text(image, "S", centre - axis * reach + cv::Point2d(0.0, h / 2.0), h, palette.ink,
-            TextAlign::kCentre, true);
-  draw_text(image, "N", centre + axis * reach + cv::Point2d(0.0, h / 2.0), h, palette.ink,
-            TextAlign::kCentre, true);
+  const double reach = 0.5 * edge + 0.5 * row;  // just outside the south and north faces
+  draw_text(image, "S", {cx - reach, centre.y + h / 2.0}, h, palette.ink, TextAlign::kCentre, true);
+  draw_text(image, "N", {cx + reach, centre.y + h / 2.0}, h, palette.ink, TextAlign::kCentre, true);
   const cv::Point2d above = centre - cv::Point2d(0.0, 1.05 * edge);
   draw_arrow(image, above - axis * (0.9 * edge), above + axis * (0.9 * edge), palette.field,
              std::max(2.0, 2.0 * s), 0.35 * row);
 
   const double text_x = box.x + icon_w + 0.5 * row;
-  draw_text(image, "elevation", {text_x, box.y + 0.9 * row}, 0.5 * row, palette.ink);
-  draw_text(image, std::string(to_string(elevation)), {text_x, box.y + 1.9 * row}, 0.55 * row,
+  draw_text(image, "elevation", {text_x, box.y + 1.1 * row}, 0.5 * row, palette.ink);
+  draw_text(image, std::string(to_string(elevation)), {text_x, box.y + 2.1 * row}, 0.55 * row,
             palette.field, TextAlign::kLeft, true);
   const char* pivot_text = elevation == Elevation::kNeutral ? "flat on the table"
                            : elevation == Elevation::kSouthUp ? "pivots on north edge"
                                                               : "pivots on south edge";
-  draw_text(image, pivot_text, {text_x, box.y + 2.8 * row}, 0.42 * row, palette.ink);
+  draw_text(image, pivot_text, {text_x, box.y + 3.0 * row}, 0.42 * row, palette.ink);
 }
 
 void draw_legend(cv::Mat& image, const PictureLayout& l, const PictureOptions& options) {

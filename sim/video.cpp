@@ -42,6 +42,10 @@ VideoRecorder::VideoRecorder(const std::filesystem::path& path, cv::Size frame_s
                     " video backend for the " + container.codec + " codec; write a " +
                     (container.backend == cv::CAP_FFMPEG ? ".avi" : ".mp4") + " file instead");
   }
+  if (container.backend == cv::CAP_FFMPEG && (frame_size.width % 2 != 0 || frame_size.height % 2 != 0)) {
+    throw UserError(path.string() + ": MPEG-4 video needs an even frame width and height, not " +
+                    std::to_string(frame_size.width) + "x" + std::to_string(frame_size.height) + " px");
+  }
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
   if (!std::filesystem::is_directory(folder)) {
     throw UserError(path.string() + ": cannot write a video there, the folder " + folder.string() +

@@ -9,7 +9,9 @@
 // ConfigurationVideo renders configurations as they come from a simulation, one frame every
 // 1/fps of video time, with the cube paths drawn as traces:
 //
-//   ConfigurationVideo video("plan.mp4", start.workspace, {.fps = 30, .speedup = 4});
+//   VideoOptions options;
+//   options.speedup = 4.0;  // four simulated seconds per second of video
+//   ConfigurationVideo video("plan.mp4", start.workspace, options);
 //   video.record(0.0, start);
 //   ... after every simulator step: video.record(sim.time(), sim.configuration(), {.motion = ...});
 //   video.hold(1.0);  // a still of the end
@@ -32,8 +34,9 @@ namespace mmc::sim {
 class VideoRecorder {
  public:
   /// Opens `path` for frames of `frame_size` at `fps` frames per second. Throws UserError,
-  /// naming the file, for an extension other than .mp4 / .avi, a missing folder, a codec
-  /// this OpenCV lacks, or a file that cannot be opened; std::invalid_argument for a
+  /// naming the file, for an extension other than .mp4 / .avi, an odd frame width or height
+  /// for .mp4, a missing folder, a codec this OpenCV lacks, or a file that cannot be opened;
+  /// std::invalid_argument for a
   /// non-positive size or frame rate.
   VideoRecorder(const std::filesystem::path& path, cv::Size frame_size, double fps);
   ~VideoRecorder();  // finishes the file

@@ -38,6 +38,14 @@ mmc_add_test_suite(mmc_lcm_tests
 target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
 add_dependencies(mmc_lcm_tests lcm_probe)
 
+mmc_add_test_suite(mmc_sim_tests
+  SOURCES
+    sim/cube_traces_test.cpp
+    sim/picture_test.cpp
+    sim/render_command_test.cpp
+    sim/video_test.cpp
+  LIBS mmc_sim)
+
 mmc_add_test_suite(mmc_tools_tests
   SOURCES tools/describe_test.cpp
   LIBS nlohmann_json::nlohmann_json)
