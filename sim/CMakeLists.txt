@@ -10,3 +10,8 @@ add_library(mmc_sim
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS})
+
+if(MMC_BUILD_BENCHMARKS)
+  add_executable(mmc_picture_bench bench/picture_bench.cpp)
+  target_link_libraries(mmc_picture_bench PRIVATE mmc_sim)
+endif()

@@ -19,6 +19,14 @@ namespace {
 // Grid lines and axis labels are at least this far apart at a 1000-px-wide picture, px.
 constexpr double kMinGridSpacing = 36.0;
 constexpr double kMinLabelSpacing = 52.0;
+// Widths and sizes in cube radii (with a floor in px so small cubes stay visible).
+constexpr double kTraceWidth = 0.15;
+constexpr double kBoldTraceWidth = 0.3;
+constexpr double kTraceStartRadius = 0.35;
+constexpr double kBondHalfLength = 0.45;  // from the touching faces into both magnets
+constexpr double kBondWidth = 0.22;
+constexpr double kHaloHalfSize = 1.3;
+constexpr double kHaloWidth = 0.18;
 
 void validate(const Configuration& config, const PictureOverlay& overlay) {
   if (!(config.cube_radius > 0.0)) {
@@ -112,11 +120,11 @@ void draw_traces(cv::Mat& image, const WorldToImage& world, double r, const Conf
       if (paths[i].size() < 2 || is_highlighted(overlay, static_cast<int>(i)) != bold) continue;
       const std::vector<cv::Point2d> points = to_pixels(world, paths[i]);
       if (bold) {
-        draw_polyline(image, points, palette.highlight, std::max(2.0, 0.3 * r), false);
-        fill_circle(image, points.front(), std::max(3.0, 0.35 * r), palette.highlight);
+        draw_polyline(image, points, palette.highlight, std::max(2.0, kBoldTraceWidth * r), false);
+        fill_circle(image, points.front(), std::max(3.0, kTraceStartRadius * r), palette.highlight);
       } else {
         const Rgb colour = config.cubes[i].type == CubeType::kRed ? palette.red_trace : palette.blue_trace;
-        draw_polyline(image, points, colour, std::max(1.0, 0.15 * r), false);
+        draw_polyline(image, points, colour, std::max(1.0, kTraceWidth * r), false);
       }
     }
   }
@@ -143,8 +151,8 @@ void draw_connections(cv::Mat& image, const WorldToImage& world, double r,
     const cv::Point2d b = world.to_pixel(config.cubes[static_cast<std::size_t>(c.b)].pose.position);
     const cv::Point2d mid = (a + b) / 2.0;
     const cv::Point2d along = (b - a) / std::max(1e-9, std::hypot(b.x - a.x, b.y - a.y));
-    draw_line(image, mid - 0.45 * r * along, mid + 0.45 * r * along, palette.connection,
-              std::max(2.0, 0.22 * r));
+    draw_line(image, mid - kBondHalfLength * r * along, mid + kBondHalfLength * r * along,
+              palette.connection, std::max(2.0, kBondWidth * r));
   }
 }
 
@@ -155,11 +163,11 @@ void draw_halos(cv::Mat& image, const WorldToImage& world, double r, const Confi
     const cv::Point2d c = world.to_pixel(cube.pose.position);
     const cv::Point2d east = image_direction(face_direction(Face::kEast, cube.pose.theta));
     const cv::Point2d north = image_direction(face_direction(Face::kNorth, cube.pose.theta));
-    const double h = 1.3 * r;
+    const double h = kHaloHalfSize * r;
     draw_polyline(image,
                   {c + h * (-east - north), c + h * (east - north), c + h * (east + north),
                    c + h * (north - east)},
-                  palette.highlight, std::max(2.0, 0.18 * r), true);
+                  palette.highlight, std::max(2.0, kHaloWidth * r), true);
   }
 }
 
