@@ -18,6 +18,7 @@ constexpr double kWall = 10.0;
 constexpr double kRow = 22.0;
 constexpr double kPanelPadding = 14.0;
 constexpr double kMaxHeightPerWidth = 1.5;
+constexpr double kMinUiScale = 0.75;
 
 // The side panel's sections, in rows, top to bottom.
 constexpr double kTextRows = 5.0;       // title, cube count, time, motion, cost
@@ -53,7 +54,8 @@ PictureLayout layout_picture(const Workspace& workspace, int width) {
     throw std::invalid_argument("layout_picture: the workspace must have a positive size");
   }
   PictureLayout l;
-  const double s = width / 1000.0;
+  // Below 750 px the panel keeps its size, so its text stays legible.
+  const double s = std::max(kMinUiScale, width / 1000.0);
   l.ui_scale = s;
   l.row = kRow * s;
   l.wall = std::max(2.0, std::round(kWall * s));

@@ -12,9 +12,10 @@
 //
 // The workspace fills the width left of the side panel (pixels per metre follow from that),
 // and the height follows from the workspace's aspect ratio, rounded up to an even number of
-// pixels (MPEG-4 video needs even frame sizes; so pick an even width for .mp4). Sizes of text and lines scale
-// with the width, so a picture looks the same at any resolution. Every frame of a video of
-// one workspace has the same layout.
+// pixels (MPEG-4 video needs even frame sizes, so pick an even width for .mp4). Text and line
+// sizes scale with the width (never below 0.75 of a 1000-px picture's, to stay legible), so a
+// picture looks the same at any resolution. Every frame of a video of one workspace has the
+// same layout.
 
 #include <opencv2/core/types.hpp>
 
@@ -24,7 +25,7 @@
 namespace mmc::sim {
 
 /// Picture widths the layout supports, px.
-inline constexpr int kMinPictureWidth = 400;
+inline constexpr int kMinPictureWidth = 640;
 inline constexpr int kMaxPictureWidth = 8000;
 
 struct PictureLayout {
