@@ -1,17 +1,28 @@
-# mmc_sim: the Box2D simulator of magnetic cubes, its motion execution, and pictures.
+# mmc_sim: the Box2D simulator of magnetic cubes, its motion execution, and its pictures.
+# Plain C++ on mmc_core, Box2D and OpenCV; no LCM.
 add_library(mmc_sim
+  antialiased_draw.cpp
+  cube_drawing.cpp
+  cube_traces.cpp
   magnets.cpp
   motion_executor.cpp
   neighbor_grid.cpp
+  picture.cpp
+  picture_layout.cpp
+  picture_panel.cpp
   sim_params.cpp
   simulator.cpp
   table_friction.cpp
+  video.cpp
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_sim PUBLIC mmc_core PRIVATE box2d::box2d)
+target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} PRIVATE box2d::box2d)
 
 if(MMC_BUILD_BENCHMARKS)
   # Wall time per motion for 2-20 cubes, and the cost of the magnet-pair count k.
   add_executable(mmc_sim_bench bench/sim_bench.cpp)
   target_link_libraries(mmc_sim_bench PRIVATE mmc_sim)
+  # Milliseconds per picture and per video frame.
+  add_executable(mmc_picture_bench bench/picture_bench.cpp)
+  target_link_libraries(mmc_picture_bench PRIVATE mmc_sim)
 endif()

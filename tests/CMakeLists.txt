@@ -40,11 +40,15 @@ add_dependencies(mmc_lcm_tests lcm_probe)
 
 mmc_add_test_suite(mmc_sim_tests
   SOURCES
+    sim/cube_traces_test.cpp
     sim/magnets_test.cpp
     sim/neighbor_grid_test.cpp
     sim/physics_test.cpp
+    sim/picture_test.cpp
+    sim/render_command_test.cpp
     sim/snapshot_test.cpp
     sim/table_friction_test.cpp
+    sim/video_test.cpp
   LIBS mmc_sim nlohmann_json::nlohmann_json)
 
 mmc_add_test_suite(mmc_planner_tests

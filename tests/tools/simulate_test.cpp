@@ -26,7 +26,7 @@ testing::ProcessResult mmc(std::vector<std::string> args) {
 TEST(MmcSimulate, RunsMotionsAndWritesTheFinalConfiguration) {
   testing::TempDir dir;
   const auto out = dir.path() / "final.json";
-  const auto config = kExamples / "configs/two_cubes.json";
+  const auto config = kExamples / "configurations/two_cubes.json";
   const auto r = mmc({"simulate", "--config", config.string(), "--motions",
                       (kExamples / "motions/walk_and_turn.json").string(), "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -50,13 +50,13 @@ TEST(MmcSimulate, BadMotionsAndParamsAreUsageErrors) {
   testing::TempDir dir;
   const auto motions = dir.path() / "m.json";
   std::ofstream(motions) << R"({"motions": [{"rotate": "fast"}]})";
-  const auto r = mmc({"simulate", "--config", (kExamples / "configs/two_cubes.json").string(), "--motions",
+  const auto r = mmc({"simulate", "--config", (kExamples / "configurations/two_cubes.json").string(), "--motions",
                       motions.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("m.json: /motions/0/rotate: expected a number"));
   const auto params = dir.path() / "p.json";
   std::ofstream(params) << R"({"friction": {"rate": -1}})";
-  const auto q = mmc({"simulate", "--config", (kExamples / "configs/two_cubes.json").string(), "--motions",
+  const auto q = mmc({"simulate", "--config", (kExamples / "configurations/two_cubes.json").string(), "--motions",
                       (kExamples / "motions/walk_and_turn.json").string(), "--params", params.string()});
   EXPECT_EQ(q.exit_code, 2);
   EXPECT_THAT(q.err, HasSubstr("p.json: /friction/rate"));

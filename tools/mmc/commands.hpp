@@ -14,5 +14,6 @@ int run_simulate(const Args& args);
 int run_connect(const Args& args);
 int run_generate(const Args& args);
 int run_tcsa(const Args& args);
+int run_render(const Args& args);
 
 }  // namespace mmc::tools

@@ -26,6 +26,7 @@ constexpr Command kCommands[] = {
      mmc::tools::run_generate},
     {"tcsa", "size of a target's two-cut sub-assembly graph, and its two-cuts",
      mmc::tools::run_tcsa},
+    {"render", "draw a configuration as a PNG picture", mmc::tools::run_render},
 };
 
 void print_usage(std::ostream& out) {
