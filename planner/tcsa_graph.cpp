@@ -8,7 +8,8 @@
 namespace mmc {
 namespace {
 
-constexpr TcsaNodeId kEmpty = std::numeric_limits<TcsaNodeId>::max();
+// A hash-table slot holds (the upper 32 bits of the node's hash) << 32 | node id.
+constexpr std::uint64_t kFreeSlot = std::numeric_limits<std::uint64_t>::max();
 constexpr std::uint32_t kNotComputed = std::numeric_limits<std::uint32_t>::max();
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
@@ -24,10 +25,12 @@ CellFace in_piece(const CutPiece& piece, const CellFace& face) {
   return {piece.to_piece(face.cell), face.face};
 }
 
-std::size_t hash_parts(std::span<const std::uint32_t> parts) {
+std::uint64_t tag_of(std::uint64_t hash) { return hash >> 32; }
+
+std::uint64_t hash_parts(std::span<const std::uint32_t> parts) {
   std::uint64_t h = parts.size();
   for (const std::uint32_t s : parts) h = mix(h, s);
-  return static_cast<std::size_t>(h);
+  return h;
 }
 
 }  // namespace
@@ -72,13 +75,24 @@ std::span<const TcsaGraph::ShapeId> TcsaGraph::parts(TcsaNodeId id) const {
 }
 
 std::optional<TcsaNodeId> TcsaGraph::find_parts(std::span<const ShapeId> parts) const {
+  const std::uint64_t hash = hash_parts(parts);
   const std::size_t mask = table_.size() - 1;
-  for (std::size_t slot = hash_parts(parts) & mask;; slot = (slot + 1) & mask) {
-    const TcsaNodeId id = table_[slot];
-    if (id == kEmpty) return std::nullopt;
+  for (std::size_t slot = static_cast<std::size_t>(hash) & mask;; slot = (slot + 1) & mask) {
+    const std::uint64_t entry = table_[slot];
+    if (entry == kFreeSlot) return std::nullopt;
+    if (entry >> 32 != tag_of(hash)) continue;  // spares a visit to the node's parts
+    const auto id = static_cast<TcsaNodeId>(entry);
     const auto candidate = this->parts(id);
     if (std::equal(candidate.begin(), candidate.end(), parts.begin(), parts.end())) return id;
   }
+}
+
+void TcsaGraph::place(TcsaNodeId id) {
+  const std::uint64_t hash = hash_parts(parts(id));
+  const std::size_t mask = table_.size() - 1;
+  std::size_t slot = static_cast<std::size_t>(hash) & mask;
+  while (table_[slot] != kFreeSlot) slot = (slot + 1) & mask;
+  table_[slot] = (std::uint64_t{tag_of(hash)} << 32) | id;
 }
 
 TcsaNodeId TcsaGraph::find_or_add(const std::vector<ShapeId>& parts) {
@@ -87,29 +101,18 @@ TcsaNodeId TcsaGraph::find_or_add(const std::vector<ShapeId>& parts) {
   node_parts_.insert(node_parts_.end(), parts.begin(), parts.end());
   node_begin_.push_back(node_parts_.size());
   if (2 * node_count() > table_.size()) {
-    grow_table();  // re-inserts every node, the new one too
+    // At most half full, so probes stay short: rebuild four times as large.
+    table_.assign(std::bit_ceil(4 * node_count()), kFreeSlot);
+    for (TcsaNodeId k = 0; k < node_count(); ++k) place(k);
   } else {
-    const std::size_t mask = table_.size() - 1;
-    std::size_t slot = hash_parts(parts) & mask;
-    while (table_[slot] != kEmpty) slot = (slot + 1) & mask;
-    table_[slot] = id;
+    place(id);
   }
   return id;
 }
 
-void TcsaGraph::grow_table() {
-  table_.assign(std::bit_ceil(std::max<std::size_t>(64, 4 * node_count())), kEmpty);
-  const std::size_t mask = table_.size() - 1;
-  for (TcsaNodeId id = 0; id < node_count(); ++id) {
-    std::size_t slot = hash_parts(parts(id)) & mask;
-    while (table_[slot] != kEmpty) slot = (slot + 1) & mask;
-    table_[slot] = id;
-  }
-}
-
 void TcsaGraph::build() {
   node_begin_ = {0};
-  table_.assign(64, kEmpty);
+  table_.assign(64, kFreeSlot);
   find_or_add({0});
   // Breadth first: cutting one part of a node adds one part, so each level of the search holds
   // the nodes with one more part than the level before, and node ids follow the levels.
@@ -118,22 +121,30 @@ void TcsaGraph::build() {
   for (TcsaNodeId node = 0; node < node_count(); ++node) {
     const auto node_parts = parts(node);
     current.assign(node_parts.begin(), node_parts.end());  // adding nodes may move node_parts_
+    const auto first_edge = static_cast<std::ptrdiff_t>(edges_.size());
     for (std::size_t k = 0; k < current.size(); ++k) {
       if (k > 0 && current[k] == current[k - 1]) continue;  // each distinct shape once
       const auto [begin, end] = joins_making(current[k]);
       for (std::uint32_t j = begin; j < end; ++j) {
-        child = current;
-        child[k] = join_parts_[2 * j];
-        child.push_back(join_parts_[2 * j + 1]);
-        std::sort(child.begin(), child.end());
+        child.assign(current.begin(), current.end());
+        child.erase(child.begin() + static_cast<std::ptrdiff_t>(k));
+        for (const ShapeId part : {join_parts_[2 * j], join_parts_[2 * j + 1]}) {
+          child.insert(std::upper_bound(child.begin(), child.end(), part), part);
+        }
         edges_.push_back({find_or_add(child), node, j});
       }
     }
+    std::sort(edges_.begin() + first_edge, edges_.end());  // the same `to`: by (from, join)
   }
-  std::sort(edges_.begin(), edges_.end());
+  // The edges are now in (to, from, join) order; a stable counting sort by `from` gives the
+  // (from, to, join) order and the range of each node's assembly edges.
   edge_begin_.assign(node_count() + 1, 0);
   for (const TcsaEdge& e : edges_) ++edge_begin_[e.from + 1];
   for (std::size_t k = 0; k < node_count(); ++k) edge_begin_[k + 1] += edge_begin_[k];
+  std::vector<TcsaEdge> by_from(edges_.size());
+  std::vector<std::size_t> next(edge_begin_.begin(), edge_begin_.end() - 1);
+  for (const TcsaEdge& e : edges_) by_from[next[e.from]++] = e;
+  edges_ = std::move(by_from);
 }
 
 PolyominoMultiset TcsaGraph::node(TcsaNodeId id) const {

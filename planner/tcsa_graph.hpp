@@ -102,7 +102,7 @@ class TcsaGraph {
   std::span<const ShapeId> parts(TcsaNodeId id) const;
   std::optional<TcsaNodeId> find_parts(std::span<const ShapeId> parts) const;
   TcsaNodeId find_or_add(const std::vector<ShapeId>& parts);
-  void grow_table();
+  void place(TcsaNodeId id);  // into table_, which must have room
   void build();
 
   std::vector<Polyomino> shapes_;  // shapes_[0] is the target
@@ -114,7 +114,7 @@ class TcsaGraph {
   // Node k holds the sorted shape ids node_parts_[node_begin_[k] .. node_begin_[k + 1]).
   std::vector<ShapeId> node_parts_;
   std::vector<std::size_t> node_begin_;
-  std::vector<TcsaNodeId> table_;  // open-addressing hash set of node ids; kEmpty where free
+  std::vector<std::uint64_t> table_;  // open-addressing hash set of node ids (with hash tags)
 
   std::vector<TcsaEdge> edges_;         // sorted by (from, to, join)
   std::vector<std::size_t> edge_begin_;  // edges of node k: [edge_begin_[k], edge_begin_[k + 1])
