@@ -4,6 +4,9 @@
 #include <bit>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "core/error.hpp"
 
 namespace mmc {
 namespace {
@@ -35,11 +38,11 @@ std::uint64_t hash_parts(std::span<const std::uint32_t> parts) {
 
 }  // namespace
 
-TcsaGraph::TcsaGraph(const Polyomino& target) {
+TcsaGraph::TcsaGraph(const Polyomino& target, std::size_t max_edges) {
   if (target.empty()) throw std::invalid_argument("TcsaGraph: the target is empty");
   if (!target.is_connected()) throw std::invalid_argument("TcsaGraph: the target is not connected");
   intern(target);
-  build();
+  build(max_edges);
 }
 
 TcsaGraph::ShapeId TcsaGraph::intern(const Polyomino& shape) {
@@ -110,7 +113,7 @@ TcsaNodeId TcsaGraph::find_or_add(const std::vector<ShapeId>& parts) {
   return id;
 }
 
-void TcsaGraph::build() {
+void TcsaGraph::build(std::size_t max_edges) {
   node_begin_ = {0};
   table_.assign(64, kFreeSlot);
   find_or_add({0});
@@ -134,6 +137,11 @@ void TcsaGraph::build() {
         edges_.push_back({find_or_add(child), node, j});
       }
     }
+    if (edges_.size() > max_edges) {
+      throw UserError("the two-cut sub-assembly graph of this " + std::to_string(target().size()) +
+                      "-cube target has more than " + std::to_string(max_edges) +
+                      " edges, the limit: the target is too large to plan by two-cuts");
+    }
     std::sort(edges_.begin() + first_edge, edges_.end());  // the same `to`: by (from, join)
   }
   // The edges are now in (to, from, join) order; a stable counting sort by `from` gives the
@@ -145,6 +153,11 @@ void TcsaGraph::build() {
   std::vector<std::size_t> next(edge_begin_.begin(), edge_begin_.end() - 1);
   for (const TcsaEdge& e : edges_) by_from[next[e.from]++] = e;
   edges_ = std::move(by_from);
+
+  std::vector<ShapeId> singles;
+  for (const Cell& c : target().cells()) singles.push_back(intern(Polyomino::single(c.type)));
+  std::sort(singles.begin(), singles.end());
+  singles_ = find_parts(singles);
 }
 
 PolyominoMultiset TcsaGraph::node(TcsaNodeId id) const {

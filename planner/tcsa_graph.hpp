@@ -9,7 +9,8 @@
 // *assembly* edge, the way a planner moves through the graph. Different cuts of one polyomino
 // that leave the same pieces give parallel edges (a column of three red cubes splits into a cube
 // and a column of two in two ways, so two edges join them). A node with k polyominoes is k − 1
-// joins from the target along every path; the last node holds the n single cubes.
+// joins from the target along every path; the last node holds the n single cubes (see
+// singles_node).
 //
 // Typical use by the global planner:
 //
@@ -61,11 +62,17 @@ struct TcsaEdge {
   auto operator<=>(const TcsaEdge&) const = default;
 };
 
+/// Default cap on the edges of a TCSA graph: random 16-cube targets stay below 2 million, the
+/// 4x4 square has 7.0 million (about 250 MB, 1.5 s); an 18-cube 3x6 rectangle has 36 million.
+inline constexpr std::size_t kDefaultMaxTcsaEdges = 20'000'000;
+
 class TcsaGraph {
  public:
   /// Builds the whole graph. `target` must be non-empty and connected (throws
   /// std::invalid_argument otherwise); validity (same-type east–west neighbours) is not checked.
-  explicit TcsaGraph(const Polyomino& target);
+  /// Throws UserError when the graph would have more than `max_edges` edges (the target is too
+  /// large to plan by two-cuts within that memory).
+  explicit TcsaGraph(const Polyomino& target, std::size_t max_edges = kDefaultMaxTcsaEdges);
 
   const Polyomino& target() const { return shapes_[0]; }
   std::size_t node_count() const { return node_begin_.size() - 1; }
@@ -75,8 +82,11 @@ class TcsaGraph {
   /// The node {target}: always 0. Nodes are numbered breadth first, so a node with k parts comes
   /// before every node with k + 1 parts.
   TcsaNodeId target_node() const { return 0; }
-  /// The node of the n single cubes: the last one.
-  TcsaNodeId singles_node() const { return static_cast<TcsaNodeId>(node_count() - 1); }
+  /// The node of the n single cubes (then the last node). Every node leads down to it as long as
+  /// every polyomino of two or more cubes has a monotone two-cut; no polyomino without one is
+  /// known (none among 117,000 random shapes of 2 to 40 cubes), but that is not proven, so this
+  /// is empty should the single cubes not be reached.
+  std::optional<TcsaNodeId> singles_node() const { return singles_; }
 
   /// The multiset a node stands for.
   PolyominoMultiset node(TcsaNodeId id) const;
@@ -103,7 +113,7 @@ class TcsaGraph {
   std::optional<TcsaNodeId> find_parts(std::span<const ShapeId> parts) const;
   TcsaNodeId find_or_add(const std::vector<ShapeId>& parts);
   void place(TcsaNodeId id);  // into table_, which must have room
-  void build();
+  void build(std::size_t max_edges);
 
   std::vector<Polyomino> shapes_;  // shapes_[0] is the target
   std::unordered_map<Polyomino, ShapeId> shape_ids_;
@@ -118,6 +128,7 @@ class TcsaGraph {
 
   std::vector<TcsaEdge> edges_;         // sorted by (from, to, join)
   std::vector<std::size_t> edge_begin_;  // edges of node k: [edge_begin_[k], edge_begin_[k + 1])
+  std::optional<TcsaNodeId> singles_;
 };
 
 }  // namespace mmc

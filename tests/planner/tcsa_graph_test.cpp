@@ -7,8 +7,10 @@
 #include <map>
 #include <set>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/shape_library.hpp"
 #include "tests/support/shapes.hpp"
@@ -42,8 +44,11 @@ void check_structure(const TcsaGraph& graph) {
   PolyominoMultiset singles;
   singles.add(kRed, static_cast<int>(target.count(CubeType::kRed)));
   singles.add(kBlue, static_cast<int>(target.count(CubeType::kBlue)));
-  ASSERT_EQ(graph.find(singles), graph.singles_node()) << target.to_ascii();
-  EXPECT_EQ(graph.node(graph.singles_node()), singles);
+  ASSERT_TRUE(graph.singles_node()) << target.to_ascii();
+  const TcsaNodeId singles_id = *graph.singles_node();
+  EXPECT_EQ(singles_id, graph.node_count() - 1);
+  EXPECT_EQ(graph.find(singles), singles_id);
+  EXPECT_EQ(graph.node(singles_id), singles);
   EXPECT_TRUE(graph.assembly_edges(graph.target_node()).empty());
 
   for (TcsaNodeId id = 0; id < graph.node_count(); ++id) {
@@ -71,8 +76,8 @@ void check_structure(const TcsaGraph& graph) {
   // (which only ever lower the part count, so node order from the singles down is topological).
   std::vector<int> shortest(graph.node_count(), INT_MAX);
   std::vector<int> longest(graph.node_count(), INT_MIN);
-  shortest[graph.singles_node()] = longest[graph.singles_node()] = 0;
-  for (TcsaNodeId id = graph.singles_node() + 1; id-- > 0;) {
+  shortest[singles_id] = longest[singles_id] = 0;
+  for (TcsaNodeId id = singles_id + 1; id-- > 0;) {
     if (shortest[id] == INT_MAX) continue;
     for (const TcsaEdge& e : graph.assembly_edges(id)) {
       ASSERT_LT(e.to, id);
@@ -110,7 +115,7 @@ TEST(TcsaGraph, Domino) {
   const TcsaGraph graph(shape_from_rows({"RB"}));
   EXPECT_EQ(graph.node_count(), 2u);
   EXPECT_EQ(graph.edge_count(), 1u);
-  const auto edges = graph.assembly_edges(graph.singles_node());
+  const auto edges = graph.assembly_edges(*graph.singles_node());
   ASSERT_EQ(edges.size(), 1u);
   EXPECT_EQ(edges[0].to, graph.target_node());
   const TcsaJoin& join = graph.join(edges[0]);
@@ -206,6 +211,17 @@ TEST(TcsaGraph, RejectsEmptyAndDisconnectedTargets) {
   const Polyomino empty;
   EXPECT_THROW(TcsaGraph{empty}, std::invalid_argument);
   EXPECT_THROW(TcsaGraph{shape_from_rows({"R.B"})}, std::invalid_argument);
+}
+
+TEST(TcsaGraph, TooLargeGraphsAreUserErrors) {
+  const Polyomino square = shape_from_rows({"BR", "RB"});
+  EXPECT_EQ(TcsaGraph(square, 22).edge_count(), 22u);
+  try {
+    TcsaGraph{square, 21};
+    ADD_FAILURE() << "the limit was not applied";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("4-cube target has more than 21 edges"));
+  }
 }
 
 TEST(TcsaGraph, RandomTargetsReachTheSingleCubesInNMinusOneJoins) {

@@ -64,6 +64,9 @@ TEST(MmcTcsa, InvalidTargetsAndMissingOptionsExitTwo) {
   EXPECT_EQ(invalid.exit_code, 2);
   EXPECT_THAT(invalid.err, HasSubstr(path.string()));
   EXPECT_THAT(invalid.err, HasSubstr("not a valid polyomino"));
+  const auto too_large = run_mmc({"tcsa", "--target", (kExamples / "square.json").string(), "--max-edges", "10"});
+  EXPECT_EQ(too_large.exit_code, 2);
+  EXPECT_THAT(too_large.err, HasSubstr("more than 10 edges"));
   const auto missing = run_mmc({"tcsa"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("--target"));

@@ -63,6 +63,8 @@ int run_tcsa(const Args& args) {
                    "{\"nodes\": N, \"edges\": E}.");
   p.add_option("--target", "T.json", "target polyomino file (required)");
   p.add_flag("--two-cuts", "also list the monotone two-cuts of the target itself");
+  p.add_option("--max-edges", "E", "give up when the graph has more edges than this",
+               std::to_string(kDefaultMaxTcsaEdges));
   p.set_epilog(
       "With --two-cuts each cut gives a picture of the target (north first, the digit of the "
       "piece holding each cube), whether a rising or a falling staircase makes it, its two "
@@ -76,7 +78,15 @@ int run_tcsa(const Args& args) {
     throw UserError(path + ": the target is not a valid polyomino (two cubes of one colour are "
                     "east-west neighbours, and their magnets repel); see mmc describe");
   }
-  const TcsaGraph graph(target.shape);
+  const long long max_edges = p.get_int("--max-edges");
+  if (max_edges < 1) throw cli::UsageError("--max-edges must be positive");
+  const TcsaGraph graph = [&] {
+    try {
+      return TcsaGraph(target.shape, static_cast<std::size_t>(max_edges));
+    } catch (const UserError& e) {
+      throw UserError(path + ": " + e.what() + " (--max-edges raises the limit)");
+    }
+  }();
   nlohmann::ordered_json out = {{"nodes", graph.node_count()}, {"edges", graph.edge_count()}};
   if (!p.flag("--two-cuts")) {
     std::cout << out.dump() << "\n";
