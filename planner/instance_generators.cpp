@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "planner/portable_random.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 using Occupancy = std::map<GridPos, CubeType>;
@@ -166,4 +166,4 @@ Configuration random_configuration(const Polyomino& target, const RandomConfigur
   return config;
 }
 
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -12,7 +12,7 @@
 #include "core/configuration.hpp"
 #include "core/polyomino.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 
 /// Cube radius r_C used when none is given: 0.5 mm, a cube of 1 mm edge (the millimetre-scale
 /// cubes of ARCHITECTURE §1). Workspace sizes given in r_C (`--workspace 50x50`) scale with it.
@@ -57,4 +57,4 @@ struct RandomConfigurationOptions {
 Configuration random_configuration(const Polyomino& target, const RandomConfigurationOptions& options,
                                    std::uint64_t seed);
 
-}  // namespace mmc
+}  // namespace mmc::planner

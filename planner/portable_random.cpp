@@ -3,7 +3,7 @@
 #include <cassert>
 #include <limits>
 
-namespace mmc {
+namespace mmc::planner {
 
 std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
   assert(n > 0);
@@ -23,4 +23,4 @@ double uniform_real(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * uniform_unit(rng);
 }
 
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <random>
 
-namespace mmc {
+namespace mmc::planner {
 
 /// A uniform integer in [0, n); n must be positive. Rejection sampling, so no value is favoured.
 std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n);
@@ -20,4 +20,4 @@ double uniform_unit(std::mt19937_64& rng);
 /// A uniform double between lo and hi: lo + (hi − lo)·uniform_unit (so hi only by rounding).
 double uniform_real(std::mt19937_64& rng, double lo, double hi);
 
-}  // namespace mmc
+}  // namespace mmc::planner

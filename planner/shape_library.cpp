@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 struct Drawing {
@@ -123,4 +123,4 @@ std::vector<Target> shapes_suite() {
   return suite;
 }
 
-}  // namespace mmc
+}  // namespace mmc::planner

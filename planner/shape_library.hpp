@@ -23,7 +23,7 @@
 #include "core/json_io.hpp"
 #include "core/polyomino.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 
 enum class Colouring { kCheckerboard, kColumns };
 std::string_view to_string(Colouring colouring);  // "checkerboard", "columns"
@@ -40,4 +40,4 @@ std::vector<std::string> named_shape_names();
 /// and the plus sign in checkerboard.
 std::vector<Target> shapes_suite();
 
-}  // namespace mmc
+}  // namespace mmc::planner

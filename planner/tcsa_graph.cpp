@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 // A hash-table slot holds (the upper 32 bits of the node's hash) << 32 | node id.
@@ -182,4 +182,4 @@ std::span<const TcsaEdge> TcsaGraph::assembly_edges(TcsaNodeId from) const {
   return {edges_.data() + edge_begin_[from], edge_begin_[from + 1] - edge_begin_[from]};
 }
 
-}  // namespace mmc
+}  // namespace mmc::planner

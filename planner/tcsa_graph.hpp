@@ -37,7 +37,7 @@
 #include "core/polyomino_multiset.hpp"
 #include "planner/two_cuts.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 
 using TcsaNodeId = std::uint32_t;
 
@@ -131,4 +131,4 @@ class TcsaGraph {
   std::optional<TcsaNodeId> singles_;
 };
 
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -8,7 +8,7 @@
 #include <map>
 #include <utility>
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 // Which side of a staircase each cell is on, by cell index: 0 below it, 1 above it.
@@ -172,4 +172,4 @@ std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape) {
   return cuts;
 }
 
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -35,7 +35,7 @@
 
 #include "core/polyomino.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 
 /// One side of a cut, as a canonical polyomino of its own.
 struct CutPiece {
@@ -68,4 +68,4 @@ struct TwoCut {
 /// `shape` must be connected; a single cube has none. Colours play no part here.
 std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape);
 
-}  // namespace mmc
+}  // namespace mmc::planner

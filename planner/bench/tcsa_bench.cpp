@@ -32,10 +32,10 @@ struct Figures {
 Figures measure(const mmc::Polyomino& target) {
   const std::clock_t cpu_start = std::clock();
   const auto start = std::chrono::steady_clock::now();
-  const mmc::TcsaGraph graph(target);
+  const mmc::planner::TcsaGraph graph(target);
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  return {mmc::monotone_two_cuts(target).size(), graph.node_count(), graph.edge_count(),
+  return {mmc::planner::monotone_two_cuts(target).size(), graph.node_count(), graph.edge_count(),
           graph.join_count(), elapsed.count(), cpu};
 }
 
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     double cpu_max = 0.0;
     std::size_t joins_max = 0;
     for (int seed = 1; seed <= samples; ++seed) {
-      const Figures f = measure(mmc::random_target(n, n / 2, static_cast<std::uint64_t>(seed)));
+      const Figures f = measure(mmc::planner::random_target(n, n / 2, static_cast<std::uint64_t>(seed)));
       nodes.push_back(f.nodes);
       edges.push_back(f.edges);
       seconds.push_back(f.seconds);
@@ -73,9 +73,9 @@ int main(int argc, char** argv) {
   }
   std::printf("\nnamed shapes\n%-20s %3s %5s %9s %11s %7s %10s %10s\n", "shape", "n", "cuts",
               "nodes", "edges", "joins", "time_s", "cpu_s");
-  std::vector<mmc::Target> shapes = mmc::shapes_suite();
+  std::vector<mmc::Target> shapes = mmc::planner::shapes_suite();
   // The most compact 16-cube target: close to the largest graph at that size.
-  shapes.push_back(mmc::named_shape("4x4", mmc::Colouring::kCheckerboard));
+  shapes.push_back(mmc::planner::named_shape("4x4", mmc::planner::Colouring::kCheckerboard));
   for (const mmc::Target& t : shapes) {
     const Figures f = measure(t.shape);
     std::printf("%-20s %3zu %5zu %9zu %11zu %7zu %10.4f %10.4f\n", t.name.c_str(), t.shape.size(),

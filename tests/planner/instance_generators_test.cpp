@@ -13,7 +13,7 @@
 #include "core/json_io.hpp"
 #include "core/structures.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 using ::testing::HasSubstr;
@@ -165,4 +165,4 @@ TEST(RandomConfiguration, TooSmallOrBadWorkspacesAreUserErrors) {
 }
 
 }  // namespace
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 TEST(PortableRandom, EngineIsTheStandardOne) {
@@ -53,4 +53,4 @@ TEST(PortableRandom, PinnedDraws) {
 }
 
 }  // namespace
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "tests/support/shapes.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 using ::testing::HasSubstr;
@@ -76,4 +76,4 @@ TEST(ShapeLibrary, UnknownNamesAreUserErrors) {
 }
 
 }  // namespace
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -15,7 +15,7 @@
 #include "planner/shape_library.hpp"
 #include "tests/support/shapes.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 using testing::shape_from_rows;
@@ -253,4 +253,4 @@ TEST(TcsaGraph, BuildIsDeterministic) {
 }
 
 }  // namespace
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -10,7 +10,7 @@
 #include "planner/instance_generators.hpp"
 #include "tests/support/shapes.hpp"
 
-namespace mmc {
+namespace mmc::planner {
 namespace {
 
 using testing::shape_from_rows;
@@ -200,4 +200,4 @@ TEST(MonotoneTwoCuts, SameShapeSameCutsInTheSameOrder) {
 }
 
 }  // namespace
-}  // namespace mmc
+}  // namespace mmc::planner

@@ -59,7 +59,7 @@ int generate_target(const Args& args) {
   const int cubes = int_option(p, "--cubes");
   const int red = p.has("--red") ? int_option(p, "--red") : cubes / 2;
   const std::uint64_t seed = seed_of(p);
-  const Target target{random_target(cubes, red, seed),
+  const Target target{planner::random_target(cubes, red, seed),
                       "random n=" + std::to_string(cubes) + " red=" + std::to_string(red) +
                           " seed=" + std::to_string(seed)};
   return emit(p, to_json(target));
@@ -74,19 +74,19 @@ int generate_config(const Args& args) {
   p.add_option("--workspace", "WxH", "workspace inside the walls, in multiples of r_C", "50x50");
   p.add_option("--seed", "S", "random seed (required)");
   p.add_option("--cube-radius", "M", "cube radius r_C in metres",
-               nlohmann::json(kDefaultCubeRadius).dump());
+               nlohmann::json(planner::kDefaultCubeRadius).dump());
   p.add_flag("--no-contacts", "keep every cube apart (no sub-assemblies at the start)");
   add_out_option(p);
   p.set_epilog("The file is in metres: a 50x50 workspace with r_C = 0.0005 m is 0.025 m square.");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   const Target target = read_target_file(p.get("--target"));
   const auto [width, height] = cli::parse_size(p.get("--workspace"), "--workspace");
-  RandomConfigurationOptions options;
+  planner::RandomConfigurationOptions options;
   options.cube_radius = p.get_double("--cube-radius");
   if (!(options.cube_radius > 0.0)) throw cli::UsageError("--cube-radius must be positive");
   options.workspace = {width * options.cube_radius, height * options.cube_radius};
   options.allow_contacts = !p.flag("--no-contacts");
-  return emit(p, to_json(random_configuration(target.shape, options, seed_of(p))));
+  return emit(p, to_json(planner::random_configuration(target.shape, options, seed_of(p))));
 }
 
 int generate_shape(const Args& args) {
@@ -98,11 +98,11 @@ int generate_shape(const Args& args) {
   add_out_option(p);
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   const std::string colouring_name = p.get("--colouring");
-  const auto colouring = parse_colouring(colouring_name);
+  const auto colouring = planner::parse_colouring(colouring_name);
   if (!colouring) {
     throw cli::UsageError("--colouring must be checkerboard or columns, got \"" + colouring_name + "\"");
   }
-  return emit(p, to_json(named_shape(p.positional("NAME"), *colouring)));
+  return emit(p, to_json(planner::named_shape(p.positional("NAME"), *colouring)));
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace {
 nlohmann::ordered_json cell_json(GridPos p) { return {{"x", p.x}, {"y", p.y}}; }
 
 // Rows north first: the index of the piece holding each cell, '.' where there is none.
-nlohmann::ordered_json picture(const Polyomino& shape, const TwoCut& cut) {
+nlohmann::ordered_json picture(const Polyomino& shape, const planner::TwoCut& cut) {
   const GridBox box = shape.bounding_box();
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (int y = box.max.y; y >= box.min.y; --y) {
@@ -25,7 +25,7 @@ nlohmann::ordered_json picture(const Polyomino& shape, const TwoCut& cut) {
     for (int x = box.min.x; x <= box.max.x; ++x) {
       char c = '.';
       for (char k = 0; k < 2; ++k) {
-        const CutPiece& piece = cut.pieces[static_cast<std::size_t>(k)];
+        const planner::CutPiece& piece = cut.pieces[static_cast<std::size_t>(k)];
         if (piece.shape.contains(piece.to_piece({x, y}))) c = static_cast<char>('0' + k);
       }
       row += c;
@@ -35,14 +35,14 @@ nlohmann::ordered_json picture(const Polyomino& shape, const TwoCut& cut) {
   return rows;
 }
 
-nlohmann::ordered_json cut_json(const Polyomino& shape, const TwoCut& cut) {
+nlohmann::ordered_json cut_json(const Polyomino& shape, const planner::TwoCut& cut) {
   nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
-  for (const CutPiece& piece : cut.pieces) {
+  for (const planner::CutPiece& piece : cut.pieces) {
     pieces.push_back({{"cubes", to_json(piece.shape)["cubes"]},
                       {"offset", cell_json(piece.to_original({0, 0}))}});
   }
   nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
-  for (const FacePair& p : cut.face_pairs) {
+  for (const planner::FacePair& p : cut.face_pairs) {
     pairs.push_back({{"cell", cell_json(p.first.cell)},
                      {"face", to_string(p.first.face)},
                      {"neighbour", cell_json(p.second.cell)},
@@ -64,7 +64,7 @@ int run_tcsa(const Args& args) {
   p.add_option("--target", "T.json", "target polyomino file (required)");
   p.add_flag("--two-cuts", "also list the monotone two-cuts of the target itself");
   p.add_option("--max-edges", "E", "give up when the graph has more edges than this",
-               std::to_string(kDefaultMaxTcsaEdges));
+               std::to_string(planner::kDefaultMaxTcsaEdges));
   p.set_epilog(
       "With --two-cuts each cut gives a picture of the target (north first, the digit of the "
       "piece holding each cube), whether a rising or a falling staircase makes it, its two "
@@ -80,9 +80,9 @@ int run_tcsa(const Args& args) {
   }
   const long long max_edges = p.get_int("--max-edges");
   if (max_edges < 1) throw cli::UsageError("--max-edges must be positive");
-  const TcsaGraph graph = [&] {
+  const planner::TcsaGraph graph = [&] {
     try {
-      return TcsaGraph(target.shape, static_cast<std::size_t>(max_edges));
+      return planner::TcsaGraph(target.shape, static_cast<std::size_t>(max_edges));
     } catch (const UserError& e) {
       throw UserError(path + ": " + e.what() + " (--max-edges raises the limit)");
     }
@@ -93,7 +93,7 @@ int run_tcsa(const Args& args) {
     return cli::kExitOk;
   }
   nlohmann::ordered_json cuts = nlohmann::ordered_json::array();
-  for (const TwoCut& cut : monotone_two_cuts(target.shape)) cuts.push_back(cut_json(target.shape, cut));
+  for (const planner::TwoCut& cut : planner::monotone_two_cuts(target.shape)) cuts.push_back(cut_json(target.shape, cut));
   out["two_cuts"] = cuts;
   std::cout << out.dump(2) << "\n";
   return cli::kExitOk;
