@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/structures.hpp"
+#include "sim/simulator.hpp"
 #include "planner/tcsa_graph.hpp"
 
 namespace mmc::planner {
@@ -14,6 +15,7 @@ struct Frame {
   Configuration config;
   std::vector<ConnectionOption> options;
   std::size_t next = 0;
+  int rejections_in_a_row = 0;
   std::optional<PlanStep> arrival;  // the local plan that led here (none for the start)
 };
 
@@ -63,22 +65,37 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   const auto node_of = [&](const Configuration& c) {
     return graph.find(shapes_of(find_structures(c, sim_params.connection)));
   };
-  const auto start_node = node_of(start);
-  if (!start_node) return done("the initial structures are not a node of the assembly graph");
+  if (!node_of(start)) return done("the initial structures are not a node of the assembly graph");
+  // Let the joins the magnets make anyway happen first.
+  Configuration settled = start;
+  if (options.settle_s > 0.0) {
+    sim::Simulator sim(start, sim_params);
+    sim.advance(options.settle_s);
+    if (sim.shapes() != shapes_of(find_structures(start, sim_params.connection))) {
+      settled = sim.snapshot();
+      result.settle.push_back(Wait{sim.time()});
+    }
+  }
+  result.settled_state = settled;
+  const auto start_node = node_of(settled);
+  if (!start_node) {
+    return done("cubes within magnet reach join into structures outside the assembly graph before any motion");
+  }
   const MultisetFilter in_graph = [&](const PolyominoMultiset& m) { return graph.contains(m); };
 
   std::vector<Frame> stack;
   const auto push = [&](Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params.connection);
     std::vector<ConnectionOption> choices = connection_options(graph, node, config, structures, options.strategy);
-    stack.push_back({std::move(config), std::move(choices), 0, std::move(arrival)});
+    stack.push_back({std::move(config), std::move(choices), 0, 0, std::move(arrival)});
     ++result.n_config;
   };
-  push(start, *start_node, std::nullopt);
+  push(settled, *start_node, std::nullopt);
   while (!stack.empty()) {
     Frame& top = stack.back();
     const TcsaNodeId node = *node_of(top.config);
     if (node == graph.target_node()) {
+      result.motions = result.settle;
       for (const Frame& f : stack) {
         if (!f.arrival) continue;
         result.steps.push_back(*f.arrival);
@@ -89,7 +106,8 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
       return done("");
     }
     if (Clock::now() > deadline) return done("time limit");
-    if (top.next >= top.options.size()) {
+    const bool dead_end = options.dead_end_rejections > 0 && top.rejections_in_a_row >= options.dead_end_rejections;
+    if (top.next >= top.options.size() || dead_end) {
       stack.pop_back();
       continue;
     }
@@ -99,7 +117,13 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
     ++result.local_outcomes[plan.success() ? "success" : plan.failure_reason()];
     if (plan.outcome == LocalOutcome::kTimeout) return done("time limit");
     const auto reached = node_of(plan.final_state);
-    if (!worth_keeping(plan, graph, node, reached)) continue;
+    const bool keep = worth_keeping(plan, graph, node, reached);
+    const bool left_graph = plan.outcome == LocalOutcome::kRejected || plan.outcome == LocalOutcome::kInvalidPolyomino;
+    top.rejections_in_a_row = left_graph ? top.rejections_in_a_row + 1 : 0;
+    if (options.on_local_plan) {
+      options.on_local_plan({stack.size() - 1, top.next - 1, top.options.size(), &option, &plan, keep});
+    }
+    if (!keep) continue;
     Configuration next = plan.final_state;
     push(std::move(next), *reached, PlanStep{option, std::move(plan)});
   }

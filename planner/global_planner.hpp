@@ -13,6 +13,7 @@
 // Deterministic: the search is sequential and every local plan is deterministic, so the same
 // inputs give the same plan (up to where a time limit falls).
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,10 +28,31 @@
 
 namespace mmc::planner {
 
+/// What the search did with one local plan, for progress displays and traces.
+struct SearchEvent {
+  std::size_t depth = 0;      // local plans on the stack below this one
+  std::size_t option = 0;     // index among the options of its configuration
+  std::size_t options = 0;    // how many that configuration has
+  const ConnectionOption* connection = nullptr;
+  const LocalPlan* plan = nullptr;
+  bool kept = false;          // pushed on the stack
+};
+
 struct GlobalPlannerOptions {
   Strategy strategy = Strategy::kMinDist;
   double timeout_s = 600.0;  // wall clock
+  /// Hold the field this long (s) before planning, so that cubes already within magnet reach
+  /// of each other join first: every option would otherwise share those joins, and when they
+  /// leave the assembly graph, every option would fail the same way.
+  double settle_s = 3.0;
+  /// A configuration is abandoned after this many local plans in a row that left the assembly
+  /// graph (0: never). Every structure moves with the field, so when two structures are bound
+  /// to collide wrongly, every option ends the same way; trying them all costs more than
+  /// backtracking. A heuristic beyond the reference planner (see the notes of issue 5).
+  int dead_end_rejections = 0;
   LocalPlannerOptions local;
+  /// Called after every local plan (on the planning thread).
+  std::function<void(const SearchEvent&)> on_local_plan;
 };
 
 /// One kept local plan of the final plan.
@@ -46,8 +68,10 @@ struct GlobalPlan {
   double cost = 0.0;
   int n_local = 0;              // local plans simulated
   int n_config = 0;             // configurations explored
+  std::vector<Motion> settle;   // the wait before the first join (empty when not needed)
+  Configuration settled_state;  // where the first join starts: the start after `settle`
   std::vector<PlanStep> steps;  // the plan stack, first join first
-  std::vector<Motion> motions;  // all steps' motions in order
+  std::vector<Motion> motions;  // everything in order: the settling wait, then each step's motions
   Configuration final_state;
   std::size_t tcsa_nodes = 0;
   std::size_t tcsa_edges = 0;

@@ -53,6 +53,7 @@ mmc_add_test_suite(mmc_sim_tests
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
+    planner/global_planner_test.cpp
     planner/instance_generators_test.cpp
     planner/local_planner_test.cpp
     planner/portable_random_test.cpp

@@ -20,6 +20,8 @@ add_executable(mmc
   mmc/describe_command.cpp
   mmc/simulate_command.cpp
   mmc/connect_command.cpp
+  mmc/plan_command.cpp
+  mmc/recording.cpp
   mmc/generate_command.cpp
   mmc/tcsa_command.cpp
   mmc/render_command.cpp

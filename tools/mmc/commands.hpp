@@ -12,6 +12,7 @@ using Args = std::vector<std::string>;
 int run_describe(const Args& args);
 int run_simulate(const Args& args);
 int run_connect(const Args& args);
+int run_plan(const Args& args);
 int run_generate(const Args& args);
 int run_tcsa(const Args& args);
 int run_render(const Args& args);

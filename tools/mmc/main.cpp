@@ -22,6 +22,7 @@ constexpr Command kCommands[] = {
      mmc::tools::run_describe},
     {"simulate", "run field motions on a configuration in the simulator", mmc::tools::run_simulate},
     {"connect", "plan the join of two faces of two structures (local planner)", mmc::tools::run_connect},
+    {"plan", "plan the assembly of a target polyomino (global planner)", mmc::tools::run_plan},
     {"generate", "random targets, random initial configurations and named shapes as JSON",
      mmc::tools::run_generate},
     {"tcsa", "size of a target's two-cut sub-assembly graph, and its two-cuts",

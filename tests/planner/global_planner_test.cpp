@@ -1,0 +1,133 @@
+// The global planner on small targets. Success is checked from the simulator's own view of the
+// final configuration, not from the planner's claim.
+
+#include "planner/global_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planner/instance_generators.hpp"
+#include "planner/tcsa_graph.hpp"
+#include "sim/simulator.hpp"
+#include "tests/support/shapes.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using testing::empty_workspace;
+using testing::place_shape;
+using testing::shape_from_rows;
+
+constexpr double kR = 0.0005;
+
+Configuration scattered(const Polyomino& target, std::uint64_t seed) {
+  RandomConfigurationOptions o;
+  o.workspace = {50 * kR, 50 * kR};
+  o.cube_radius = kR;
+  o.allow_contacts = false;
+  return random_configuration(target, o, seed);
+}
+
+TEST(GlobalPlanner, AssemblesSmallTargetsAndTheSimulatorAgrees) {
+  const std::vector<Polyomino> targets = {shape_from_rows({"RB"}), shape_from_rows({"R", "B", "R"}),
+                                          shape_from_rows({"R.", "BR"}), shape_from_rows({"RB", "BR"})};
+  for (const Polyomino& target : targets) {
+    const Configuration start = scattered(target, 11);
+    const GlobalPlan plan = plan_global(start, target);
+    ASSERT_TRUE(plan.success) << target.to_ascii() << plan.failure;
+    EXPECT_EQ(plan.steps.size(), target.size() - 1);
+    EXPECT_TRUE(sim::Simulator(plan.final_state).shapes().contains(target)) << target.to_ascii();
+    EXPECT_NEAR(plan.cost, total_cost(plan.motions), 1e-9);
+    EXPECT_GE(plan.n_local, static_cast<int>(plan.steps.size()));
+    EXPECT_GE(plan.n_config, static_cast<int>(plan.steps.size()) + 1);
+    // The plan's motions, replayed join by join from their own start states, end where the
+    // plan says (each join was planned from the snapshot before it).
+    Configuration state = plan.settled_state;
+    for (const PlanStep& step : plan.steps) {
+      EXPECT_TRUE(step.plan.success() || step.plan.outcome != LocalOutcome::kRejected);
+      state = step.plan.final_state;
+    }
+    EXPECT_EQ(state, plan.final_state);
+  }
+}
+
+TEST(GlobalPlanner, FailsAtOnceWhenTheStartIsNotInTheAssemblyGraph) {
+  // The target is a vertical domino; the start holds a horizontal red-blue pair, which no cut
+  // of the target makes.
+  const Polyomino target = shape_from_rows({"R", "B"});
+  Configuration start = empty_workspace(40, 40, kR);
+  start.cubes = place_shape(shape_from_rows({"RB"}), {{20 * kR, 20 * kR}, 0.0}, kR);
+  const GlobalPlan plan = plan_global(start, target);
+  EXPECT_FALSE(plan.success);
+  EXPECT_NE(plan.failure.find("not a node of the assembly graph"), std::string::npos) << plan.failure;
+  EXPECT_EQ(plan.n_local, 0);
+  // And cube counts that cannot make the target say so.
+  Configuration three = start;
+  three.cubes.push_back({CubeType::kRed, {{5 * kR, 5 * kR}, 0.0}, std::nullopt});
+  EXPECT_NE(plan_global(three, target).failure.find("2 red and 1 blue"), std::string::npos);
+}
+
+TEST(GlobalPlanner, HonoursTheTimeLimit) {
+  // Twelve cubes take far longer than 50 ms to assemble.
+  const Polyomino target = random_target(12, 6, 5);
+  GlobalPlannerOptions options;
+  options.timeout_s = 0.05;
+  const GlobalPlan plan = plan_global(scattered(target, 5), target, options);
+  EXPECT_FALSE(plan.success);
+  EXPECT_EQ(plan.failure, "time limit");
+  // A local plan in flight stops at the deadline too; allow one simulator motion of slack.
+  EXPECT_LT(plan.planning_time_s, options.timeout_s + 0.5);
+}
+
+TEST(GlobalPlanner, SameInputSamePlan) {
+  const Polyomino target = shape_from_rows({"R.", "BR"});
+  const Configuration start = scattered(target, 4);
+  GlobalPlannerOptions serial;
+  serial.local.parallel = false;
+  const GlobalPlan a = plan_global(start, target);
+  const GlobalPlan b = plan_global(start, target);
+  const GlobalPlan c = plan_global(start, target, serial);
+  for (const GlobalPlan* p : {&b, &c}) {
+    EXPECT_EQ(p->success, a.success);
+    EXPECT_EQ(p->motions, a.motions);
+    EXPECT_EQ(p->final_state, a.final_state);
+    EXPECT_EQ(p->n_local, a.n_local);
+    EXPECT_EQ(p->n_config, a.n_config);
+  }
+}
+
+TEST(ConnectionOptions, OrderedByEachStrategy) {
+  // Target: an L of three cubes plus a fourth. Workspace: a domino (cubes 0, 1) and two single
+  // cubes at different distances.
+  const Polyomino target = shape_from_rows({"R.", "B.", "RB"});
+  Configuration c = empty_workspace(60, 60, kR);
+  c.cubes = place_shape(shape_from_rows({"R", "B"}), {{30 * kR, 30 * kR}, 0.0}, kR);  // (0,0)B (0,1)R
+  c.cubes.push_back({CubeType::kRed, {{30 * kR, 20 * kR}, 0.0}, std::nullopt});       // 2: 8 r_C below
+  c.cubes.push_back({CubeType::kBlue, {{44 * kR, 30 * kR}, 0.0}, std::nullopt});      // 3: 14 r_C east
+  const TcsaGraph graph(target);
+  const auto structures = find_structures(c);
+  const auto node = graph.find(shapes_of(structures));
+  ASSERT_TRUE(node.has_value());
+  const auto by_distance = connection_options(graph, *node, c, structures, Strategy::kMinDist);
+  ASSERT_FALSE(by_distance.empty());
+  for (std::size_t k = 1; k < by_distance.size(); ++k) EXPECT_LE(by_distance[k - 1].distance, by_distance[k].distance);
+  const auto largest = connection_options(graph, *node, c, structures, Strategy::kGrowLargest);
+  const auto smallest = connection_options(graph, *node, c, structures, Strategy::kGrowSmallest);
+  ASSERT_EQ(largest.size(), by_distance.size());
+  ASSERT_EQ(smallest.size(), by_distance.size());
+  for (std::size_t k = 1; k < largest.size(); ++k) {
+    EXPECT_GE(largest[k - 1].joined_size, largest[k].joined_size);
+    EXPECT_LE(smallest[k - 1].joined_size, smallest[k].joined_size);
+    if (largest[k - 1].joined_size == largest[k].joined_size) {
+      EXPECT_LE(largest[k - 1].distance, largest[k].distance);
+    }
+  }
+  EXPECT_EQ(largest.front().joined_size, 3u);   // domino + a cube
+  EXPECT_EQ(smallest.front().joined_size, 2u);  // the two single cubes
+  // Every option names cubes of the two structures its edge joins, never one structure twice.
+  for (const ConnectionOption& o : by_distance) {
+    EXPECT_NE(structure_of(structures, o.request.cube_a), structure_of(structures, o.request.cube_b));
+  }
+}
+
+}  // namespace
+}  // namespace mmc::planner

@@ -1,0 +1,134 @@
+// mmc plan --target T.json (--config C.json | --random-config SEED --workspace WxH): assemble a
+// target with the global planner.
+
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_io.hpp"
+#include "planner/global_planner.hpp"
+#include "planner/instance_generators.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/mmc/commands.hpp"
+#include "tools/mmc/recording.hpp"
+
+namespace mmc::tools {
+
+nlohmann::json to_json(const planner::LocalPlan& plan);  // connect_command.cpp
+
+namespace {
+
+nlohmann::json plan_json(const planner::GlobalPlan& plan, planner::Strategy strategy) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const planner::PlanStep& s : plan.steps) {
+    const planner::LocalRequest& r = s.option.request;
+    steps.push_back({{"connection",
+                      {{"a", {{"cube", r.cube_a}, {"face", to_string(r.face_a)}}},
+                       {"b", {{"cube", r.cube_b}, {"face", to_string(r.face_b)}}}}},
+                     {"outcome", s.plan.success() ? "success" : s.plan.failure_reason()},
+                     {"motions", mmc::to_json(s.plan.motions)["motions"]},
+                     {"cost", s.plan.cost},
+                     {"planning_time_s", s.plan.stats.wall_time_s}});
+  }
+  nlohmann::json outcomes = nlohmann::json::object();
+  for (const auto& [reason, count] : plan.local_outcomes) outcomes[reason] = count;
+  return {{"success", plan.success},
+          {"failure", plan.success ? nlohmann::json(nullptr) : nlohmann::json(plan.failure)},
+          {"strategy", planner::to_string(strategy)},
+          {"planning_time_s", plan.planning_time_s},
+          {"cost", plan.cost},
+          {"n_local", plan.n_local},
+          {"n_config", plan.n_config},
+          {"n_plan_stack", plan.steps.size()},
+          {"tcsa", {{"nodes", plan.tcsa_nodes}, {"edges", plan.tcsa_edges}}},
+          {"local_outcomes", outcomes},
+          {"motions", mmc::to_json(plan.motions)["motions"]},
+          {"local_plans", steps},
+          {"final", mmc::to_json(plan.final_state)}};
+}
+
+}  // namespace
+
+int run_plan(const Args& args) {
+  cli::ArgParser p("mmc plan", "Plan the field motions that assemble a target polyomino from a configuration "
+                               "(global planner over the two-cut sub-assembly graph).");
+  p.add_option("--target", "T.json", "the target polyomino");
+  p.add_option("--config", "C.json", "the initial configuration (metres, radians)");
+  p.add_option("--random-config", "SEED", "instead of --config: a random initial configuration with this seed");
+  p.add_option("--workspace", "WxH", "workspace of --random-config, in cube radii", "50x50");
+  p.add_option("--cube-radius", "M", "cube radius of --random-config, m", "0.0005");
+  p.add_flag("--contacts", "let --random-config place cubes touching (sub-assemblies at the start)");
+  p.add_option("--strategy", "NAME", "option order: min-dist, grow-largest or grow-smallest", "min-dist");
+  p.add_option("--timeout", "S", "planning time limit, wall-clock seconds", "600");
+  p.add_option("--params", "SIM.json", "simulator parameters");
+  p.add_option("--local-options", "LOCAL.json", "local planner options");
+  p.add_option("--out", "PLAN.json", "write the plan result (ARCHITECTURE §4)");
+  p.add_option("--png", "FINAL.png", "picture of the final configuration");
+  p.add_option("--video", "PLAN.mp4", "video of the whole assembly (.mp4 or .avi)");
+  p.add_option("--speedup", "X", "simulated seconds per video second", "8");
+  p.add_flag("--quiet", "print nothing but errors");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+
+  const Target target = read_target_file(p.get("--target"));
+  if (p.has("--config") == p.has("--random-config")) {
+    throw cli::UsageError("mmc plan: give exactly one of --config and --random-config");
+  }
+  Configuration start;
+  if (p.has("--config")) {
+    start = read_configuration_file(p.get("--config"));
+  } else {
+    const auto [w, h] = cli::parse_size(p.get("--workspace"), "--workspace");
+    const double r = p.get_double("--cube-radius");
+    if (!(r > 0.0)) throw cli::UsageError("mmc plan: --cube-radius must be positive");
+    planner::RandomConfigurationOptions o;
+    o.workspace = {w * r, h * r};
+    o.cube_radius = r;
+    o.allow_contacts = p.flag("--contacts");
+    const long long seed = p.get_int("--random-config");
+    if (seed < 0) throw cli::UsageError("mmc plan: --random-config expects a seed >= 0");
+    start = planner::random_configuration(target.shape, o, static_cast<std::uint64_t>(seed));
+  }
+  planner::GlobalPlannerOptions options;
+  const auto strategy = planner::parse_strategy(p.get("--strategy"));
+  if (!strategy) throw cli::UsageError("mmc plan: unknown --strategy \"" + p.get("--strategy") + "\"");
+  options.strategy = *strategy;
+  options.timeout_s = p.get_double("--timeout");
+  if (!(options.timeout_s > 0.0)) throw cli::UsageError("mmc plan: --timeout must be positive");
+  if (p.has("--local-options")) options.local = planner::read_local_planner_options_file(p.get("--local-options"));
+  const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
+  const double speedup = p.get_double("--speedup");
+  if (!(speedup > 0.0)) throw cli::UsageError("mmc plan: --speedup must be positive");
+  const bool quiet = p.flag("--quiet");
+  if (!quiet) {
+    options.on_local_plan = [](const planner::SearchEvent& e) {
+      std::fprintf(stderr, "  depth %zu  option %zu/%zu  %s  cost %.1f  %.0f ms%s\n", e.depth, e.option + 1, e.options,
+                   e.plan->success() ? "success" : e.plan->failure_reason().c_str(), e.plan->cost,
+                   e.plan->stats.wall_time_s * 1e3, e.kept ? "  (kept)" : "");
+    };
+  }
+
+  const planner::GlobalPlan plan = planner::plan_global(start, target.shape, options, params);
+  if (p.has("--out")) write_json_file(p.get("--out"), plan_json(plan, options.strategy));
+  const std::string title = target.name.empty() ? p.get("--target") : target.name;
+  if (p.has("--png")) write_picture(p.get("--png"), plan.final_state, title, plan.cost);
+  if (p.has("--video")) {
+    // Each join replays from the snapshot it was planned from, so the video is the plan.
+    RunRecorder recorder(std::filesystem::path(p.get("--video")), start.workspace, speedup, title);
+    recorder.replay(start, plan.settle, params);
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+      const planner::PlanStep& s = plan.steps[k];
+      const Configuration& from = k == 0 ? plan.settled_state : plan.steps[k - 1].plan.final_state;
+      recorder.replay(from, s.plan.motions, params, {s.option.request.cube_a, s.option.request.cube_b});
+    }
+    recorder.finish();
+  }
+  if (!quiet) {
+    std::printf("%s  %zu cubes  planning %.2f s  cost %.1f rad  n_local %d  n_config %d  stack %zu\n",
+                plan.success ? "success" : ("failure: " + plan.failure).c_str(), start.cubes.size(), plan.planning_time_s,
+                plan.cost, plan.n_local, plan.n_config, plan.steps.size());
+  }
+  return plan.success ? cli::kExitOk : cli::kExitFailure;
+}
+
+}  // namespace mmc::tools
