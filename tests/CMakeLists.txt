@@ -65,6 +65,7 @@ mmc_add_test_suite(mmc_planner_tests
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/describe_test.cpp
+    tools/plan_commands_test.cpp
     tools/planner_commands_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_core nlohmann_json::nlohmann_json)
+  LIBS mmc_core nlohmann_json::nlohmann_json ${OpenCV_LIBS})

@@ -1,0 +1,96 @@
+// `mmc connect` and `mmc plan` end to end: plan files, pictures and videos.
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/json_io.hpp"
+#include "core/structures.hpp"
+#include "tests/support/mmc_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace mmc {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::run_mmc;
+
+const std::filesystem::path kExamples = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples";
+
+nlohmann::json read_json(const std::filesystem::path& p) { return read_json_file(p); }
+
+int video_frames(const std::filesystem::path& p) {
+  cv::VideoCapture video(p.string());
+  int frames = 0;
+  for (cv::Mat frame; video.read(frame);) ++frames;
+  return frames;
+}
+
+TEST(MmcConnect, JoinsTheExamplePairAndWritesPlanPictureAndVideo) {
+  testing::TempDir dir;
+  const auto config = kExamples / "configurations/two_cubes.json";
+  const auto r = run_mmc({"connect", "--config", config.string(), "--a", "0:E", "--b", "1:W", "--out",
+                          (dir.path() / "plan.json").string(), "--png", (dir.path() / "final.png").string(), "--video",
+                          (dir.path() / "plan.mp4").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("success"));
+  const nlohmann::json plan = read_json(dir.path() / "plan.json");
+  for (const char* key : {"success", "failure", "cost", "planning_time_s", "motions", "final"}) EXPECT_TRUE(plan.contains(key)) << key;
+  EXPECT_EQ(plan["success"], true);
+  EXPECT_TRUE(plan["failure"].is_null());
+  const Configuration final_state = configuration_from_json(JsonReader(plan["final"], "plan.json"));
+  const auto connections = find_connections(final_state);
+  EXPECT_NE(std::find(connections.begin(), connections.end(), Connection{0, Face::kEast, 1}), connections.end());
+  EXPECT_EQ(cv::imread((dir.path() / "final.png").string()).cols, 1000);
+  EXPECT_GT(video_frames(dir.path() / "plan.mp4"), 30);
+}
+
+TEST(MmcConnect, ImpossibleJoinsAndBadFacesAreReported) {
+  const auto config = (kExamples / "configurations/two_cubes.json").string();
+  const auto north = run_mmc({"connect", "--config", config, "--a", "0:N", "--b", "1:N"});
+  EXPECT_EQ(north.exit_code, 1);
+  EXPECT_THAT(north.out, HasSubstr("impossible: faces not opposite"));
+  EXPECT_EQ(run_mmc({"connect", "--config", config, "--a", "0:X", "--b", "1:W"}).exit_code, 2);
+  const auto range = run_mmc({"connect", "--config", config, "--a", "5:E", "--b", "1:W"});
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_THAT(range.err, HasSubstr("names cube 5, but the configuration has 2 cubes"));
+}
+
+TEST(MmcPlan, AssemblesTheReadmeExampleEndToEnd) {
+  testing::TempDir dir;
+  const auto r = run_mmc({"plan", "--target", (kExamples / "targets/l_tetromino.json").string(), "--random-config", "3",
+                          "--workspace", "50x50", "--out", (dir.path() / "plan.json").string(), "--png",
+                          (dir.path() / "final.png").string(), "--video", (dir.path() / "plan.mp4").string(),
+                          "--speedup", "16"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json plan = read_json(dir.path() / "plan.json");
+  for (const char* key : {"success", "failure", "planning_time_s", "cost", "n_local", "n_config", "n_plan_stack",
+                          "motions", "local_plans", "final"}) {
+    EXPECT_TRUE(plan.contains(key)) << key;
+  }
+  EXPECT_EQ(plan["success"], true);
+  // At most three joins; fewer when magnets join two structures on the way.
+  EXPECT_GE(plan["n_plan_stack"].get<int>(), 1);
+  EXPECT_LE(plan["n_plan_stack"].get<int>(), 3);
+  EXPECT_EQ(plan["local_plans"].size(), plan["n_plan_stack"].get<std::size_t>());
+  const Configuration final_state = configuration_from_json(JsonReader(plan["final"], "plan.json"));
+  const Target target = read_target_file(kExamples / "targets/l_tetromino.json");
+  EXPECT_TRUE(shapes_of(find_structures(final_state)).contains(target.shape));
+  EXPECT_GT(video_frames(dir.path() / "plan.mp4"), 30);
+  EXPECT_FALSE(plan["motions"].empty());
+}
+
+TEST(MmcPlan, UsageErrors) {
+  const auto target = (kExamples / "targets/l_tetromino.json").string();
+  EXPECT_EQ(run_mmc({"plan", "--target", target}).exit_code, 2);  // neither --config nor --random-config
+  EXPECT_THAT(run_mmc({"plan", "--target", target, "--random-config", "1", "--strategy", "fastest"}).err,
+              HasSubstr("unknown --strategy \"fastest\""));
+  EXPECT_EQ(run_mmc({"plan", "--target", target, "--random-config", "1", "--workspace", "50"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace mmc
