@@ -91,7 +91,6 @@ const CoilOutput& CoilController::step(double now) {
   output_.current = next;
   output_.field = model_.field(next);
   output_.faults |= latched_;
-  if (inhibited_) output_.faults |= fault::kLink;
   if (derating.minCoeff() < 1.0) output_.faults |= fault::kDerated;
   if (rejected_) output_.faults |= fault::kRejected;
   for (int k = 0; k < kChannels; ++k) output_.temperature(k) = thermal_[k].temperature();

@@ -5,8 +5,8 @@
 //   1. thermal estimate of each coil from the output it held since the last step;
 //   2. watchdog: no accepted command for watchdog_timeout → latch fault::kWatchdog;
 //      a coil at its trip temperature → latch fault::kOvertemp;
-//   3. target: zero current while a fault is latched, while inhibited (no link yet), after
-//      shut_down() or before the first command; otherwise the commanded field, saturated
+//   3. target: zero current while a fault is latched, while inhibited (no link, or the device
+//      reports its own fault), after shut_down() or before the first command; otherwise the commanded field, saturated
 //      into the limits with the coils' thermal derating (current_limits.hpp: the field keeps
 //      its direction and only shrinks);
 //   4. rate limit from the previous output toward the target (max_rate_k per second, never
@@ -47,8 +47,8 @@ struct CoilOutput {
   Vec3 current = Vec3::Zero();      // A, the set-point
   Vec3 field = Vec3::Zero();        // T, the model's field at `current`
   double scale = 1.0;               // applied to the requested field (1: not saturated)
-  std::uint32_t faults = 0;         // latched faults plus kLink (inhibited), kDerated,
-                                    // kSaturated and kRejected of this step
+  std::uint32_t faults = 0;         // latched faults plus kDerated, kSaturated and kRejected
+                                    // of this step
   Vec3 temperature = Vec3::Zero();  // °C, estimated
   Vec3 derating = Vec3::Ones();     // factor on each channel's current limit
   bool saturated() const;
@@ -66,7 +66,8 @@ class CoilController {
   /// Advances to `now` and returns the new output (see the steps above).
   const CoilOutput& step(double now);
 
-  /// Holds the target at zero without latching (the backend has no link yet).
+  /// Holds the target at zero without latching (no link; the device has latched a fault of
+  /// its own and waits for a reset).
   void set_inhibited(bool inhibited) { inhibited_ = inhibited; }
   /// Latches faults from outside (fault::kLink on a lost link, device faults).
   void latch(std::uint32_t faults) { latched_ |= faults & fault::kLatching; }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 namespace mmc::coil {

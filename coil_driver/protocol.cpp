@@ -212,9 +212,14 @@ std::int32_t to_int32(double v) {
 
 }  // namespace
 
-std::int32_t to_microamps(double amperes) { return to_int32(std::trunc(amperes * 1e6)); }
-double from_microamps(std::int32_t microamps) { return microamps * 1e-6; }
+std::int32_t to_microamps(double amperes) {
+  std::int32_t n = to_int32(std::trunc(amperes * 1e6));
+  // The product may round up to the next integer; step back so the result never grows.
+  if (std::abs(from_microamps(n)) > std::abs(amperes)) n += n > 0 ? -1 : 1;
+  return n;
+}
+double from_microamps(std::int32_t microamps) { return microamps / 1e6; }
 std::int32_t to_millicelsius(double celsius) { return to_int32(std::round(celsius * 1e3)); }
-double from_millicelsius(std::int32_t millicelsius) { return millicelsius * 1e-3; }
+double from_millicelsius(std::int32_t millicelsius) { return millicelsius / 1e3; }
 
 }  // namespace mmc::coil::protocol

@@ -47,7 +47,9 @@ std::variant<ByteStream, std::string> open_serial_port(const std::string& device
   cfmakeraw(&tio);
   tio.c_cflag |= CLOCAL | CREAD;
   tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | CRTSCTS);
-  tio.c_cc[VMIN] = 0;
+  // VMIN 1 with O_NONBLOCK: "no data" reads as EAGAIN. (With VMIN 0 a terminal reads 0 bytes,
+  // which could not be told apart from the end of file of a vanished device.)
+  tio.c_cc[VMIN] = 1;
   tio.c_cc[VTIME] = 0;
   if (cfsetispeed(&tio, *speed) != 0 || cfsetospeed(&tio, *speed) != 0) return fail("cannot set the baud rate");
   if (tcsetattr(fd, TCSANOW, &tio) != 0) return fail("cannot configure the line");

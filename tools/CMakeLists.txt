@@ -14,10 +14,18 @@ add_library(mmc_node node/node_loop.cpp node/stop_signal.cpp)
 target_include_directories(mmc_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_node PUBLIC mmc_lcm_types)
 
+# The coil driver LCM node: the library's controller and backends wired to MMC_* channels.
+add_library(mmc_coil_node coil_node/coil_messages.cpp coil_node/coil_node.cpp)
+target_include_directories(mmc_coil_node PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_coil_node PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_node)
+
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
   mmc/main.cpp
+  mmc/coil_calibrate_command.cpp
+  mmc/coil_driver_command.cpp
+  mmc/coil_emulator_command.cpp
   mmc/describe_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_coil_node)

@@ -10,5 +10,8 @@ namespace mmc::tools {
 using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
+int run_coil_driver(const Args& args);
+int run_coil_emulator(const Args& args);
+int run_calibrate_coils(const Args& args);
 
 }  // namespace mmc::tools

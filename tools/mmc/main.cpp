@@ -20,6 +20,9 @@ struct Command {
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
+    {"coil-driver", "LCM node: field commands to safe coil currents", mmc::tools::run_coil_driver},
+    {"coil-emulator", "emulate the coil amplifier firmware on a pseudo-terminal", mmc::tools::run_coil_emulator},
+    {"calibrate-coils", "fit the coil field model to recorded samples", mmc::tools::run_calibrate_coils},
 };
 
 void print_usage(std::ostream& out) {

@@ -1,0 +1,62 @@
+// mmc calibrate-coils samples.csv: least-squares fit of the field model B = M·I + b0.
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "coil_driver/calibration_file.hpp"
+#include "coil_driver/calibration_fit.hpp"
+#include "core/json_reader.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/mmc/commands.hpp"
+
+namespace mmc::tools {
+namespace {
+
+std::string fit_text(const coil::CalibrationFit& fit) {
+  std::ostringstream s;
+  char line[200];
+  s << "actuation matrix M (mT/A), rows x y z:\n";
+  for (int r = 0; r < 3; ++r) {
+    std::snprintf(line, sizeof line, "  %10.5f %10.5f %10.5f\n", fit.actuation(r, 0) * 1e3,
+                  fit.actuation(r, 1) * 1e3, fit.actuation(r, 2) * 1e3);
+    s << line;
+  }
+  std::snprintf(line, sizeof line, "offset b0 (uT): %.3f %.3f %.3f\n", fit.offset(0) * 1e6,
+                fit.offset(1) * 1e6, fit.offset(2) * 1e6);
+  s << line;
+  std::snprintf(line, sizeof line, "condition number of M: %.3g\n", fit.condition_number);
+  s << line;
+  std::snprintf(line, sizeof line,
+                "residuals over %zu samples (uT): rms x %.3f, y %.3f, z %.3f; largest %.3f\n",
+                fit.residuals.size(), fit.rms_residual(0) * 1e6, fit.rms_residual(1) * 1e6,
+                fit.rms_residual(2) * 1e6, fit.max_residual * 1e6);
+  s << line;
+  return s.str();
+}
+
+}  // namespace
+
+int run_calibrate_coils(const Args& args) {
+  cli::ArgParser p("mmc calibrate-coils",
+                   "Fit the coil field model B = M*I + b0 (M in T/A, b0 in T) by least squares "
+                   "to recorded samples of coil currents and magnetometer readings, and report "
+                   "the residuals.");
+  p.add_positional("SAMPLES.csv", "samples with the header ix,iy,iz,bx,by,bz (amperes, tesla)");
+  p.add_option("--out", "CALIBRATION.json", "write the fit as a calibration file for coils.json");
+  p.add_flag("--json", "print the calibration JSON instead of text");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+  const coil::CalibrationFit fit = coil::fit_calibration(coil::read_calibration_csv(p.positional("SAMPLES.csv")));
+  const nlohmann::json out = coil::calibration_json(fit);
+  if (p.has("--out")) write_json_file(p.get("--out"), out);
+  if (p.flag("--json")) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << fit_text(fit);
+  }
+  return cli::kExitOk;
+}
+
+}  // namespace mmc::tools

@@ -1,0 +1,32 @@
+// mmc coil-driver --config coils.json: the coil driver LCM node.
+
+#include <iostream>
+
+#include "coil_driver/coil_config.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/coil_node/coil_node.hpp"
+#include "tools/mmc/commands.hpp"
+
+namespace mmc::tools {
+
+int run_coil_driver(const Args& args) {
+  cli::ArgParser p("mmc coil-driver",
+                   "Drive the coils from field commands: subscribes MMC_FIELD_CMD and "
+                   "MMC_COIL_RESET, publishes MMC_COIL_CMD set-points and MMC_COIL_STATUS, "
+                   "through the backend of the configuration (serial, emulator or sim). "
+                   "SIGINT/SIGTERM ramps the currents to zero before exit.");
+  p.add_option("--config", "COILS.json", "coil driver configuration (see tools/examples/coils/)");
+  p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
+  p.set_epilog(
+      "Safety: currents never exceed the per-coil or total power limits (a request that would\n"
+      "is scaled down, keeping the field direction), change no faster than the supply allows,\n"
+      "and ramp to zero when field commands stop for watchdog_timeout; latched faults need a\n"
+      "coil_reset_t on MMC_COIL_RESET. Exit 1 when a stop could not confirm zero current.");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+  if (!p.has("--config")) throw cli::UsageError("mmc coil-driver: --config COILS.json is required");
+  const coil::CoilDriverConfig config = coil::read_coil_driver_config(p.get("--config"));
+  return coil_node::run_coil_node(config, p.get("--lcm-url"), std::cerr) == 0 ? cli::kExitOk
+                                                                             : cli::kExitFailure;
+}
+
+}  // namespace mmc::tools
