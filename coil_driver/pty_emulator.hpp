@@ -20,8 +20,10 @@ class PtyEmulator {
   /// Blocks until the host sends something or `timeout_ms` passes.
   void wait(int timeout_ms) { terminal_.master().wait_readable(timeout_ms); }
 
-  /// The path a host opens.
+  /// The path a host opens (the link, when there is one).
   std::string device_path() const { return terminal_.device_path(); }
+  /// The terminal device itself (/dev/pts/N).
+  const std::string& terminal_path() const { return terminal_.slave_path(); }
   const FirmwareEmulator& device() const { return device_; }
 
  private:

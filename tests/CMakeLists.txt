@@ -45,12 +45,14 @@ mmc_add_test_suite(mmc_tools_tests
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES
     coil_driver/calibration_test.cpp
+    coil_driver/coil_cli_test.cpp
     coil_driver/coil_config_test.cpp
     coil_driver/coil_controller_test.cpp
+    coil_driver/coil_node_test.cpp
     coil_driver/current_limits_test.cpp
     coil_driver/field_command_test.cpp
     coil_driver/field_model_test.cpp
     coil_driver/firmware_emulator_test.cpp
     coil_driver/firmware_link_test.cpp
     coil_driver/protocol_test.cpp
-  LIBS mmc_coil_driver nlohmann_json::nlohmann_json)
+  LIBS mmc_coil_driver mmc_lcm_bridge nlohmann_json::nlohmann_json)

@@ -46,7 +46,9 @@ int run_coil_emulator(const Args& args) {
 
   node::StopSignal stop;
   coil::PtyEmulator emulator(settings, p.has("--link") ? p.get("--link") : "", monotonic_seconds());
-  std::cout << "coil emulator on " << emulator.device_path() << std::endl;
+  std::cout << "coil emulator on " << emulator.terminal_path();
+  if (p.has("--link")) std::cout << " (link " << p.get("--link") << ")";
+  std::cout << std::endl;
   std::uint32_t faults = 0;
   while (stop.poll() == 0) {
     emulator.wait(1);
