@@ -116,15 +116,6 @@ BackendConfig read_backend(const JsonReader& j) {
 
 }  // namespace
 
-std::string_view to_string(BackendKind kind) {
-  switch (kind) {
-    case BackendKind::kSerial: return "serial";
-    case BackendKind::kEmulator: return "emulator";
-    case BackendKind::kSim: return "sim";
-  }
-  return "?";
-}
-
 CoilDriverConfig read_coil_driver_config(const std::filesystem::path& path) {
   const nlohmann::json doc = read_json_file(path);
   const JsonReader root(doc, path.string());

@@ -33,7 +33,6 @@
 // errors name the file and JSON path.
 
 #include <filesystem>
-#include <string_view>
 
 #include "coil_driver/coil_controller.hpp"
 #include "coil_driver/field_model.hpp"
@@ -43,7 +42,6 @@
 namespace mmc::coil {
 
 enum class BackendKind { kSerial, kEmulator, kSim };
-std::string_view to_string(BackendKind kind);  // "serial", "emulator", "sim"
 
 struct BackendConfig {
   BackendKind kind = BackendKind::kSim;

@@ -60,11 +60,9 @@ class FirmwareLink {
   /// The latest telemetry of this connection (none before the first, and after a loss).
   const std::optional<DeviceTelemetry>& telemetry() const { return telemetry_; }
   const std::optional<protocol::Version>& version() const { return version_; }
-  std::uint32_t last_sent_seq() const { return tx_seq_ - 1; }
   const LinkCounters& counters() const { return counters_; }
   /// Why the link is not up (empty while it is).
   const std::string& problem() const { return problem_; }
-  const LinkSettings& settings() const { return settings_; }
 
  private:
   enum class State { kClosed, kHandshake, kUp };

@@ -25,7 +25,6 @@ class Watchdog {
     tripped_ = false;
     armed_ = false;
   }
-  double timeout() const { return timeout_; }
 
  private:
   double timeout_;

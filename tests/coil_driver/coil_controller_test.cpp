@@ -215,13 +215,19 @@ TEST(CoilController, NoWatchdogBeforeTheFirstCommand) {
   EXPECT_EQ(controller.output().current, Vec3::Zero());
 }
 
+// A controller on the diagonal model (1 mT/A) whose x coil heats as `thermal` says, with the
+// power limit out of the way so only the thermal limits act.
+CoilController with_x_coil(const ThermalParams& thermal) {
+  ControllerSettings settings = testing::lab_settings();
+  settings.limits.max_power = 1000.0;
+  settings.thermal[0] = thermal;
+  return CoilController(testing::diagonal_model(), settings, 0.0);
+}
+
 TEST(CoilController, ThermalDeratingSettlesBetweenDerateAndTrip) {
   // A 1.5 ohm coil at 2 K/W from 25 °C: at 5 A it would reach 100 °C. Derating from 60 °C to
   // 0 at 80 °C balances where 25 + 3·(5·(80 − T)/20)² = T: T = 65.33 °C, I = 3.667 A.
-  ControllerSettings settings = testing::lab_settings();
-  settings.limits.max_power = 1000.0;
-  settings.thermal[0] = {25.0, 1.0, 2.0, 60.0, 80.0};
-  CoilController controller(testing::diagonal_model(), settings, 0.0);
+  CoilController controller = with_x_coil({25.0, 1.0, 2.0, 60.0, 80.0});
   double now = 0.0;
   int derated_steps = 0;
   for (int i = 0; i < 3000; ++i) {
@@ -241,10 +247,7 @@ TEST(CoilController, ThermalDeratingSettlesBetweenDerateAndTrip) {
 TEST(CoilController, HeatingFasterThanDeratingTripsAndLatchesUntilCool) {
   // 1000 K/W: one 10 ms step at full current heats the coil by tens of kelvin, faster than
   // derating can follow: the trip is the backstop.
-  ControllerSettings settings = testing::lab_settings();
-  settings.limits.max_power = 1000.0;
-  settings.thermal[0] = {25.0, 10.0, 1000.0, 60.0, 80.0};
-  CoilController controller(testing::diagonal_model(), settings, 0.0);
+  CoilController controller = with_x_coil({25.0, 10.0, 1000.0, 60.0, 80.0});
   double now = 0.0;
   bool tripped = false;
   for (int i = 0; i < 20 && !tripped; ++i) {

@@ -19,6 +19,7 @@
 #include <mmc/coil_reset_t.hpp>
 #include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
+#include <mmc/heartbeat_t.hpp>
 #include <nlohmann/json.hpp>
 
 #include "coil_driver/coil_config.hpp"
@@ -76,7 +77,11 @@ std::filesystem::path write_config(const std::filesystem::path& dir, const nlohm
 // The test's side of the bus: publishes field commands, collects what the node says.
 class Bus {
  public:
-  Bus() : lcm_(mmc::testing::kTestLcmUrl), cmds_(lcm_, "MMC_COIL_CMD"), statuses_(lcm_, "MMC_COIL_STATUS") {}
+  Bus()
+      : lcm_(mmc::testing::kTestLcmUrl),
+        cmds_(lcm_, "MMC_COIL_CMD"),
+        statuses_(lcm_, "MMC_COIL_STATUS"),
+        heartbeats_(lcm_, "MMC_HEARTBEAT") {}
 
   void command(const FieldCommand& c) {
     field_cmd_t m;
@@ -111,12 +116,14 @@ class Bus {
   }
   const std::vector<coil_cmd_t>& cmds() const { return cmds_.messages(); }
   const std::vector<coil_status_t>& statuses() const { return statuses_.messages(); }
+  const std::vector<heartbeat_t>& heartbeats() const { return heartbeats_.messages(); }
   std::int64_t last_sent_seq() const { return seq_ - 1; }
 
  private:
   lcm::LCM lcm_;
   lcm_bridge::Inbox<coil_cmd_t> cmds_;
   lcm_bridge::Inbox<coil_status_t> statuses_;
+  lcm_bridge::Inbox<heartbeat_t> heartbeats_;
   std::int64_t seq_ = 0;
 };
 
@@ -212,6 +219,11 @@ int sim_backend_watchdog_reset_and_sigint() {
            at(Vec3::Zero())();
   };
   check.expect(bus.spin_until(watchdog, nullptr), "no watchdog fault after commands stopped");
+  const auto alarmed = [&] {
+    return !bus.heartbeats().empty() && bus.heartbeats().back().node == "coil-driver" &&
+           bus.heartbeats().back().status == heartbeat_t::STATUS_ERROR;
+  };
+  check.expect(bus.spin_until(alarmed, nullptr), "the heartbeat does not report the latched fault");
   // Latched: commands are refused and counted until a reset.
   const auto refused = [&] { return !bus.statuses().empty() && bus.statuses().back().commands_rejected > 0; };
   check.expect(bus.spin_until(refused, &kCommand), "commands were not refused while latched");

@@ -8,6 +8,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/coil_reset_t.hpp>
 #include <mmc/coil_status_t.hpp>
+#include <mmc/heartbeat_t.hpp>
 
 #include "coil_driver/coil_backend.hpp"
 #include "coil_driver/coil_controller.hpp"
@@ -68,6 +69,7 @@ class CoilDriverNode {
     if (reading_.link_ok != link_was_ok_) {
       if (reading_.link_ok) log_ << "coil-driver: " << backend_->name() << " link up" << std::endl;
       link_was_ok_ = reading_.link_ok;
+      ever_connected_ = ever_connected_ || reading_.link_ok;
     }
     controller_.set_inhibited(!reading_.link_ok || (reading_.device_faults & coil::fault::kLatching) != 0);
     if (out.faults != faults_logged_) {
@@ -76,6 +78,18 @@ class CoilDriverNode {
     }
     const coil_cmd_t setpoints = to_lcm(out, field_cmd_seq_, {node::now_utime(), cmd_seq_.next()});
     lcm_.publish("MMC_COIL_CMD", &setpoints);
+  }
+
+  /// The heartbeat's view: an error while a fault is latched, a warning without a link.
+  void report_health(node::NodeLoop& loop) const {
+    const std::uint32_t latched = controller_.latched_faults() | (reading_.device_faults & coil::fault::kLatching);
+    if (latched != 0) {
+      loop.set_status(heartbeat_t::STATUS_ERROR, "latched: " + coil::fault::describe(latched));
+    } else if (!reading_.link_ok) {
+      loop.set_status(heartbeat_t::STATUS_WARN, reading_.problem);
+    } else {
+      loop.set_status(heartbeat_t::STATUS_OK, "");
+    }
   }
 
   void publish_status() {
@@ -105,10 +119,12 @@ class CoilDriverNode {
     log_ << "coil-driver: stopping: ramping the coils to zero" << std::endl;
   }
 
-  /// During shut-down: the set-point is zero and the device confirms it.
+  /// During shut-down: the set-point is zero and the device confirms it (or never had a link
+  /// in this run, so never got a set-point from us).
   bool at_zero() const {
-    return controller_.output().current.isZero(0.0) && reading_.current &&
-           reading_.current->cwiseAbs().maxCoeff() <= config_.zero_current_tolerance;
+    if (!controller_.output().current.isZero(0.0)) return false;
+    if (!ever_connected_) return true;
+    return reading_.current && reading_.current->cwiseAbs().maxCoeff() <= config_.zero_current_tolerance;
   }
   bool shutdown_overdue() const { return monotonic_seconds() > shutdown_deadline_; }
 
@@ -125,6 +141,7 @@ class CoilDriverNode {
   std::int64_t rejected_ = 0;
   std::string refusal_;
   bool link_was_ok_ = false;
+  bool ever_connected_ = false;
   std::uint32_t faults_logged_ = 0;
   double shutdown_deadline_ = 0.0;
 };
@@ -145,6 +162,7 @@ int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_u
   bool confirmed = false;
   loop.every(config.tick_period, [&] {
     driver.tick();
+    driver.report_health(loop);
     if (!stopping) return;
     confirmed = driver.at_zero();
     if (confirmed || driver.shutdown_overdue()) loop.request_stop();

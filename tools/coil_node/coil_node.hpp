@@ -8,7 +8,8 @@
 //
 // On SIGINT or SIGTERM it stops taking commands, ramps the currents to zero at the rate limit,
 // waits until the device reports them below zero_current_tolerance (at most shutdown_timeout)
-// and exits 0 — or 1 when the device never confirmed zero (its own watchdog then takes over).
+// and exits 0 — or 1 when a device that was reached never confirmed zero (its own watchdog
+// then takes over).
 // Further signals during the ramp are ignored: the ramp always completes.
 
 #include <ostream>

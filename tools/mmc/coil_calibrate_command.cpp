@@ -41,9 +41,13 @@ std::string fit_text(const coil::CalibrationFit& fit) {
 
 int run_calibrate_coils(const Args& args) {
   cli::ArgParser p("mmc calibrate-coils",
-                   "Fit the coil field model B = M*I + b0 (M in T/A, b0 in T) by least squares "
-                   "to recorded samples of coil currents and magnetometer readings, and report "
-                   "the residuals.");
+                   "Fit the coil field model B = M*I + b0 (T/A, T) by least squares to recorded "
+                   "current and magnetometer samples; report the residuals.");
+  p.set_epilog(
+      "SAMPLES.csv: one sample a line, the currents applied and the magnetometer reading at the\n"
+      "workspace centre; lines starting with # are comments. Vary every coil on its own and\n"
+      "together; at least 4 samples, better dozens. The calibration file goes into coils.json as\n"
+      "\"field_model\": {\"calibration\": \"calibration.json\"}.");
   p.add_positional("SAMPLES.csv", "samples with the header ix,iy,iz,bx,by,bz (amperes, tesla)");
   p.add_option("--out", "CALIBRATION.json", "write the fit as a calibration file for coils.json");
   p.add_flag("--json", "print the calibration JSON instead of text");
