@@ -36,7 +36,6 @@ class CoilDriverNode {
         backend_(coil::make_backend(config, monotonic_seconds())) {}
 
   void on_field_command(const field_cmd_t& message) {
-    field_cmd_seq_ = message.seq;
     auto command = field_command_from_lcm(message);
     std::optional<std::string> refusal;
     if (auto* why = std::get_if<std::string>(&command)) {
@@ -44,16 +43,23 @@ class CoilDriverNode {
     } else {
       refusal = controller_.command(std::get<coil::FieldCommand>(command), monotonic_seconds());
     }
-    if (!refusal) return;
+    if (!refusal) {
+      field_cmd_seq_ = message.seq;
+      refusal_.clear();
+      return;
+    }
     ++rejected_;
-    if (*refusal != refusal_) log_ << "coil-driver: field command " << message.seq << " refused: " << *refusal << std::endl;
     refusal_ = *refusal;
+    if (refusal_ == logged_refusal_) return;  // one line per reason, not one per message
+    log_ << "coil-driver: field command " << message.seq << " refused: " << refusal_ << std::endl;
+    logged_refusal_ = refusal_;
   }
 
   void on_reset(const coil_reset_t& message) {
     const bool clear = controller_.reset();
     backend_->reset_faults();
     refusal_.clear();
+    logged_refusal_.clear();
     log_ << "coil-driver: reset by " << (message.requested_by.empty() ? "?" : message.requested_by)
          << (clear ? ": faults cleared" : ": coils still hot, overtemp stays latched") << std::endl;
   }
@@ -139,7 +145,8 @@ class CoilDriverNode {
   node::Sequence status_seq_;
   std::int64_t field_cmd_seq_ = -1;
   std::int64_t rejected_ = 0;
-  std::string refusal_;
+  std::string refusal_;         // why the latest field command was refused (empty: accepted)
+  std::string logged_refusal_;
   bool link_was_ok_ = false;
   bool ever_connected_ = false;
   std::uint32_t faults_logged_ = 0;
