@@ -6,9 +6,9 @@
 //   2. watchdog: no accepted command for watchdog_timeout → latch fault::kWatchdog;
 //      a coil at its trip temperature → latch fault::kOvertemp;
 //   3. target: zero current while a fault is latched, while inhibited (no link, or the device
-//      reports its own fault), after shut_down() or before the first command; otherwise the commanded field, saturated
-//      into the limits with the coils' thermal derating (current_limits.hpp: the field keeps
-//      its direction and only shrinks);
+//      reports its own fault), after shut_down() or before the first command; otherwise the
+//      commanded field, saturated into the limits with the coils' thermal derating
+//      (current_limits.hpp: the field keeps its direction and only shrinks);
 //   4. rate limit from the previous output toward the target (max_rate_k per second, never
 //      covering more than max_step seconds in one step, however late the step comes);
 //   5. a final guard: an output that breaks the hard current or power limit or the rate limit

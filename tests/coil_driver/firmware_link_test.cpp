@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "coil_driver/coil_backend.hpp"
+#include "coil_driver/coil_config.hpp"
 #include "coil_driver/faults.hpp"
 #include "coil_driver/firmware_link.hpp"
 #include "coil_driver/pty_emulator.hpp"
@@ -93,6 +95,27 @@ TEST(FirmwareLink, ASilentDeviceCountsAsLost) {
   ASSERT_TRUE(pump_until(nullptr, link, [&] { return lost; }, 10.0,
                          [&](LinkEvent e) { lost = lost || e == LinkEvent::kLost; }));
   EXPECT_THAT(link.problem(), HasSubstr("no answer from the device"));
+}
+
+TEST(CoilBackend, EmulatorBackendRunsTheWholeProtocolInProcess) {
+  const CoilDriverConfig config =
+      read_coil_driver_config(std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/coils/coils.json");
+  const auto backend = make_backend(config, seconds_now());
+  EXPECT_EQ(backend->name(), "emulator");
+  const Vec3 setpoint(-1.0, 0.5, 2.0);
+  BackendReading reading;
+  const double deadline = seconds_now() + 10.0;
+  while (seconds_now() < deadline) {
+    reading = backend->exchange(setpoint, seconds_now());
+    if (reading.current && (*reading.current - setpoint).cwiseAbs().maxCoeff() < 2e-6) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_TRUE(reading.link_ok) << reading.problem;
+  ASSERT_TRUE(reading.current);
+  EXPECT_LT((*reading.current - setpoint).cwiseAbs().maxCoeff(), 2e-6);
+  ASSERT_TRUE(reading.temperature);
+  EXPECT_NEAR(reading.temperature->x(), 25.0, 0.1);
+  EXPECT_GT(reading.last_seq_seen, 0);
 }
 
 TEST(FirmwareLink, MissingDeviceIsNamed) {
