@@ -16,5 +16,8 @@ int run_plan(const Args& args);
 int run_generate(const Args& args);
 int run_tcsa(const Args& args);
 int run_render(const Args& args);
+int run_coil_driver(const Args& args);
+int run_coil_emulator(const Args& args);
+int run_calibrate_coils(const Args& args);
 
 }  // namespace mmc::tools

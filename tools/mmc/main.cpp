@@ -28,6 +28,9 @@ constexpr Command kCommands[] = {
     {"tcsa", "size of a target's two-cut sub-assembly graph, and its two-cuts",
      mmc::tools::run_tcsa},
     {"render", "draw a configuration as a PNG picture", mmc::tools::run_render},
+    {"coil-driver", "LCM node: field commands to safe coil currents", mmc::tools::run_coil_driver},
+    {"coil-emulator", "emulate the coil amplifier firmware on a pseudo-terminal", mmc::tools::run_coil_emulator},
+    {"calibrate-coils", "fit the coil field model to recorded samples", mmc::tools::run_calibrate_coils},
 };
 
 void print_usage(std::ostream& out) {
