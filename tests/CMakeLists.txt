@@ -41,3 +41,13 @@ add_dependencies(mmc_lcm_tests lcm_probe)
 mmc_add_test_suite(mmc_tools_tests
   SOURCES tools/describe_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+
+# Synthetic frames of a known lab, for the vision tests and benchmark.
+add_library(mmc_synthetic_lab support/synthetic_lab.cpp)
+target_include_directories(mmc_synthetic_lab PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_synthetic_lab PUBLIC mmc_sim mmc_vision)
+
+mmc_add_test_suite(mmc_vision_tests
+  SOURCES
+    vision/cube_poses_test.cpp
+  LIBS mmc_synthetic_lab)

@@ -1,0 +1,56 @@
+#pragma once
+// Where frames come from: a camera (OpenCV VideoCapture), a video file, or a directory of
+// images. (Frames arriving over LCM are turned into Frames by the LCM node; this module knows no
+// LCM.)
+//
+// A camera is opened with a buffer of one frame, so each read returns the newest image instead
+// of a queue of stale ones: the tracker wants low latency, not every frame.
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace mmc::vision {
+
+struct Frame {
+  cv::Mat image;            // grey or BGR, 8 bit
+  std::int64_t utime = 0;   // capture time, µs
+  std::int64_t seq = 0;     // frame number of its source
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  /// The next frame, or nothing at the end of a file or directory.
+  virtual std::optional<Frame> next() = 0;
+  /// Names the source in messages and in camera_frame_t.camera.
+  virtual std::string name() const = 0;
+};
+
+struct CameraSourceSpec {
+  std::string device;  // "0" (an index) or a device path such as /dev/video0
+  int width = 0;       // pixels; 0 keeps the camera's default
+  int height = 0;
+  double fps = 0.0;    // 0 keeps the camera's default
+};
+struct VideoFileSpec {
+  std::filesystem::path path;
+};
+/// Images in file-name order; frame times are seq / fps.
+struct ImageDirectorySpec {
+  std::filesystem::path path;
+  double fps = 10.0;
+};
+using FrameSourceSpec = std::variant<CameraSourceSpec, VideoFileSpec, ImageDirectorySpec>;
+
+/// Opens a source; throws mmc::UserError naming the device, file or directory when it cannot.
+std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec);
+
+}  // namespace mmc::vision
