@@ -47,7 +47,25 @@ add_library(mmc_synthetic_lab support/synthetic_lab.cpp)
 target_include_directories(mmc_synthetic_lab PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_synthetic_lab PUBLIC mmc_sim mmc_vision)
 
+mmc_add_test_suite(mmc_sim_tests
+  SOURCES
+    sim/camera_frame_test.cpp
+    sim/camera_model_test.cpp
+    sim/tag_render_test.cpp
+  LIBS mmc_sim mmc_vision apriltag::apriltag-utils)  # -utils: image_u8_destroy
+
 mmc_add_test_suite(mmc_vision_tests
   SOURCES
     vision/cube_poses_test.cpp
+    vision/cube_tracker_test.cpp
+    vision/frame_source_test.cpp
+    vision/table_calibration_test.cpp
+    vision/tag_detector_test.cpp
+    vision/vision_json_test.cpp
+    vision/vision_pipeline_test.cpp
   LIBS mmc_synthetic_lab)
+
+if(MMC_BUILD_BENCHMARKS)
+  add_executable(mmc_vision_bench bench/vision_bench.cpp)
+  target_link_libraries(mmc_vision_bench PRIVATE mmc_synthetic_lab)
+endif()

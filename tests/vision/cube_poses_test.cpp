@@ -62,9 +62,20 @@ TEST(CubePoses, EveryCubeFoundWithinAccuracyAtBothDecimations) {
       EXPECT_EQ(e.found, cubes);
       EXPECT_LE(e.position_rms, 0.05) << "position error RMS in r_C";
       EXPECT_LE(e.heading_max, 1.0 * kDeg) << "largest heading error, rad";
-      std::printf("%d cubes dec %.0f: rms %.4f r_C, heading max %.3f deg\n", cubes, decimation, e.position_rms, e.heading_max / kDeg);
     }
   }
+}
+
+TEST(CubePoses, IgnoringTheTagHeightMisplacesTheCubes) {
+  const SyntheticLab lab(LabOptions{.cubes = 16, .seed = 8});
+  const CalibrationFit fit = lab.calibrate();
+  const cv::Mat frame = lab.render();
+  const double r = lab.truth().cube_radius;
+  const PoseErrors right = errors(observe(lab, frame, {2.0 * r, 30.0}, fit), lab.truth());
+  const PoseErrors flat = errors(observe(lab, frame, {0.0, 30.0}, fit), lab.truth());
+  EXPECT_LE(right.position_rms, 0.05);
+  // Cube tops 2 mm up, seen from 0.3 m, appear 0.7 % farther from the nadir: up to ~0.25 r_C.
+  EXPECT_GT(flat.position_rms, 0.1);
 }
 
 }  // namespace
