@@ -212,6 +212,53 @@ cv::Mat render_ideal(const Configuration& config, const PinholeCamera& camera,
   return image;
 }
 
+// For every output pixel, the ideal pixel its light comes from. The lens's displacement field is
+// smooth, so it is solved exactly on a coarse grid and interpolated bilinearly in between
+// (errors far below 0.01 px for real lenses).
+struct SourceMap {
+  cv::Mat u;  // CV_32FC1
+  cv::Mat v;
+  double reach = 0.0;  // how far outside the image the sources go, pixels
+};
+
+SourceMap lens_source_map(const PinholeCamera& camera) {
+  constexpr int kStep = 8;
+  const int w = camera.width();
+  const int h = camera.height();
+  const auto nodes = [](int size) {
+    std::vector<int> at;
+    for (int k = 0; k < size - 1; k += kStep) at.push_back(k);
+    at.push_back(size - 1);
+    return at;
+  };
+  const std::vector<int> us = nodes(w);
+  const std::vector<int> vs = nodes(h);
+  std::vector<Vec2> grid(us.size() * vs.size());
+  SourceMap map{cv::Mat(h, w, CV_32FC1), cv::Mat(h, w, CV_32FC1)};
+  for (std::size_t j = 0; j < vs.size(); ++j) {
+    for (std::size_t i = 0; i < us.size(); ++i) {
+      const Vec2 ideal = camera.undistort({static_cast<double>(us[i]), static_cast<double>(vs[j])});
+      grid[j * us.size() + i] = ideal;
+      map.reach = std::max({map.reach, -ideal.x(), -ideal.y(), ideal.x() - (w - 1), ideal.y() - (h - 1)});
+    }
+  }
+  for (int v = 0; v < h; ++v) {
+    const std::size_t j = std::min(static_cast<std::size_t>(v / kStep), vs.size() - 2);
+    const double b = static_cast<double>(v - vs[j]) / (vs[j + 1] - vs[j]);
+    float* row_u = map.u.ptr<float>(v);
+    float* row_v = map.v.ptr<float>(v);
+    for (int u = 0; u < w; ++u) {
+      const std::size_t i = std::min(static_cast<std::size_t>(u / kStep), us.size() - 2);
+      const double a = static_cast<double>(u - us[i]) / (us[i + 1] - us[i]);
+      const Vec2 p = (1 - b) * ((1 - a) * grid[j * us.size() + i] + a * grid[j * us.size() + i + 1]) +
+                     b * ((1 - a) * grid[(j + 1) * us.size() + i] + a * grid[(j + 1) * us.size() + i + 1]);
+      row_u[u] = static_cast<float>(p.x());
+      row_v[u] = static_cast<float>(p.y());
+    }
+  }
+  return map;
+}
+
 // Renders on an ideal canvas wide enough for every pixel the lens pulls in, then resamples
 // each output pixel from where its light comes from.
 cv::Mat render_distorted(const Configuration& config, const PinholeCamera& camera,
@@ -220,27 +267,18 @@ cv::Mat render_distorted(const Configuration& config, const PinholeCamera& camer
                          int n, const SceneShades& shades) {
   const int w = camera.width();
   const int h = camera.height();
-  cv::Mat map_u(h, w, CV_32FC1);
-  cv::Mat map_v(h, w, CV_32FC1);
-  double reach = 0.0;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const Vec2 ideal = camera.undistort({static_cast<double>(u), static_cast<double>(v)});
-      map_u.at<float>(v, u) = static_cast<float>(ideal.x());
-      map_v.at<float>(v, u) = static_cast<float>(ideal.y());
-      reach = std::max({reach, -ideal.x(), -ideal.y(), ideal.x() - (w - 1), ideal.y() - (h - 1)});
-    }
-  }
+  SourceMap map = lens_source_map(camera);
+  const double reach = map.reach;
   const int margin = static_cast<int>(std::ceil(reach)) + 2;
   CameraIntrinsics k = camera.intrinsics();
   k.cx += margin;
   k.cy += margin;
   const PinholeCamera canvas(w + 2 * margin, h + 2 * margin, k, camera.rotation(), camera.center());
   const cv::Mat ideal = render_ideal(config, canvas, family, scene, occluded, flipped, n, shades);
-  map_u += margin;
-  map_v += margin;
+  map.u += margin;
+  map.v += margin;
   cv::Mat image;
-  cv::remap(ideal, image, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::remap(ideal, image, map.u, map.v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   return image;
 }
 

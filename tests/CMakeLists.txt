@@ -63,7 +63,8 @@ mmc_add_test_suite(mmc_vision_tests
     vision/tag_detector_test.cpp
     vision/vision_json_test.cpp
     vision/vision_pipeline_test.cpp
-  LIBS mmc_synthetic_lab)
+    vision/vision_tools_test.cpp
+  LIBS mmc_synthetic_lab mmc_vision_bridge)
 
 if(MMC_BUILD_BENCHMARKS)
   add_executable(mmc_vision_bench bench/vision_bench.cpp)

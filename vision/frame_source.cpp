@@ -34,6 +34,10 @@ class CaptureSource : public FrameSource {
     return frame;
   }
   std::string name() const override { return name_; }
+  double period_s() const override {
+    const double fps = capture_.get(cv::CAP_PROP_FPS);
+    return live_ || !(fps > 0.0) ? 0.0 : 1.0 / fps;
+  }
 
  private:
   cv::VideoCapture capture_;
@@ -62,6 +66,7 @@ class ImageDirectorySource : public FrameSource {
     return frame;
   }
   std::string name() const override { return name_; }
+  double period_s() const override { return 1.0 / fps_; }
 
  private:
   std::vector<std::filesystem::path> files_;

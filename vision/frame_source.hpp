@@ -32,6 +32,9 @@ class FrameSource {
   virtual std::optional<Frame> next() = 0;
   /// Names the source in messages and in camera_frame_t.camera.
   virtual std::string name() const = 0;
+  /// Seconds between frames when replaying a recording at its own pace; 0 for a live camera,
+  /// whose next() waits for the next frame.
+  virtual double period_s() const = 0;
 };
 
 struct CameraSourceSpec {

@@ -4,7 +4,11 @@
 #include <cstdio>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/error.hpp"
+#include "core/json_reader.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -26,21 +30,32 @@ cv::Scalar colour_of(Verdict v) {
   }
 }
 
-}  // namespace
-
-cv::Mat draw_overlay(const cv::Mat& image, const FrameReport& report, const PipelineConfig& config) {
+cv::Mat bgr_copy(const cv::Mat& image) {
   cv::Mat out;
   if (image.channels() == 1) cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
   else image.copyTo(out);
+  return out;
+}
 
+void draw_detection(cv::Mat& out, const TagDetection& d, const cv::Scalar& colour) {
+  for (std::size_t c = 0; c < 4; ++c) {
+    cv::line(out, point(d.corners[c]), point(d.corners[(c + 1) % 4]), colour, 1, cv::LINE_AA);
+  }
+  cv::putText(out, std::to_string(d.id), point(d.corners[3]) + cv::Point2d(0, -3),
+              cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
+}
+
+void draw_summary(cv::Mat& out, const std::string& text) {
+  cv::putText(out, text, {8, 18}, cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(out, text, {8, 18}, cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+cv::Mat draw_overlay(const cv::Mat& image, const FrameReport& report, const PipelineConfig& config) {
+  cv::Mat out = bgr_copy(image);
   for (std::size_t k = 0; k < report.detections.size(); ++k) {
-    const TagDetection& d = report.detections[k];
-    const cv::Scalar colour = colour_of(report.observations.verdicts[k]);
-    for (std::size_t c = 0; c < 4; ++c) {
-      cv::line(out, point(d.corners[c]), point(d.corners[(c + 1) % 4]), colour, 1, cv::LINE_AA);
-    }
-    cv::putText(out, std::to_string(d.id), point(d.corners[3]) + cv::Point2d(0, -3),
-                cv::FONT_HERSHEY_PLAIN, 0.8, colour, 1, cv::LINE_AA);
+    draw_detection(out, report.detections[k], colour_of(report.observations.verdicts[k]));
   }
 
   const TableCalibration& calibration = config.calibration.calibration;
@@ -75,9 +90,38 @@ cv::Mat draw_overlay(const cv::Mat& image, const FrameReport& report, const Pipe
                 "tracks %zu, structures %zu | detect %.1f ms",
                 report.detections.size(), t.cubes, t.reference, t.unknown_id, t.low_margin,
                 t.duplicate, report.tracks.size(), ws.structures.size(), report.detect_ms);
-  cv::putText(out, summary, {8, 18}, cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(out, summary, {8, 18}, cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  draw_summary(out, summary);
   return out;
+}
+
+cv::Mat draw_calibration_overlay(const cv::Mat& image, const std::vector<TagDetection>& detections,
+                                 const CalibrationFit& fit, const std::vector<ReferenceTag>& references) {
+  cv::Mat out = bgr_copy(image);
+  for (const TagDetection& d : detections) {
+    if (std::find(fit.used.begin(), fit.used.end(), d.id) != fit.used.end()) draw_detection(out, d, kReference);
+  }
+  for (const ReferenceTag& r : references) {
+    for (const Vec2& corner : reference_corners(r)) {
+      cv::drawMarker(out, point(fit.calibration.to_image(corner, 0.0)), kStructure, cv::MARKER_CROSS, 9, 1);
+    }
+  }
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "reference tags %zu used, %zu missing | reprojection RMS %.3f px, max %.3f px",
+                fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px);
+  draw_summary(out, summary);
+  return out;
+}
+
+void write_image_file(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<std::uint8_t> bytes;
+  bool encoded = false;
+  try {
+    encoded = cv::imencode(path.extension().string(), image, bytes);
+  } catch (const cv::Exception&) {
+    encoded = false;
+  }
+  if (!encoded) throw UserError(path.string() + ": cannot encode an image of this type (use .png or .jpg)");
+  write_text_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace mmc::vision

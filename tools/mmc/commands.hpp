@@ -10,5 +10,7 @@ namespace mmc::tools {
 using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
+int run_vision(const Args& args);
+int run_calibrate_camera(const Args& args);
 
 }  // namespace mmc::tools

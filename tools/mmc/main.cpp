@@ -1,5 +1,6 @@
 // mmc: the lab's command line. `mmc <command> [args]`; `mmc <command> --help` for each.
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string_view>
@@ -20,13 +21,16 @@ struct Command {
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino",
      mmc::tools::run_describe},
+    {"vision", "the vision node: AprilTag tracking from camera frames to MMC_STATE", mmc::tools::run_vision},
+    {"calibrate-camera", "fit the camera-to-table calibration to reference tags in a frame",
+     mmc::tools::run_calibrate_camera},
 };
 
 void print_usage(std::ostream& out) {
   out << "usage: mmc <command> [arguments]   (mmc <command> --help for details)\n\n"
          "Magnetic modular cubes: simulate, plan and run assembly.\n\ncommands:\n";
   for (const Command& c : kCommands) {
-    out << "  " << c.name << std::string(16 - c.name.size(), ' ') << c.summary << "\n";
+    out << "  " << c.name << std::string(std::max<std::size_t>(16, c.name.size() + 1) - c.name.size(), ' ') << c.summary << "\n";
   }
   out << "\n  --version       print the version\n";
 }

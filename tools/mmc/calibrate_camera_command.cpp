@@ -1,0 +1,70 @@
+// mmc calibrate-camera --setup camera_setup.json --frame FRAME --out calibration.json: fits the
+// camera-to-table homography to the reference tags seen in one frame and writes it.
+
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/json_reader.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/mmc/commands.hpp"
+#include "vision/overlay.hpp"
+#include "vision/table_calibration.hpp"
+#include "vision/tag_detector.hpp"
+#include "vision/vision_config.hpp"
+
+namespace mmc::tools {
+
+int run_calibrate_camera(const Args& args) {
+  cli::ArgParser p("mmc calibrate-camera",
+                   "Fit the camera-to-table calibration (a homography from image pixels to the table "
+                   "plane, after the lens model when one is given) to the fixed reference tags seen in "
+                   "one frame, report its reprojection error and write it for `mmc vision`.");
+  p.add_option("--setup", "camera_setup.json", "reference tag layout, optional lens model and detector");
+  p.add_option("--frame", "IMAGE", "a frame of the camera showing the reference tags");
+  p.add_option("--out", "calibration.json", "where to write the calibration");
+  p.add_option("--overlay", "PNG", "write the frame with the fitted reference corners drawn on it");
+  p.add_option("--max-error", "PX", "fail (exit 1, nothing written) above this RMS error", "1.0");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+  for (const char* required : {"--setup", "--frame", "--out"}) {
+    if (!p.has(required)) throw cli::UsageError(std::string("mmc calibrate-camera: ") + required + " is required");
+  }
+  const vision::CalibrationSetup setup = vision::read_calibration_setup(p.get("--setup"));
+  const std::string frame_path = p.get("--frame");
+  const cv::Mat frame = cv::imread(frame_path, cv::IMREAD_GRAYSCALE);
+  if (frame.empty()) throw UserError(frame_path + ": cannot read it as an image");
+
+  vision::TagDetector detector(setup.detector.params);
+  const std::vector<vision::TagDetection> detections = detector.detect(frame);
+  const vision::CalibrationFit fit =
+      vision::fit_table_calibration(detections, setup.references, setup.lens, setup.camera_center);
+  if (p.has("--overlay")) {
+    vision::write_image_file(p.get("--overlay"), vision::draw_calibration_overlay(frame, detections, fit, setup.references));
+  }
+
+  char line[256];
+  std::snprintf(line, sizeof line, "reference tags: %zu found, %zu missing\nreprojection error: RMS %.3f px, max %.3f px\n",
+                fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px);
+  std::cout << line;
+  for (int id : fit.missing) std::cout << "  missing reference tag " << id << "\n";
+  if (const auto& c = fit.calibration.camera_center()) {
+    std::snprintf(line, sizeof line, "camera centre: (%.4f, %.4f, %.4f) m%s\n", c->x(), c->y(), c->z(),
+                  setup.camera_center ? " (given)" : " (from the lens model)");
+    std::cout << line;
+  } else {
+    std::cout << "camera centre: unknown (give a lens model or camera_center to correct the tag height)\n";
+  }
+  const double max_error = p.get_double("--max-error");
+  if (fit.rms_px > max_error) {
+    std::cerr << "mmc calibrate-camera: RMS error " << fit.rms_px << " px is above --max-error " << max_error
+              << " px; nothing written (check the reference positions and the lens model)\n";
+    return cli::kExitFailure;
+  }
+  write_json_file(p.get("--out"), vision::calibration_to_json(fit, frame.cols, frame.rows, setup.references));
+  std::cout << "wrote " << p.get("--out") << "\n";
+  return cli::kExitOk;
+}
+
+}  // namespace mmc::tools
