@@ -83,12 +83,13 @@ bool is_image_file(const std::filesystem::path& p) {
 }
 
 std::unique_ptr<FrameSource> open_camera(const CameraSourceSpec& spec) {
+  const std::optional<int> api = capture_api(spec.api);
+  if (!api) throw UserError("camera \"" + spec.device + "\": unknown capture api \"" + spec.api + "\"");
   cv::VideoCapture capture;
   const bool index = !spec.device.empty() &&
                      std::all_of(spec.device.begin(), spec.device.end(), [](unsigned char c) { return std::isdigit(c); });
-  const bool opened = index ? capture.open(std::stoi(spec.device), cv::CAP_ANY)
-                            : capture.open(spec.device, cv::CAP_ANY);
-  if (!opened) throw UserError("camera \"" + spec.device + "\": cannot open it");
+  const bool opened = index ? capture.open(std::stoi(spec.device), *api) : capture.open(spec.device, *api);
+  if (!opened) throw UserError("camera \"" + spec.device + "\": cannot open it (api " + spec.api + ")");
   capture.set(cv::CAP_PROP_BUFFERSIZE, 1);
   if (spec.width > 0) capture.set(cv::CAP_PROP_FRAME_WIDTH, spec.width);
   if (spec.height > 0) capture.set(cv::CAP_PROP_FRAME_HEIGHT, spec.height);
@@ -100,7 +101,8 @@ std::unique_ptr<FrameSource> open_video(const VideoFileSpec& spec) {
   if (!std::filesystem::is_regular_file(spec.path)) {
     throw UserError(spec.path.string() + ": no such video file");
   }
-  cv::VideoCapture capture(spec.path.string(), cv::CAP_ANY);
+  // FFmpeg reads every common container; trying the other backends on a bad file only adds noise.
+  cv::VideoCapture capture(spec.path.string(), cv::CAP_FFMPEG);
   if (!capture.isOpened()) throw UserError(spec.path.string() + ": cannot read it as a video");
   return std::make_unique<CaptureSource>(std::move(capture), spec.path.string(), false);
 }
@@ -120,6 +122,14 @@ std::unique_ptr<FrameSource> open_directory(const ImageDirectorySpec& spec) {
 }
 
 }  // namespace
+
+std::optional<int> capture_api(const std::string& name) {
+  if (name == "v4l2") return cv::CAP_V4L2;
+  if (name == "gstreamer") return cv::CAP_GSTREAMER;
+  if (name == "ffmpeg") return cv::CAP_FFMPEG;
+  if (name == "any") return cv::CAP_ANY;
+  return std::nullopt;
+}
 
 std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec) {
   return std::visit(Overloaded{[](const CameraSourceSpec& s) { return open_camera(s); },

@@ -39,6 +39,9 @@ class FrameSource {
 
 struct CameraSourceSpec {
   std::string device;  // "0" (an index) or a device path such as /dev/video0
+  /// OpenCV capture backend: "v4l2" (Linux cameras), "gstreamer" (device is a pipeline),
+  /// "ffmpeg", or "any" (let OpenCV try each in turn).
+  std::string api = "v4l2";
   int width = 0;       // pixels; 0 keeps the camera's default
   int height = 0;
   double fps = 0.0;    // 0 keeps the camera's default
@@ -52,6 +55,9 @@ struct ImageDirectorySpec {
   double fps = 10.0;
 };
 using FrameSourceSpec = std::variant<CameraSourceSpec, VideoFileSpec, ImageDirectorySpec>;
+
+/// The OpenCV capture API of a backend name, if it is one of CameraSourceSpec::api's.
+std::optional<int> capture_api(const std::string& name);
 
 /// Opens a source; throws mmc::UserError naming the device, file or directory when it cannot.
 std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec);

@@ -16,9 +16,13 @@ VisionSourceSpec source_from_json(const JsonReader& in, const std::filesystem::p
   if (in.json().size() != 1) in.fail("expected exactly one of \"lcm\", \"camera\", \"video\", \"images\"");
   if (const auto lcm = in.find("lcm")) return LcmFrameSpec{lcm->string()};
   if (const auto camera = in.find("camera")) {
-    camera->expect_keys({"device"}, {"width", "height", "fps"});
+    camera->expect_keys({"device"}, {"width", "height", "fps", "api"});
     CameraSourceSpec spec;
     spec.device = camera->at("device").string();
+    if (const auto api = camera->find("api")) {
+      spec.api = api->string();
+      if (!capture_api(spec.api)) api->fail("unknown capture api (expected \"v4l2\", \"gstreamer\", \"ffmpeg\" or \"any\")");
+    }
     if (const auto v = camera->find("width")) spec.width = v->int32();
     if (const auto v = camera->find("height")) spec.height = v->int32();
     if (const auto v = camera->find("fps")) spec.fps = v->positive_number();

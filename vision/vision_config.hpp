@@ -5,7 +5,8 @@
 //   {
 //     "lcm_url": "udpm://239.255.76.67:7667?ttl=1",         optional, LCM's default otherwise
 //     "source": {"lcm": "MMC_CAMERA"}                        frames published by another node
-//             | {"camera": {"device": "0", "width": 1280, "height": 1024, "fps": 30}}
+//             | {"camera": {"device": "0", "width": 1280, "height": 1024, "fps": 30,
+//                          "api": "v4l2"}}                  api optional (frame_source.hpp)
 //             | {"video": "run.mp4"}
 //             | {"images": {"path": "frames/", "fps": 10}},
 //     "tag_table": "tags.json",

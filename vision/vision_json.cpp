@@ -32,6 +32,17 @@ nlohmann::json to_json(const Eigen::Matrix3d& m) {
 
 nlohmann::json ids_json(const std::vector<int>& ids) { return ids; }
 
+// Optional parameters: a present key overrides the documented default.
+void read_optional(const JsonReader& in, std::string_view key, double& value) {
+  if (const auto v = in.find(key)) value = v->number();
+}
+void read_optional(const JsonReader& in, std::string_view key, int& value) {
+  if (const auto v = in.find(key)) value = v->int32();
+}
+void read_optional(const JsonReader& in, std::string_view key, bool& value) {
+  if (const auto v = in.find(key)) value = v->boolean();
+}
+
 }  // namespace
 
 int tag_family_size_from_json(const JsonReader& in) {
@@ -180,13 +191,13 @@ DetectorSettings detector_settings_from_json(const JsonReader& in, const std::st
   DetectorSettings s;
   DetectorParams& p = s.params;
   p.family = family;
-  if (const auto v = in.find("decimation")) p.decimation = v->number();
-  if (const auto v = in.find("blur_sigma")) p.blur_sigma = v->number();
-  if (const auto v = in.find("threads")) p.threads = v->int32();
-  if (const auto v = in.find("refine_edges")) p.refine_edges = v->boolean();
-  if (const auto v = in.find("sharpening")) p.sharpening = v->number();
-  if (const auto v = in.find("min_white_black_diff")) p.min_white_black_diff = v->int32();
-  if (const auto v = in.find("max_hamming")) p.max_hamming = v->int32();
+  read_optional(in, "decimation", p.decimation);
+  read_optional(in, "blur_sigma", p.blur_sigma);
+  read_optional(in, "threads", p.threads);
+  read_optional(in, "refine_edges", p.refine_edges);
+  read_optional(in, "sharpening", p.sharpening);
+  read_optional(in, "min_white_black_diff", p.min_white_black_diff);
+  read_optional(in, "max_hamming", p.max_hamming);
   if (const auto v = in.find("min_decision_margin")) s.min_decision_margin = v->non_negative_number();
   if (const auto problem = check(p)) in.fail(*problem);
   return s;
@@ -196,14 +207,14 @@ TrackerParams tracker_params_from_json(const JsonReader& in) {
   in.expect_keys({}, {"max_misses", "max_speed", "max_turn_rate", "gate_distance", "gate_angle",
                       "position_gain", "velocity_gain", "quality_frames"});
   TrackerParams p;
-  if (const auto v = in.find("max_misses")) p.max_misses = v->int32();
-  if (const auto v = in.find("max_speed")) p.max_speed = v->number();
-  if (const auto v = in.find("max_turn_rate")) p.max_turn_rate = v->number();
-  if (const auto v = in.find("gate_distance")) p.gate_distance = v->number();
-  if (const auto v = in.find("gate_angle")) p.gate_angle = v->number();
-  if (const auto v = in.find("position_gain")) p.position_gain = v->number();
-  if (const auto v = in.find("velocity_gain")) p.velocity_gain = v->number();
-  if (const auto v = in.find("quality_frames")) p.quality_frames = v->number();
+  read_optional(in, "max_misses", p.max_misses);
+  read_optional(in, "max_speed", p.max_speed);
+  read_optional(in, "max_turn_rate", p.max_turn_rate);
+  read_optional(in, "gate_distance", p.gate_distance);
+  read_optional(in, "gate_angle", p.gate_angle);
+  read_optional(in, "position_gain", p.position_gain);
+  read_optional(in, "velocity_gain", p.velocity_gain);
+  read_optional(in, "quality_frames", p.quality_frames);
   if (const auto problem = check(p)) in.fail(*problem);
   return p;
 }

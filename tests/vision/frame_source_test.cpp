@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/user_error.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -55,12 +56,7 @@ TEST(FrameSource, VideoFileYieldsEveryFrame) {
 TEST(FrameSource, WhatCannotBeOpenedIsAUserErrorNamingIt) {
   const testing::TempDir dir;
   const auto message = [](const FrameSourceSpec& spec) {
-    try {
-      open_frame_source(spec);
-    } catch (const UserError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return testing::user_error_of([&] { open_frame_source(spec); });
   };
   EXPECT_NE(message(ImageDirectorySpec{dir.path() / "none", 10.0}).find("none"), std::string::npos);
   EXPECT_NE(message(ImageDirectorySpec{dir.path(), 10.0}).find("no images"), std::string::npos);

@@ -3,6 +3,7 @@
 
 #include "vision/tag_detector.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include <apriltag/apriltag.h>
@@ -12,6 +13,7 @@
 #include "core/error.hpp"
 #include "sim/camera_frame.hpp"
 #include "tests/support/synthetic_lab.hpp"
+#include "tests/support/user_error.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -36,7 +38,6 @@ TEST(TagDetector, CentresUseOpenCvsPixelConventionWhereAprilTagIsHalfAPixelOff) 
   const SyntheticLab lab(LabOptions{.cubes = 16, .seed = 4});
   const cv::Mat frame = lab.render();
   // AprilTag's C API directly: its pixel (0, 0) covers [0, 1]², so centres come out +½.
-  const TagFamily family("tag36h11");
   TagFamily raw_family("tag36h11");
   std::unique_ptr<apriltag_detector_t, void (*)(apriltag_detector_t*)> raw(apriltag_detector_create(),
                                                                            apriltag_detector_destroy);
@@ -156,12 +157,8 @@ TEST(TagDetector, BadParametersAndFamiliesAreUserErrors) {
   EXPECT_THROW(make(p), UserError);
   p = {};
   p.family = "tag99h1";
-  try {
-    make(p);
-    FAIL() << "an unknown family was accepted";
-  } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("tagStandard41h12"), std::string::npos) << e.what();
-  }
+  const std::string unknown = testing::user_error_of([&] { make(p); });
+  EXPECT_NE(unknown.find("supported: tag36h11, tagStandard41h12"), std::string::npos) << unknown;
   const cv::Mat wrong_type(100, 100, CV_16UC1, cv::Scalar(0));
   TagDetector d{DetectorParams{}};
   EXPECT_THROW(d.detect(wrong_type), UserError);

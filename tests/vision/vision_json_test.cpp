@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "tests/support/synthetic_lab.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/user_error.hpp"
 #include "vision/vision_config.hpp"
 
 namespace mmc::vision {
@@ -17,16 +18,7 @@ namespace {
 
 using nlohmann::json;
 
-// The message of the UserError `read` throws, or "" when it does not throw.
-template <class Read>
-std::string error_of(Read read) {
-  try {
-    read();
-  } catch (const UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::user_error_of;
 
 TEST(VisionJson, TagTableRoundTripsAndBadTablesAreNamed) {
   const TagTable table{"tag36h11", {{3, CubeType::kRed}, {9, CubeType::kBlue}}};
@@ -35,19 +27,19 @@ TEST(VisionJson, TagTableRoundTripsAndBadTablesAreNamed) {
 
   json bad = j;
   bad["family"] = "tag99h1";
-  EXPECT_NE(error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("tags.json: /family"),
+  EXPECT_NE(user_error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("tags.json: /family"),
             std::string::npos);
   bad = j;
   bad["cubes"][1]["tag"] = 3;
-  EXPECT_NE(error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("/cubes/1/tag: tag 3 is on two cubes"),
+  EXPECT_NE(user_error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("/cubes/1/tag: tag 3 is on two cubes"),
             std::string::npos);
   bad = j;
   bad["cubes"][0]["tag"] = 587;
-  EXPECT_NE(error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("not in tag36h11"),
+  EXPECT_NE(user_error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("not in tag36h11"),
             std::string::npos);
   bad = j;
   bad["cubes"][0]["colour"] = "red";
-  EXPECT_NE(error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("unknown key \"colour\""),
+  EXPECT_NE(user_error_of([&] { tag_table_from_json(JsonReader(bad, "tags.json")); }).find("unknown key \"colour\""),
             std::string::npos);
 }
 
@@ -71,11 +63,11 @@ TEST(VisionJson, CalibrationRoundTripsExactly) {
   }
   json bad = reparsed;
   bad["camera_center"][2] = -0.3;
-  EXPECT_NE(error_of([&] { calibration_from_json(JsonReader(bad, "c.json")); }).find("/camera_center"),
+  EXPECT_NE(user_error_of([&] { calibration_from_json(JsonReader(bad, "c.json")); }).find("/camera_center"),
             std::string::npos);
   bad = reparsed;
   bad["lens"]["distortion"] = {0.1, 0.2, 0.3};
-  EXPECT_NE(error_of([&] { calibration_from_json(JsonReader(bad, "c.json")); }).find("/lens/distortion"),
+  EXPECT_NE(user_error_of([&] { calibration_from_json(JsonReader(bad, "c.json")); }).find("/lens/distortion"),
             std::string::npos);
 }
 
@@ -88,14 +80,14 @@ TEST(VisionJson, ParameterObjectsApplyTheirKeysAndRejectOthers) {
   EXPECT_EQ(s.min_decision_margin, 50.0);
   EXPECT_EQ(s.params.min_white_black_diff, DetectorParams{}.min_white_black_diff);
   const json slow = {{"decimation", 0.5}};
-  EXPECT_NE(error_of([&] { detector_settings_from_json(JsonReader(slow, "v.json"), "tag36h11"); }).find("decimation must be at least 1"),
+  EXPECT_NE(user_error_of([&] { detector_settings_from_json(JsonReader(slow, "v.json"), "tag36h11"); }).find("decimation must be at least 1"),
             std::string::npos);
   const json tracking = {{"max_misses", 4}, {"max_speed", 0.01}};
   const TrackerParams t = tracker_params_from_json(JsonReader(tracking, "v.json"));
   EXPECT_EQ(t.max_misses, 4);
   EXPECT_EQ(t.max_speed, 0.01);
   const json typo = {{"max_miss", 4}};
-  EXPECT_NE(error_of([&] { tracker_params_from_json(JsonReader(typo, "v.json")); }).find("unknown key \"max_miss\""),
+  EXPECT_NE(user_error_of([&] { tracker_params_from_json(JsonReader(typo, "v.json")); }).find("unknown key \"max_miss\""),
             std::string::npos);
 }
 
@@ -129,12 +121,12 @@ TEST(VisionConfig, ReadsEveryPartWithPathsRelativeToTheFile) {
 
   config["source"] = {{"lcm", "MMC_CAMERA"}, {"video", "x.mp4"}};
   write(dir.path() / "lab" / "vision.json", config);
-  EXPECT_NE(error_of([&] { read_vision_config(dir.path() / "lab" / "vision.json"); }).find("/source: expected exactly one"),
+  EXPECT_NE(user_error_of([&] { read_vision_config(dir.path() / "lab" / "vision.json"); }).find("/source: expected exactly one"),
             std::string::npos);
   config["source"] = {{"lcm", "MMC_CAMERA"}};
   config["calibration"] = "missing.json";
   write(dir.path() / "lab" / "vision.json", config);
-  EXPECT_NE(error_of([&] { read_vision_config(dir.path() / "lab" / "vision.json"); }).find("missing.json"),
+  EXPECT_NE(user_error_of([&] { read_vision_config(dir.path() / "lab" / "vision.json"); }).find("missing.json"),
             std::string::npos);
 }
 
@@ -146,7 +138,7 @@ TEST(VisionConfig, CalibrationSetupNeedsFourReferenceTags) {
                                     {{"id", 3}, {"x", 0.05}, {"y", 0.04}, {"size", 0.003}}}},
                 {"camera_center", {0.03, 0.02, 0.3}}};
   write(dir.path() / "setup.json", setup);
-  EXPECT_NE(error_of([&] { read_calibration_setup(dir.path() / "setup.json"); }).find("at least 4 reference tags"),
+  EXPECT_NE(user_error_of([&] { read_calibration_setup(dir.path() / "setup.json"); }).find("at least 4 reference tags"),
             std::string::npos);
   setup["reference_tags"].push_back({{"id", 4}, {"x", 0}, {"y", 0.04}, {"size", 0.003}, {"theta", 0.5}});
   write(dir.path() / "setup.json", setup);
@@ -155,6 +147,18 @@ TEST(VisionConfig, CalibrationSetupNeedsFourReferenceTags) {
   EXPECT_EQ(s.references[3].pose.theta, 0.5);
   EXPECT_EQ(*s.camera_center, Eigen::Vector3d(0.03, 0.02, 0.3));
   EXPECT_FALSE(s.lens.has_value());
+}
+
+TEST(VisionConfig, ExampleFilesAreValid) {
+  const std::filesystem::path examples = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/vision";
+  for (const char* name : {"vision.json", "vision_lcm.json", "vision_replay.json"}) {
+    SCOPED_TRACE(name);
+    const VisionConfig config = read_vision_config(examples / name);
+    EXPECT_NO_THROW(VisionPipeline{config.pipeline});
+  }
+  const CalibrationSetup setup = read_calibration_setup(examples / "camera_setup.json");
+  EXPECT_EQ(setup.references.size(), 6u);
+  EXPECT_TRUE(setup.lens.has_value());
 }
 
 }  // namespace
