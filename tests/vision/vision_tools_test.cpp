@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
+#include <mmc/field_cmd_t.hpp>
 #include <mmc/tag_detections_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 #include <nlohmann/json.hpp>
@@ -129,6 +130,11 @@ TEST(VisionNode, TurnsPublishedFramesIntoWorkspaceStates) {
     // Publish until a few states come back (the node needs a moment to subscribe).
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     for (std::int64_t seq = 0; states.size() < 3 && std::chrono::steady_clock::now() < deadline; ++seq) {
+      field_cmd_t field{};  // the camera cannot see the elevation: the node takes it from here
+      field.utime = seq;
+      field.seq = seq;
+      field.elevation = field_cmd_t::ELEVATION_SOUTH_UP;
+      lcm.publish("MMC_FIELD_CMD", &field);
       const camera_frame_t msg = lcm_bridge::to_lcm(frame, {1000000 + seq * 100000, seq}, "sim");
       lcm.publish("MMC_CAMERA", &msg);
       const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
@@ -136,7 +142,8 @@ TEST(VisionNode, TurnsPublishedFramesIntoWorkspaceStates) {
     }
     if (states.empty()) return static_cast<int>(kNoState);
     const workspace_state_t& state = states.messages().back();
-    bool right = state.num_cubes == 12 && state.num_structures == static_cast<int>(truth.size());
+    bool right = state.num_cubes == 12 && state.num_structures == static_cast<int>(truth.size()) &&
+                 state.elevation == field_cmd_t::ELEVATION_SOUTH_UP;
     for (const cube_state_t& c : state.cubes) {
       const CubeState& t = lab.truth().cubes.at(static_cast<std::size_t>(c.id));
       const double error = (Vec2(c.x, c.y) - t.pose.position).norm() / lab.truth().cube_radius;

@@ -11,6 +11,7 @@ cv::Mat image_from_lcm(const camera_frame_t& f) {
   if (f.size != static_cast<std::int32_t>(f.data.size())) throw std::invalid_argument("camera frame: size does not match its data");
   if (f.encoding == camera_frame_t::ENCODING_JPEG) {
     const int flags = f.pixel_format == camera_frame_t::PIXEL_GRAY8 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
+    // imdecode only reads its input; cv::Mat has no read-only view.
     cv::Mat image = cv::imdecode(cv::Mat(1, f.size, CV_8UC1, const_cast<std::uint8_t*>(f.data.data())), flags);
     if (image.empty()) throw std::invalid_argument("camera frame: the JPEG does not decode");
     if (image.cols != f.width || image.rows != f.height) throw std::invalid_argument("camera frame: the JPEG is not width x height");
