@@ -1,7 +1,10 @@
-# mmc_sim: the Box2D simulator of magnetic cubes, its motion execution, and its pictures.
+# mmc_sim: the Box2D simulator of magnetic cubes, its motion execution, its pictures and
+# synthetic overhead camera frames.
 # Plain C++ on mmc_core, Box2D and OpenCV; no LCM.
 add_library(mmc_sim
   antialiased_draw.cpp
+  camera_frame.cpp
+  camera_model.cpp
   cube_drawing.cpp
   cube_traces.cpp
   magnets.cpp
@@ -13,10 +16,11 @@ add_library(mmc_sim
   sim_params.cpp
   simulator.cpp
   table_friction.cpp
+  tag_render.cpp
   video.cpp
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} PRIVATE box2d::box2d)
+target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} apriltag::apriltag PRIVATE box2d::box2d)
 
 if(MMC_BUILD_BENCHMARKS)
   # Wall time per motion for 2-20 cubes, and the cost of the magnet-pair count k.

@@ -40,6 +40,8 @@ add_dependencies(mmc_lcm_tests lcm_probe)
 
 mmc_add_test_suite(mmc_sim_tests
   SOURCES
+    sim/camera_frame_test.cpp
+    sim/camera_model_test.cpp
     sim/cube_traces_test.cpp
     sim/magnets_test.cpp
     sim/neighbor_grid_test.cpp
@@ -48,8 +50,9 @@ mmc_add_test_suite(mmc_sim_tests
     sim/render_command_test.cpp
     sim/snapshot_test.cpp
     sim/table_friction_test.cpp
+    sim/tag_render_test.cpp
     sim/video_test.cpp
-  LIBS mmc_sim nlohmann_json::nlohmann_json)
+  LIBS mmc_sim mmc_vision nlohmann_json::nlohmann_json apriltag::apriltag-utils)  # -utils: image_u8_destroy
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
@@ -84,3 +87,25 @@ mmc_add_test_suite(mmc_coil_driver_tests
     coil_driver/firmware_link_test.cpp
     coil_driver/protocol_test.cpp
   LIBS mmc_coil_driver mmc_lcm_bridge nlohmann_json::nlohmann_json)
+
+# Synthetic frames of a known lab, for the vision tests and benchmark.
+add_library(mmc_synthetic_lab support/synthetic_lab.cpp)
+target_include_directories(mmc_synthetic_lab PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_synthetic_lab PUBLIC mmc_sim mmc_vision)
+
+mmc_add_test_suite(mmc_vision_tests
+  SOURCES
+    vision/cube_poses_test.cpp
+    vision/cube_tracker_test.cpp
+    vision/frame_source_test.cpp
+    vision/table_calibration_test.cpp
+    vision/tag_detector_test.cpp
+    vision/vision_json_test.cpp
+    vision/vision_pipeline_test.cpp
+    vision/vision_tools_test.cpp
+  LIBS mmc_synthetic_lab mmc_vision_bridge)
+
+if(MMC_BUILD_BENCHMARKS)
+  add_executable(mmc_vision_bench bench/vision_bench.cpp)
+  target_link_libraries(mmc_vision_bench PRIVATE mmc_synthetic_lab)
+endif()

@@ -19,20 +19,27 @@ add_library(mmc_coil_node coil_node/coil_messages.cpp coil_node/coil_node.cpp)
 target_include_directories(mmc_coil_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_coil_node PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_node)
 
+# Vision messages: camera frames, tag detections and tracked states.
+add_library(mmc_vision_bridge lcm_bridge/vision_convert.cpp)
+target_include_directories(mmc_vision_bridge PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_vision_bridge PUBLIC mmc_lcm_bridge mmc_vision)
+
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
   mmc/main.cpp
+  mmc/calibrate_camera_command.cpp
   mmc/coil_calibrate_command.cpp
   mmc/coil_driver_command.cpp
   mmc/coil_emulator_command.cpp
-  mmc/describe_command.cpp
-  mmc/simulate_command.cpp
   mmc/connect_command.cpp
+  mmc/describe_command.cpp
+  mmc/generate_command.cpp
   mmc/plan_command.cpp
   mmc/recording.cpp
-  mmc/generate_command.cpp
-  mmc/tcsa_command.cpp
   mmc/render_command.cpp
+  mmc/simulate_command.cpp
+  mmc/tcsa_command.cpp
+  mmc/vision_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim mmc_planner mmc_coil_node)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_coil_node mmc_vision_bridge)

@@ -19,5 +19,7 @@ int run_render(const Args& args);
 int run_coil_driver(const Args& args);
 int run_coil_emulator(const Args& args);
 int run_calibrate_coils(const Args& args);
+int run_vision(const Args& args);
+int run_calibrate_camera(const Args& args);
 
 }  // namespace mmc::tools
