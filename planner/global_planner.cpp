@@ -1,6 +1,8 @@
 #include "planner/global_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "core/structures.hpp"
 #include "sim/simulator.hpp"
@@ -16,7 +18,8 @@ struct Frame {
   std::vector<ConnectionOption> options;
   std::size_t next = 0;
   int rejections_in_a_row = 0;
-  std::optional<PlanStep> arrival;  // the local plan that led here (none for the start)
+  std::optional<PlanStep> arrival;     // the local plan that led here (none for the start)
+  std::map<std::size_t, LocalPlan> ready;  // plans of options after `next`, computed ahead
 };
 
 // Where the plan stands after a local plan: success, or a clean failure that still moved the
@@ -45,7 +48,9 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   const auto deadline = began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
   GlobalPlan result;
   result.final_state = start;
+  int simulated = 0;  // local plans run, including those planned ahead and never used
   const auto done = [&](std::string failure) {
+    result.n_local_ahead = simulated - result.n_local;
     result.success = failure.empty();
     result.failure = std::move(failure);
     result.planning_time_s = std::chrono::duration<double>(Clock::now() - began).count();
@@ -83,11 +88,36 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   }
   const MultisetFilter in_graph = [&](const PolyominoMultiset& m) { return graph.contains(m); };
 
+  // Plans the next `jobs` options of a frame at once, one per thread. Their results are used in
+  // option order, exactly as one after another, so threads change the speed, never the plan.
+  const std::size_t jobs = std::max(1, options.jobs);
+  LocalPlannerOptions local = options.local;
+  if (jobs > 1) local.parallel = false;  // the cores are busy with options already
+  const auto plan_ahead = [&](Frame& f) {
+    const std::size_t end = std::min(f.options.size(), f.next + jobs);
+    std::vector<std::size_t> todo;
+    for (std::size_t k = f.next; k < end; ++k) {
+      if (!f.ready.contains(k)) todo.push_back(k);
+    }
+    std::vector<LocalPlan> plans(todo.size());
+    const auto run = [&](std::size_t i) {
+      plans[i] = plan_local(f.config, f.options[todo[i]].request, local, sim_params, in_graph, deadline);
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t i = 1; i < todo.size(); ++i) threads.emplace_back(run, i);
+    if (!todo.empty()) run(0);
+    for (std::thread& t : threads) t.join();
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      if (plans[i].stats.sim_steps_total > 0) ++simulated;
+      f.ready.emplace(todo[i], std::move(plans[i]));
+    }
+  };
+
   std::vector<Frame> stack;
   const auto push = [&](Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params.connection);
     std::vector<ConnectionOption> choices = connection_options(graph, node, config, structures, options.strategy);
-    stack.push_back({std::move(config), std::move(choices), 0, 0, std::move(arrival)});
+    stack.push_back({std::move(config), std::move(choices), 0, 0, std::move(arrival), {}});
     ++result.n_config;
   };
   push(settled, *start_node, std::nullopt);
@@ -106,13 +136,16 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
       return done("");
     }
     if (Clock::now() > deadline) return done("time limit");
-    const bool dead_end = options.dead_end_rejections > 0 && top.rejections_in_a_row >= options.dead_end_rejections;
+    const bool dead_end = options.dead_end_rejections > 0 && stack.size() > 1 &&
+                          top.rejections_in_a_row >= options.dead_end_rejections;
     if (top.next >= top.options.size() || dead_end) {
       stack.pop_back();
       continue;
     }
-    const ConnectionOption option = top.options[top.next++];
-    LocalPlan plan = plan_local(top.config, option.request, options.local, sim_params, in_graph, deadline);
+    if (!top.ready.contains(top.next)) plan_ahead(top);
+    const ConnectionOption option = top.options[top.next];
+    LocalPlan plan = std::move(top.ready.at(top.next));
+    top.ready.erase(top.next++);
     if (plan.stats.sim_steps_total > 0) ++result.n_local;
     ++result.local_outcomes[plan.success() ? "success" : plan.failure_reason()];
     if (plan.outcome == LocalOutcome::kTimeout) return done("time limit");

@@ -51,6 +51,9 @@ struct GlobalPlannerOptions {
   /// backtracking. A heuristic beyond the reference planner (see the notes of issue 5).
   int dead_end_rejections = 0;
   LocalPlannerOptions local;
+  /// Options planned at once on threads; the plan does not depend on it. With more than one,
+  /// each local plan runs its variants one after another.
+  int jobs = 2;
   /// Called after every local plan (on the planning thread).
   std::function<void(const SearchEvent&)> on_local_plan;
 };
@@ -66,7 +69,8 @@ struct GlobalPlan {
   std::string failure;          // empty on success
   double planning_time_s = 0.0;
   double cost = 0.0;
-  int n_local = 0;              // local plans simulated
+  int n_local = 0;              // local plans simulated, as a one-thread search would
+  int n_local_ahead = 0;        // more planned ahead on other threads and never needed
   int n_config = 0;             // configurations explored
   std::vector<Motion> settle;   // the wait before the first join (empty when not needed)
   Configuration settled_state;  // where the first join starts: the start after `settle`

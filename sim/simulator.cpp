@@ -348,6 +348,7 @@ struct Simulator::Impl {
   void step() {
     const std::size_t n = bodies.size();
     const double h = params.time_step;
+    field_north = face_direction(Face::kNorth, field.azimuth);
     // Magnets only matter for cubes near another one.
     magnets.resize(n);
     for (const auto& [i, j] : pairs) {
@@ -394,9 +395,13 @@ struct Simulator::Impl {
       add_magnet_forces(magnets[si], positions[si], magnets[sj], positions[sj], params.magnet, wrenches[si], wrenches[sj]);
     }
     for (std::size_t i = 0; i < bodies.size(); ++i) {
-      wrenches[i].torque += params.alignment.stiffness * std::sin(field.azimuth - angles[i]);
+      wrenches[i].torque += params.alignment.stiffness * sin_to_field(i);
     }
   }
+
+  // sin and cos of (φ − θ_i) from the unit north vectors: cross and dot, no trigonometry.
+  double sin_to_field(std::size_t i) const { return cross(norths[i], field_north); }
+  double cos_to_field(std::size_t i) const { return norths[i].dot(field_north); }
 
   // The pull of two touching face magnets, 2μ/(2·(1 − r_M))⁴, scaled by the break factors.
   static double touching_pull(const MagnetParams& m) {
@@ -478,7 +483,7 @@ struct Simulator::Impl {
   }
 
   double alignment_spring(std::size_t i) const {
-    return params.alignment.stiffness * std::max(0.0, std::cos(field.azimuth - angles[i]));
+    return params.alignment.stiffness * std::max(0.0, cos_to_field(i));
   }
 
   CubeState cube(std::size_t i) const {
@@ -502,6 +507,7 @@ struct Simulator::Impl {
   std::vector<Vec2> positions;
   std::vector<double> angles;
   std::vector<Vec2> norths;  // unit direction of each cube's north face
+  Vec2 field_north{0.0, 1.0};  // where the field points this step
   std::vector<Twist2> velocities;
   std::vector<std::pair<int, int>> pairs;  // cubes within the critical distance
 
