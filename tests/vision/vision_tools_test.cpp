@@ -127,18 +127,22 @@ TEST(VisionNode, TurnsPublishedFramesIntoWorkspaceStates) {
     if (!lcm.good()) return static_cast<int>(kNoLcm);
     lcm_bridge::Inbox<workspace_state_t> states(lcm, "MMC_STATE");
     lcm_bridge::Inbox<tag_detections_t> tags(lcm, "MMC_TAGS");
-    // Publish until a few states come back (the node needs a moment to subscribe).
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    // One JPEG frame (about 100 kB, within the default socket buffer) at a time, each after its
+    // field command, until three states came back: a sanitized node reads slower than loopback
+    // delivers, and a raw 1.3 MB frame overflows its socket buffer every time.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     for (std::int64_t seq = 0; states.size() < 3 && std::chrono::steady_clock::now() < deadline; ++seq) {
       field_cmd_t field{};  // the camera cannot see the elevation: the node takes it from here
       field.utime = seq;
       field.seq = seq;
       field.elevation = field_cmd_t::ELEVATION_SOUTH_UP;
       lcm.publish("MMC_FIELD_CMD", &field);
-      const camera_frame_t msg = lcm_bridge::to_lcm(frame, {1000000 + seq * 100000, seq}, "sim");
+      lcm.handleTimeout(50);
+      const camera_frame_t msg = lcm_bridge::to_lcm_jpeg(frame, {1000000 + seq * 100000, seq}, "sim", 80);
       lcm.publish("MMC_CAMERA", &msg);
-      const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-      while (std::chrono::steady_clock::now() < next) lcm.handleTimeout(20);
+      const std::size_t before = states.size();
+      const auto answer = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (states.size() == before && std::chrono::steady_clock::now() < answer) lcm.handleTimeout(20);
     }
     if (states.empty()) return static_cast<int>(kNoState);
     const workspace_state_t& state = states.messages().back();

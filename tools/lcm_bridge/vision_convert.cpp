@@ -63,6 +63,20 @@ camera_frame_t to_lcm(const cv::Mat& image, Stamp stamp, const std::string& came
   return f;
 }
 
+camera_frame_t to_lcm_jpeg(const cv::Mat& image, Stamp stamp, const std::string& camera, int quality) {
+  if (quality < 1 || quality > 100) throw std::invalid_argument("camera frame: JPEG quality must be 1-100");
+  camera_frame_t f = to_lcm(cv::Mat(1, 1, image.type()), stamp, camera);  // header fields and checks
+  f.width = image.cols;
+  f.height = image.rows;
+  f.stride = 0;
+  f.encoding = camera_frame_t::ENCODING_JPEG;
+  if (!cv::imencode(".jpg", image, f.data, {cv::IMWRITE_JPEG_QUALITY, quality})) {
+    throw std::invalid_argument("camera frame: JPEG encoding failed");
+  }
+  f.size = static_cast<std::int32_t>(f.data.size());
+  return f;
+}
+
 tag_detections_t to_lcm(const std::vector<vision::TagDetection>& detections, Stamp stamp, Stamp frame,
                         const std::string& family, double detect_ms) {
   tag_detections_t m;

@@ -20,6 +20,9 @@ namespace mmc::lcm_bridge {
 cv::Mat image_from_lcm(const camera_frame_t& frame);
 /// A raw (unencoded) camera_frame_t of an 8-bit grey or BGR image.
 camera_frame_t to_lcm(const cv::Mat& image, Stamp stamp, const std::string& camera);
+/// The same, JPEG-encoded at `quality` (1–100): a tenth of the bytes, which multicast LCM
+/// delivers where a raw megapixel frame overflows the socket buffers of a busy receiver.
+camera_frame_t to_lcm_jpeg(const cv::Mat& image, Stamp stamp, const std::string& camera, int quality);
 
 /// The detections of one frame; `frame` stamps the frame they were found in.
 tag_detections_t to_lcm(const std::vector<vision::TagDetection>& detections, Stamp stamp, Stamp frame,
