@@ -1,15 +1,20 @@
 # mmc_planner: two-cuts and the TCSA graph, instance generators and named shapes, the local
-# planner (Align-Walk-Realign) and the global planner.
+# planner (Align-Walk-Realign), the global planner, and the experiment suites and their runner.
 add_library(mmc_planner
   alignment.cpp
   connection_options.cpp
+  experiment_record.cpp
+  experiment_runner.cpp
+  experiment_suites.cpp
   global_planner.cpp
   instance_generators.cpp
   join_checks.cpp
   local_planner.cpp
   local_planner_options.cpp
   portable_random.cpp
+  results_file.cpp
   shape_library.cpp
+  start_perturbation.cpp
   tcsa_graph.cpp
   two_cuts.cpp
 )

@@ -14,6 +14,11 @@ add_library(mmc_node node/node_loop.cpp node/stop_signal.cpp)
 target_include_directories(mmc_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_node PUBLIC mmc_lcm_types)
 
+# Statistics, tables and charts of experiment results (mmc report).
+add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
+target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_sim ${OpenCV_LIBS})
+
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
   mmc/main.cpp
@@ -23,6 +28,8 @@ add_executable(mmc
   mmc/generate_command.cpp
   mmc/tcsa_command.cpp
   mmc/render_command.cpp
+  mmc/experiment_command.cpp
+  mmc/report_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim mmc_planner)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_sim mmc_planner mmc_report)

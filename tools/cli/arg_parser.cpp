@@ -29,8 +29,8 @@ void ArgParser::add_option(const std::string& name, const std::string& metavar,
   options_.push_back({name, metavar, help, std::move(default_value)});
 }
 
-void ArgParser::add_positional(const std::string& name, const std::string& help) {
-  positionals_.push_back({name, name, help, std::nullopt});
+void ArgParser::add_positional(const std::string& name, const std::string& help, bool repeated) {
+  positionals_.push_back({name, name, help, std::nullopt, repeated});
 }
 
 const ArgParser::Spec* ArgParser::find_spec(const std::string& name) const {
@@ -71,8 +71,13 @@ bool ArgParser::parse(const std::vector<std::string>& args, std::ostream& out) {
       }
       continue;
     }
-    if (next_positional >= positionals_.size()) usage_error("unexpected argument \"" + arg + "\"");
-    positional_values_[positionals_[next_positional++].name] = arg;
+    if (next_positional < positionals_.size()) {
+      positional_values_[positionals_[next_positional++].name].push_back(arg);
+    } else if (!positionals_.empty() && positionals_.back().repeated) {
+      positional_values_[positionals_.back().name].push_back(arg);
+    } else {
+      usage_error("unexpected argument \"" + arg + "\"");
+    }
   }
   if (next_positional < positionals_.size()) {
     usage_error("missing argument " + positionals_[next_positional].name);
@@ -114,13 +119,19 @@ long long ArgParser::get_int(const std::string& name) const {
 std::string ArgParser::positional(const std::string& name) const {
   const auto it = positional_values_.find(name);
   if (it == positional_values_.end()) usage_error("missing argument " + name);
+  return it->second.front();
+}
+
+std::vector<std::string> ArgParser::positionals(const std::string& name) const {
+  const auto it = positional_values_.find(name);
+  if (it == positional_values_.end()) usage_error("missing argument " + name);
   return it->second;
 }
 
 std::string ArgParser::help() const {
   std::ostringstream s;
   s << "usage: " << program_;
-  for (const Spec& p : positionals_) s << ' ' << p.name;
+  for (const Spec& p : positionals_) s << ' ' << p.name << (p.repeated ? " [" + p.name + " ...]" : "");
   s << " [options]\n\n" << summary_ << "\n";
   if (!positionals_.empty()) {
     s << "\narguments:\n";

@@ -34,8 +34,8 @@ class ArgParser {
   /// `has` tells whether it was given.
   void add_option(const std::string& name, const std::string& metavar, const std::string& help,
                   std::optional<std::string> default_value = std::nullopt);
-  /// A required positional argument.
-  void add_positional(const std::string& name, const std::string& help);
+  /// A required positional argument; a `repeated` one (only the last) takes one or more values.
+  void add_positional(const std::string& name, const std::string& help, bool repeated = false);
   /// Free text appended to --help (examples, notes).
   void set_epilog(std::string text) { epilog_ = std::move(text); }
 
@@ -49,6 +49,8 @@ class ArgParser {
   double get_double(const std::string& name) const;
   long long get_int(const std::string& name) const;
   std::string positional(const std::string& name) const;
+  /// Every value of a repeated positional argument, in order.
+  std::vector<std::string> positionals(const std::string& name) const;
   std::string help() const;
 
  private:
@@ -57,6 +59,7 @@ class ArgParser {
     std::string metavar;  // empty for a flag
     std::string help;
     std::optional<std::string> default_value;
+    bool repeated = false;
   };
   const Spec* find_spec(const std::string& name) const;
   [[noreturn]] void usage_error(const std::string& what) const;
@@ -68,7 +71,7 @@ class ArgParser {
   std::vector<Spec> positionals_;
   std::map<std::string, std::string> values_;
   std::map<std::string, bool> flags_;
-  std::map<std::string, std::string> positional_values_;
+  std::map<std::string, std::vector<std::string>> positional_values_;
 };
 
 /// Parses "50x40" into two positive numbers; `what` names the argument in errors.

@@ -15,5 +15,7 @@ int run_connect(const Args& args);
 int run_generate(const Args& args);
 int run_tcsa(const Args& args);
 int run_render(const Args& args);
+int run_experiment(const Args& args);
+int run_report(const Args& args);
 
 }  // namespace mmc::tools

@@ -27,6 +27,8 @@ constexpr Command kCommands[] = {
     {"tcsa", "size of a target's two-cut sub-assembly graph, and its two-cuts",
      mmc::tools::run_tcsa},
     {"render", "draw a configuration as a PNG picture", mmc::tools::run_render},
+    {"experiment", "plan the instances of an experiment suite into a JSON Lines file", mmc::tools::run_experiment},
+    {"report", "tables and charts (markdown, PNG) of experiment results", mmc::tools::run_report},
 };
 
 void print_usage(std::ostream& out) {

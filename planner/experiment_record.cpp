@@ -1,0 +1,171 @@
+#include "planner/experiment_record.hpp"
+
+#include <cassert>
+
+namespace mmc::planner {
+namespace {
+
+nlohmann::ordered_json text_or_null(const std::string& text) {
+  return text.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(text);
+}
+
+std::string text_or_empty(const JsonReader& in) { return in.json().is_null() ? "" : in.string(); }
+
+nlohmann::ordered_json parameters_json(const InstanceParameters& p) {
+  return {{"n", p.cubes},
+          {"n_red", p.red},
+          {"workspace_width_rc", p.workspace_width},
+          {"workspace_height_rc", p.workspace_height},
+          {"shape", text_or_null(p.shape)},
+          {"colouring", text_or_null(p.colouring)},
+          {"perturbation_rc", p.perturbation}};
+}
+
+InstanceParameters parameters_from_json(const JsonReader& in) {
+  in.expect_keys({"n", "n_red", "workspace_width_rc", "workspace_height_rc", "shape", "colouring", "perturbation_rc"});
+  InstanceParameters p;
+  p.cubes = in.at("n").int32();
+  p.red = in.at("n_red").int32();
+  p.workspace_width = in.at("workspace_width_rc").positive_number();
+  p.workspace_height = in.at("workspace_height_rc").positive_number();
+  p.shape = text_or_empty(in.at("shape"));
+  p.colouring = text_or_empty(in.at("colouring"));
+  p.perturbation = in.at("perturbation_rc").non_negative_number();
+  return p;
+}
+
+std::uint64_t seed_from_json(const JsonReader& in) {
+  const std::int64_t v = in.integer();
+  if (v < 0) in.fail("a seed must not be negative");
+  return static_cast<std::uint64_t>(v);
+}
+
+std::size_t size_from_json(const JsonReader& in) {
+  const std::int64_t v = in.integer();
+  if (v < 0) in.fail("a count must not be negative");
+  return static_cast<std::size_t>(v);
+}
+
+int count_from_json(const JsonReader& in) {
+  const int v = in.int32();
+  if (v < 0) in.fail("a count must not be negative");
+  return v;
+}
+
+}  // namespace
+
+ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
+                             const GlobalPlan& plan) {
+  ExperimentRecord r;
+  r.key = instance.key();
+  r.suite = std::string(to_string(instance.suite));
+  r.point = instance.point.label;
+  r.point_index = instance.point.index;
+  r.parameters = instance.point.parameters;
+  r.sample = instance.sample;
+  r.base_seed = instance.base_seed;
+  r.seed = instance.seed;
+  r.config_seed = instance.config_seed;
+  r.perturbation_seed = instance.perturbation_seed;
+  r.allow_contacts = instance.allow_contacts;
+  r.strategy = std::string(to_string(instance.strategy));
+  r.timeout_s = timeout_s;
+  r.start_structures = start_structures;
+  r.start_in_graph = start_in_graph;
+  assert(plan.success == plan.failure.empty() && "a failed plan names its reason");
+  r.success = plan.success;
+  r.failure = plan.failure;
+  // The planner checks its deadline between steps and stops once it has passed, so a failure
+  // that took the whole time limit is the time limit's.
+  r.timeout = !plan.success && plan.planning_time_s >= timeout_s;
+  r.planning_time_s = plan.planning_time_s;
+  r.cost = plan.cost;
+  r.n_local = plan.n_local;
+  r.n_config = plan.n_config;
+  r.n_plan_stack = static_cast<int>(plan.steps.size());
+  r.tcsa_nodes = plan.tcsa_nodes;
+  r.tcsa_edges = plan.tcsa_edges;
+  r.local_outcomes = plan.local_outcomes;
+  r.target = instance.target;
+  r.start = instance.start;
+  return r;
+}
+
+nlohmann::ordered_json to_json(const ExperimentRecord& r) {
+  nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
+  for (const auto& [reason, count] : r.local_outcomes) outcomes[reason] = count;
+  return {{"key", r.key},
+          {"suite", r.suite},
+          {"point", r.point},
+          {"point_index", r.point_index},
+          {"parameters", parameters_json(r.parameters)},
+          {"sample", r.sample},
+          {"base_seed", r.base_seed},
+          {"seed", r.seed},
+          {"config_seed", r.config_seed},
+          {"perturbation_seed", r.perturbation_seed},
+          {"allow_contacts", r.allow_contacts},
+          {"strategy", r.strategy},
+          {"timeout_s", r.timeout_s},
+          {"start_structures", r.start_structures},
+          {"start_in_graph", r.start_in_graph},
+          {"success", r.success},
+          {"failure", text_or_null(r.failure)},
+          {"timeout", r.timeout},
+          {"planning_time_s", r.planning_time_s},
+          {"cost", r.cost},
+          {"n_local", r.n_local},
+          {"n_config", r.n_config},
+          {"n_plan_stack", r.n_plan_stack},
+          {"tcsa_nodes", r.tcsa_nodes},
+          {"tcsa_edges", r.tcsa_edges},
+          {"local_outcomes", outcomes},
+          {"target", to_json(r.target)},
+          {"start", to_json(r.start)}};
+}
+
+ExperimentRecord experiment_record_from_json(const JsonReader& in) {
+  in.expect_keys({"key", "suite", "point", "point_index", "parameters", "sample", "base_seed", "seed", "config_seed",
+                  "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
+                  "success", "failure", "timeout", "planning_time_s", "cost", "n_local", "n_config", "n_plan_stack",
+                  "tcsa_nodes", "tcsa_edges", "local_outcomes", "target", "start"});
+  ExperimentRecord r;
+  r.key = in.at("key").string();
+  r.suite = in.at("suite").string();
+  if (!parse_suite(r.suite)) in.at("suite").fail("unknown suite \"" + r.suite + "\" (expected " + suite_names() + ")");
+  r.point = in.at("point").string();
+  r.point_index = count_from_json(in.at("point_index"));
+  r.parameters = parameters_from_json(in.at("parameters"));
+  r.sample = count_from_json(in.at("sample"));
+  r.base_seed = seed_from_json(in.at("base_seed"));
+  r.seed = seed_from_json(in.at("seed"));
+  r.config_seed = seed_from_json(in.at("config_seed"));
+  r.perturbation_seed = seed_from_json(in.at("perturbation_seed"));
+  r.allow_contacts = in.at("allow_contacts").boolean();
+  r.strategy = in.at("strategy").string();
+  if (!parse_strategy(r.strategy)) {
+    in.at("strategy").fail("unknown strategy \"" + r.strategy + "\" (expected min-dist, grow-largest or grow-smallest)");
+  }
+  r.timeout_s = in.at("timeout_s").positive_number();
+  r.start_structures = count_from_json(in.at("start_structures"));
+  r.start_in_graph = in.at("start_in_graph").boolean();
+  r.success = in.at("success").boolean();
+  r.failure = text_or_empty(in.at("failure"));
+  if (r.success != r.failure.empty()) in.at("failure").fail(r.success ? "a success has no failure" : "a failure needs its reason");
+  r.timeout = in.at("timeout").boolean();
+  r.planning_time_s = in.at("planning_time_s").non_negative_number();
+  r.cost = in.at("cost").non_negative_number();
+  r.n_local = count_from_json(in.at("n_local"));
+  r.n_config = count_from_json(in.at("n_config"));
+  r.n_plan_stack = count_from_json(in.at("n_plan_stack"));
+  r.tcsa_nodes = size_from_json(in.at("tcsa_nodes"));
+  r.tcsa_edges = size_from_json(in.at("tcsa_edges"));
+  const JsonReader outcomes = in.at("local_outcomes");
+  if (!outcomes.json().is_object()) outcomes.fail("expected an object of counts");
+  for (const auto& [reason, count] : outcomes.json().items()) r.local_outcomes[reason] = count_from_json(outcomes.at(reason));
+  r.target = target_from_json(in.at("target"));
+  r.start = configuration_from_json(in.at("start"));
+  return r;
+}
+
+}  // namespace mmc::planner

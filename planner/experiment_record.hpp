@@ -1,0 +1,77 @@
+#pragma once
+// One line of an experiment's results file (JSON Lines): an instance and how planning it went.
+//
+// Every line stands alone — suite, point, parameters, seeds, strategy, the target and the start
+// configuration, and the plan's statistics — so files from shards and reruns concatenate, and
+// any instance can be planned again by hand (`mmc plan --target --config`) from its line.
+//
+//   {"key": "size/n=8/3/seed=1/min-dist", "suite": "size", "point": "n=8", "point_index": 3,
+//    "parameters": {"n": 8, "n_red": 4, "workspace_width_rc": 50, "workspace_height_rc": 50,
+//                   "shape": null, "colouring": null, "perturbation_rc": 0},
+//    "sample": 3, "base_seed": 1, "seed": ..., "config_seed": ..., "perturbation_seed": ...,
+//    "allow_contacts": false, "strategy": "min-dist", "timeout_s": 600,
+//    "start_structures": 8, "start_in_graph": true,
+//    "success": true, "failure": null, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
+//    "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
+//    "local_outcomes": {"success": 7, "stuck": 5}, "target": {...}, "start": {...}}
+//
+// `timeout` is true when the plan failed at the time limit (its planning time reached
+// timeout_s). Reading is strict: unknown or missing keys are errors naming the line.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_io.hpp"
+#include "planner/experiment_suites.hpp"
+#include "planner/global_planner.hpp"
+
+namespace mmc::planner {
+
+struct ExperimentRecord {
+  std::string key;
+  std::string suite;
+  std::string point;
+  int point_index = 0;
+  InstanceParameters parameters;
+  int sample = 0;
+  std::uint64_t base_seed = 0;
+  std::uint64_t seed = 0;
+  std::uint64_t config_seed = 0;
+  std::uint64_t perturbation_seed = 0;
+  bool allow_contacts = false;
+  std::string strategy;
+  double timeout_s = 0.0;
+  int start_structures = 0;
+  bool start_in_graph = true;  // the start's structures are a node of the target's TCSA graph
+
+  bool success = false;
+  std::string failure;  // empty on success
+  bool timeout = false;
+  double planning_time_s = 0.0;
+  double cost = 0.0;
+  int n_local = 0;
+  int n_config = 0;
+  int n_plan_stack = 0;
+  std::size_t tcsa_nodes = 0;
+  std::size_t tcsa_edges = 0;
+  std::map<std::string, int> local_outcomes;
+
+  Target target;
+  Configuration start;
+
+  bool operator==(const ExperimentRecord&) const = default;
+};
+
+/// The record of `instance` planned with time limit `timeout_s` into `plan`; `start_structures`
+/// and `start_in_graph` describe the instance's start.
+ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
+                             const GlobalPlan& plan);
+
+nlohmann::ordered_json to_json(const ExperimentRecord& record);
+ExperimentRecord experiment_record_from_json(const JsonReader& in);
+
+}  // namespace mmc::planner

@@ -1,0 +1,171 @@
+#include "planner/experiment_runner.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/structures.hpp"
+#include "planner/global_planner.hpp"
+#include "planner/results_file.hpp"
+#include "planner/tcsa_graph.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::optional<int> parse_int(std::string_view text) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+int slurm_int(const EnvironmentLookup& environment, const std::string& name) {
+  const std::optional<std::string> text = environment(name);
+  const std::optional<int> value = text ? parse_int(*text) : std::nullopt;
+  if (!value) throw UserError("environment variable " + name + " must be an integer, not \"" + text.value_or("") + "\"");
+  return *value;
+}
+
+// The lines already in the output, by key (the first of each key).
+std::map<std::string, const ResultsLine*> by_key(const ResultsContents& contents) {
+  std::map<std::string, const ResultsLine*> keys;
+  for (const ResultsLine& line : contents.lines) keys.emplace(line.record.key, &line);
+  return keys;
+}
+
+void check_consistent(const ResultsLine& line, const Instance& instance, double timeout_s,
+                      const std::filesystem::path& output) {
+  const std::string where = output.string() + ":" + std::to_string(line.line) + ": " + line.record.key;
+  if (line.record.timeout_s != timeout_s) {
+    throw UserError(where + " was planned with a time limit of " + std::to_string(line.record.timeout_s) +
+                    " s, this run uses " + std::to_string(timeout_s) +
+                    " s; use the same --timeout to resume, or another output file");
+  }
+  if (line.record.seed != instance.seed || line.record.config_seed != instance.config_seed ||
+      line.record.target.shape != instance.target.shape || line.record.start != instance.start) {
+    throw UserError(where + " holds another instance under this key (written by another version of the "
+                    "instance generators?); use another output file");
+  }
+}
+
+}  // namespace
+
+Shard parse_shard(std::string_view text, std::string_view what) {
+  const std::size_t slash = text.find('/');
+  const auto index = slash == std::string_view::npos ? std::nullopt : parse_int(text.substr(0, slash));
+  const auto count = slash == std::string_view::npos ? std::nullopt : parse_int(text.substr(slash + 1));
+  if (!index || !count || *count < 1 || *index < 0 || *index >= *count) {
+    throw UserError(std::string(what) + " must be I/N with 0 <= I < N, not \"" + std::string(text) + "\"");
+  }
+  return {*index, *count};
+}
+
+std::optional<Shard> shard_from_slurm(const EnvironmentLookup& environment) {
+  if (!environment("SLURM_ARRAY_TASK_ID")) return std::nullopt;
+  const int id = slurm_int(environment, "SLURM_ARRAY_TASK_ID");
+  Shard shard;
+  std::string source;
+  if (environment("SLURM_ARRAY_TASK_COUNT")) {
+    shard = {id, slurm_int(environment, "SLURM_ARRAY_TASK_COUNT")};
+    source = "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT";
+  } else if (environment("SLURM_ARRAY_TASK_MIN") && environment("SLURM_ARRAY_TASK_MAX")) {
+    const int min = slurm_int(environment, "SLURM_ARRAY_TASK_MIN");
+    const int max = slurm_int(environment, "SLURM_ARRAY_TASK_MAX");
+    shard = {id - min, max - min + 1};
+    source = "SLURM_ARRAY_TASK_ID within SLURM_ARRAY_TASK_MIN..SLURM_ARRAY_TASK_MAX";
+  } else {
+    throw UserError("SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT or SLURM_ARRAY_TASK_MIN/MAX; "
+                    "give --shard I/N");
+  }
+  return parse_shard(std::to_string(shard.index) + "/" + std::to_string(shard.count), source);
+}
+
+std::vector<Instance> shard_instances(const std::vector<Instance>& instances, Shard shard) {
+  std::vector<Instance> mine;
+  for (std::size_t i = static_cast<std::size_t>(shard.index); i < instances.size(); i += static_cast<std::size_t>(shard.count)) {
+    mine.push_back(instances[i]);
+  }
+  return mine;
+}
+
+ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings& settings) {
+  const std::vector<Structure> structures = find_structures(instance.start, settings.sim.connection);
+  // A start of single cubes is the graph's last node; only a start with sub-assemblies needs
+  // the graph to tell.
+  const bool in_graph = structures.size() == instance.start.cubes.size() ||
+                        TcsaGraph(instance.target.shape).contains(shapes_of(structures));
+  GlobalPlannerOptions options;
+  options.strategy = instance.strategy;
+  options.timeout_s = settings.timeout_s;
+  options.local = settings.local;
+  const GlobalPlan plan = plan_global(instance.start, instance.target.shape, options, settings.sim);
+  return make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), in_graph, plan);
+}
+
+RunSummary run_experiment(const std::vector<Instance>& instances, const std::filesystem::path& output,
+                          const RunOptions& options) {
+  if (options.jobs < 1) throw UserError("the number of jobs must be at least 1");
+  const ResultsContents existing = std::filesystem::exists(output) ? read_results_file(output) : ResultsContents{};
+  const auto done = by_key(existing);
+  std::vector<const Instance*> todo;
+  RunSummary summary;
+  summary.dropped_line = existing.incomplete_line;
+  summary.progress.total = instances.size();
+  for (const Instance& instance : instances) {
+    const auto found = done.find(instance.key());
+    if (found == done.end()) {
+      todo.push_back(&instance);
+      continue;
+    }
+    check_consistent(*found->second, instance, options.planning.timeout_s, output);
+    ++summary.progress.already_done;
+  }
+
+  ResultsAppender appender(output, existing);
+  PlanningSettings settings = options.planning;
+  settings.local.parallel = settings.local.parallel && options.jobs == 1;
+  const auto began = Clock::now();
+  std::mutex mutex;  // guards appender, summary, failure and the progress callback
+  std::exception_ptr failure;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  const auto report = [&] {
+    summary.progress.elapsed_s = std::chrono::duration<double>(Clock::now() - began).count();
+    if (options.on_progress) options.on_progress(summary.progress);
+  };
+  report();
+  const auto work = [&] {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= todo.size()) return;
+      try {
+        const ExperimentRecord record = plan_instance(*todo[i], settings);
+        const std::lock_guard lock(mutex);
+        appender.append(record);
+        ++summary.progress.planned;
+        summary.progress.successes += record.success;
+        report();
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> workers;
+    const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options.jobs), todo.size());
+    for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
+  }
+  if (failure) std::rethrow_exception(failure);
+  return summary;
+}
+
+}  // namespace mmc::planner

@@ -1,0 +1,164 @@
+// mmc experiment --suite S ...: plan the instances of an experiment suite into a JSON Lines file.
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "planner/experiment_runner.hpp"
+#include "planner/experiment_suites.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/mmc/commands.hpp"
+
+namespace mmc::tools {
+namespace {
+
+constexpr std::string_view kShardPlaceholder = "{shard}";
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    items.push_back(text.substr(begin, comma - begin));
+    begin = comma + 1;
+  }
+  return items;
+}
+
+std::vector<planner::Strategy> strategies_of(const std::string& text) {
+  std::vector<planner::Strategy> strategies;
+  for (const std::string& name : split_list(text)) {
+    const auto s = planner::parse_strategy(name);
+    if (!s) {
+      throw cli::UsageError("--strategies: unknown strategy \"" + name + "\" (expected min-dist, grow-largest or grow-smallest)");
+    }
+    strategies.push_back(*s);
+  }
+  return strategies;
+}
+
+std::optional<std::string> environment_variable(const std::string& name) {
+  const char* value = std::getenv(name.c_str());
+  return value ? std::optional<std::string>(value) : std::nullopt;
+}
+
+// "{shard}" in the output path becomes ".shard-I-of-N" on a shard and nothing otherwise, so
+// that shards of one command write files of their own.
+std::string output_path(std::string pattern, planner::Shard shard) {
+  const std::string tag = shard.count == 1 ? "" : ".shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
+  for (std::size_t at = pattern.find(kShardPlaceholder); at != std::string::npos; at = pattern.find(kShardPlaceholder, at + tag.size())) {
+    pattern.replace(at, kShardPlaceholder.size(), tag);
+  }
+  return pattern;
+}
+
+std::string duration_text(double seconds) {
+  const long long s = static_cast<long long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600) {
+    std::snprintf(text, sizeof text, "%lldh%02lldm", s / 3600, s / 60 % 60);
+  } else {
+    std::snprintf(text, sizeof text, "%lldm%02llds", s / 60, s % 60);
+  }
+  return text;
+}
+
+// One line, rewritten in place: "size: 34/720 (12 before) | 30 ok, 4 failed | 1m12s | ETA 23m05s".
+void print_progress(const std::string& suite, const planner::RunProgress& p) {
+  const std::size_t done = p.already_done + p.planned;
+  const std::size_t left = p.total - done;
+  std::string line = suite + ": " + std::to_string(done) + "/" + std::to_string(p.total);
+  if (p.already_done > 0) line += " (" + std::to_string(p.already_done) + " before)";
+  line += " | " + std::to_string(p.successes) + " ok, " + std::to_string(p.planned - p.successes) + " failed | " +
+          duration_text(p.elapsed_s);
+  if (p.planned > 0 && left > 0) line += " | ETA " + duration_text(p.elapsed_s / static_cast<double>(p.planned) * static_cast<double>(left));
+  std::cerr << "\r" << line << "\033[K" << std::flush;
+}
+
+}  // namespace
+
+int run_experiment(const Args& args) {
+  cli::ArgParser p("mmc experiment",
+                   "Plan every instance of an experiment suite and append one JSON object per instance "
+                   "to a JSON Lines file; instances already in the file are skipped, so an interrupted "
+                   "run is resumed by running the same command again.");
+  p.add_option("--suite", planner::suite_names(), "the suite to run (required)");
+  p.add_option("--samples", "K", "instances per parameter point and strategy", "10");
+  p.add_option("--strategies", "LIST", "comma-separated strategies", "min-dist,grow-largest,grow-smallest");
+  p.add_option("--timeout", "S", "planning time limit per instance, seconds", "600");
+  p.add_option("--jobs", "J", "instances planned at once, each on one thread", "1");
+  p.add_option("--shard", "I/N", "plan only the instances whose index is I modulo N (default: the SLURM "
+                                 "job-array task when SLURM_ARRAY_TASK_ID is set, else all)");
+  p.add_option("--seed", "S", "base seed of the instances", "1");
+  p.add_option("--points", "LIST", "comma-separated labels of the parameter points to run (default: all; "
+                                   "--dry-run lists them)");
+  p.add_flag("--contacts", "let cubes start side by side, as on the real table (default: every cube alone)");
+  p.add_option("--out", "FILE.jsonl", "results file, appended to; {shard} becomes .shard-I-of-N on a shard and "
+                                       "nothing otherwise (default: SUITE{shard}.jsonl, e.g. size.jsonl)");
+  p.add_flag("--dry-run", "print the points and instance counts, plan nothing");
+  std::string epilog = "Suites:\n";
+  for (const planner::Suite suite : planner::kAllSuites) {
+    epilog += "  " + std::string(planner::to_string(suite)) + ": " + std::string(planner::suite_description(suite)) + "\n";
+  }
+  p.set_epilog(epilog +
+      "\nEvery instance is fixed by the base seed, the suite, its point and its sample index, so shards, "
+      "reruns and larger --samples add to the same file. With --jobs 1 the local planner runs its variants "
+      "on threads; with more jobs every instance is planned on one thread. A progress line is shown on a "
+      "terminal. Summarise with mmc report.");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+
+  const std::string suite_name = p.get("--suite");
+  const auto suite = planner::parse_suite(suite_name);
+  if (!suite) throw cli::UsageError("--suite must be one of " + planner::suite_names() + ", not \"" + suite_name + "\"");
+  planner::SuiteOptions suite_options;
+  const long long samples = p.get_int("--samples");
+  if (samples < 1 || samples > 1'000'000) throw cli::UsageError("--samples must be between 1 and 1000000");
+  suite_options.samples = static_cast<int>(samples);
+  suite_options.strategies = strategies_of(p.get("--strategies"));
+  const long long seed = p.get_int("--seed");
+  if (seed < 0) throw cli::UsageError("--seed must not be negative");
+  suite_options.seed = static_cast<std::uint64_t>(seed);
+  suite_options.allow_contacts = p.flag("--contacts");
+  if (p.has("--points")) suite_options.points = split_list(p.get("--points"));
+
+  planner::RunOptions run;
+  run.planning.timeout_s = p.get_double("--timeout");
+  if (!(run.planning.timeout_s > 0.0)) throw cli::UsageError("--timeout must be positive");
+  const long long jobs = p.get_int("--jobs");
+  if (jobs < 1 || jobs > 1024) throw cli::UsageError("--jobs must be between 1 and 1024");
+  run.jobs = static_cast<int>(jobs);
+  const planner::Shard shard = p.has("--shard") ? planner::parse_shard(p.get("--shard"))
+                                                : planner::shard_from_slurm(environment_variable).value_or(planner::Shard{});
+  const std::string out = output_path(p.has("--out") ? p.get("--out") : suite_name + "{shard}.jsonl", shard);
+
+  const std::vector<planner::Instance> all = planner::suite_instances(*suite, suite_options);
+  const std::vector<planner::Instance> mine = planner::shard_instances(all, shard);
+  const std::string shard_text = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  if (p.flag("--dry-run")) {
+    std::cout << suite_name << ": " << all.size() << " instances, " << mine.size() << " in shard " << shard_text
+              << ", results in " << out << "\npoints:";
+    for (const planner::ParameterPoint& point : planner::suite_points(*suite)) std::cout << " " << point.label;
+    std::cout << "\n";
+    return cli::kExitOk;
+  }
+
+  const bool show_progress = ::isatty(STDERR_FILENO) != 0;
+  if (show_progress) run.on_progress = [&](const planner::RunProgress& progress) { print_progress(suite_name, progress); };
+  const planner::RunSummary summary = planner::run_experiment(mine, out, run);
+  if (show_progress) std::cerr << "\n";
+  if (summary.dropped_line != 0) {
+    std::cerr << "note: " << out << ":" << summary.dropped_line
+              << " was an incomplete line left by an interrupted run; it was removed and its instance planned again\n";
+  }
+  const planner::RunProgress& done = summary.progress;
+  std::cout << suite_name << " shard " << shard_text << ": " << done.total << " instances, " << done.already_done
+            << " already in " << out << ", " << done.planned << " planned (" << done.successes << " succeeded) in "
+            << duration_text(done.elapsed_s) << "\n";
+  return cli::kExitOk;
+}
+
+}  // namespace mmc::tools

@@ -1,0 +1,285 @@
+#include "tools/report/experiment_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/error.hpp"
+#include "core/json_reader.hpp"
+#include "planner/results_file.hpp"
+#include "tools/report/charts.hpp"
+#include "tools/report/experiment_statistics.hpp"
+
+namespace mmc::tools {
+namespace {
+
+using planner::ExperimentRecord;
+
+// Time axes turn logarithmic when the times span more than this factor.
+constexpr double kLogSpan = 30.0;
+
+sim::Rgb strategy_colour(const std::string& strategy) {
+  // The first three colours of the common "tab10" palette: told apart also by most colour-blind readers.
+  switch (planner::parse_strategy(strategy).value()) {
+    case planner::Strategy::kMinDist: return {31, 119, 180};
+    case planner::Strategy::kGrowLargest: return {255, 127, 14};
+    case planner::Strategy::kGrowSmallest: return {44, 160, 44};
+  }
+  return {0, 0, 0};
+}
+
+std::string format(const char* pattern, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, v);
+  return text;
+}
+
+std::string percent_text(double v) { return format("%.1f", v); }
+// Three significant digits, without an exponent for the sizes met here.
+std::string value_text(double v) { return std::abs(v) >= 1000.0 ? format("%.0f", v) : format("%.3g", v); }
+std::string median_text(const std::vector<double>& v) { return v.empty() ? "–" : value_text(quantile(v, 0.5)); }
+
+std::string row(const std::vector<std::string>& cells) {
+  std::string line = "|";
+  for (const std::string& c : cells) line += " " + c + " |";
+  return line + "\n";
+}
+
+// A table header whose first `text_columns` columns are left-aligned and the rest, numbers, right-aligned.
+std::string header(const std::vector<std::string>& cells, std::size_t text_columns = 2) {
+  std::string rule = "|";
+  for (std::size_t i = 0; i < cells.size(); ++i) rule += i < text_columns ? "---|" : "--:|";
+  return row(cells) + rule + "\n";
+}
+
+struct SuiteView {
+  std::string suite;
+  std::vector<const GroupStatistics*> groups;
+  std::vector<std::string> points;      // by point index
+  std::vector<std::string> strategies;  // in strategy order
+};
+
+std::vector<SuiteView> suite_views(const std::vector<GroupStatistics>& groups) {
+  std::vector<SuiteView> views;
+  for (const GroupStatistics& g : groups) {
+    if (views.empty() || views.back().suite != g.suite) views.push_back({g.suite, {}, {}, {}});
+    SuiteView& v = views.back();
+    v.groups.push_back(&g);
+    if (std::find(v.points.begin(), v.points.end(), g.point) == v.points.end()) v.points.push_back(g.point);
+    if (std::find(v.strategies.begin(), v.strategies.end(), g.strategy) == v.strategies.end()) v.strategies.push_back(g.strategy);
+  }
+  for (SuiteView& v : views) {
+    std::sort(v.strategies.begin(), v.strategies.end(), [](const std::string& a, const std::string& b) {
+      return planner::parse_strategy(a).value() < planner::parse_strategy(b).value();
+    });
+  }
+  return views;
+}
+
+using GroupValues = std::function<std::vector<double>(const GroupStatistics&)>;
+
+ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, const GroupValues& values) {
+  ChartSpec spec;
+  spec.title = std::move(title);
+  spec.y_label = std::move(y_label);
+  spec.categories = view.points;
+  for (const std::string& strategy : view.strategies) {
+    ChartSeries series{strategy, strategy_colour(strategy), std::vector<std::vector<double>>(view.points.size())};
+    for (const GroupStatistics* g : view.groups) {
+      if (g->strategy != strategy) continue;
+      const auto at = std::find(view.points.begin(), view.points.end(), g->point) - view.points.begin();
+      series.values[static_cast<std::size_t>(at)] = values(*g);
+    }
+    spec.series.push_back(std::move(series));
+  }
+  return spec;
+}
+
+void write_png(const std::filesystem::path& path, const cv::Mat& image) {
+  bool written = false;
+  try {
+    written = cv::imwrite(path.string(), image);
+  } catch (const cv::Exception& e) {
+    throw UserError(path.string() + ": cannot write the chart: " + e.what());
+  }
+  if (!written) throw UserError(path.string() + ": cannot write the chart");
+}
+
+// Writes the suite's three charts into `dir`; returns their markdown.
+std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
+  ChartSpec success = chart(view, view.suite + ": success rate", "success (%)", [](const GroupStatistics& g) {
+    return std::vector<double>{g.percent(g.successes)};
+  });
+  success.y_min = 0.0;
+  success.y_max = 100.0;
+
+  ChartSpec time = chart(view, view.suite + ": planning time, all instances", "planning time (s)",
+                         [](const GroupStatistics& g) { return g.planning_times; });
+  std::vector<double> times;
+  double limit = 0.0;
+  for (const GroupStatistics* g : view.groups) {
+    times.insert(times.end(), g->planning_times.begin(), g->planning_times.end());
+    limit = std::max(limit, g->time_limit);
+  }
+  const double fastest = std::max(*std::min_element(times.begin(), times.end()), 1e-6);
+  const double slowest = std::max(*std::max_element(times.begin(), times.end()), limit);
+  time.log_y = slowest / fastest > kLogSpan;
+  time.reference = ReferenceLine{limit, "time limit " + value_text(limit) + " s"};
+
+  ChartSpec cost = chart(view, view.suite + ": cost of the successful plans", "cost (rad)",
+                               [](const GroupStatistics& g) { return g.costs; });
+
+  std::string md;
+  for (const auto& [spec, kind, draw] : {std::tuple{&success, "success", &draw_bar_chart},
+                                          std::tuple{&time, "time", &draw_box_plot},
+                                          std::tuple{&cost, "cost", &draw_box_plot}}) {
+    const std::string name = view.suite + "_" + kind + ".png";
+    write_png(dir / name, draw(*spec));
+    md += "![" + spec->title + "](" + name + ")\n";
+  }
+  return md;
+}
+
+std::string groups_table(const SuiteView& view) {
+  const bool off_graph = std::any_of(view.groups.begin(), view.groups.end(),
+                                     [](const GroupStatistics* g) { return g->start_off_graph > 0; });
+  std::vector<std::string> columns = {"point", "strategy", "instances", "success %", "timeout %"};
+  if (off_graph) columns.push_back("start not in graph %");
+  for (const char* c : {"other failures %", "time median (s)", "time mean (s)", "time p90 (s)", "cost median",
+                        "n_local median", "n_config median", "stack median"}) {
+    columns.push_back(c);
+  }
+  std::string md = header(columns);
+  for (const GroupStatistics* g : view.groups) {
+    std::vector<std::string> cells = {g->point, g->strategy, std::to_string(g->instances), percent_text(g->percent(g->successes)),
+                                      percent_text(g->percent(g->timeouts))};
+    if (off_graph) cells.push_back(percent_text(g->percent(g->start_off_graph)));
+    cells.push_back(percent_text(g->percent(g->other_failures)));
+    cells.push_back(value_text(quantile(g->planning_times, 0.5)));
+    cells.push_back(value_text(mean(g->planning_times)));
+    cells.push_back(value_text(quantile(g->planning_times, 0.9)));
+    cells.push_back(median_text(g->costs));
+    cells.push_back(median_text(g->n_local));
+    cells.push_back(median_text(g->n_config));
+    cells.push_back(median_text(g->plan_stacks));
+    md += row(cells);
+  }
+  return md;
+}
+
+std::string failures_table(const SuiteView& view) {
+  std::map<std::string, std::map<std::string, std::size_t>> counts;  // reason → strategy → count
+  for (const GroupStatistics* g : view.groups) {
+    for (const auto& [reason, n] : g->failures) counts[reason][g->strategy] += n;
+  }
+  if (counts.empty()) return "No failures.\n";
+  std::vector<std::string> columns = {"failure (all points)"};
+  columns.insert(columns.end(), view.strategies.begin(), view.strategies.end());
+  std::string md = header(columns, 1);
+  for (const auto& [reason, by_strategy] : counts) {
+    std::vector<std::string> cells = {reason};
+    for (const std::string& s : view.strategies) cells.push_back(std::to_string(by_strategy.contains(s) ? by_strategy.at(s) : 0));
+    md += row(cells);
+  }
+  return md;
+}
+
+std::string agreement_table(const std::vector<AgreementStatistics>& agreement) {
+  if (agreement.empty()) return "";
+  std::string md =
+      "\nOutcome of each perturbed start against its unperturbed base (same sample and strategy): a reliable "
+      "planner keeps its outcome.\n\n" +
+      header({"point", "strategy", "pairs", "same outcome %", "successes lost", "successes gained"});
+  for (const AgreementStatistics& a : agreement) {
+    md += row({a.point, a.strategy, std::to_string(a.pairs),
+               percent_text(100.0 * static_cast<double>(a.same_outcome) / static_cast<double>(a.pairs)),
+               std::to_string(a.lost), std::to_string(a.gained)});
+  }
+  return md;
+}
+
+// Per suite and strategy over all points, with the point of the lowest success rate: the
+// first place to look.
+std::string summary_table(const std::vector<SuiteView>& views) {
+  std::string md = header({"suite", "strategy", "instances", "success %", "timeout %", "time median (s)", "hardest point (success %)"});
+  for (const SuiteView& v : views) {
+    for (const std::string& strategy : v.strategies) {
+      std::size_t instances = 0, successes = 0, timeouts = 0;
+      std::vector<double> times;
+      const GroupStatistics* hardest = nullptr;
+      for (const GroupStatistics* g : v.groups) {
+        if (g->strategy != strategy) continue;
+        instances += g->instances;
+        successes += g->successes;
+        timeouts += g->timeouts;
+        times.insert(times.end(), g->planning_times.begin(), g->planning_times.end());
+        if (!hardest || g->percent(g->successes) < hardest->percent(hardest->successes)) hardest = g;
+      }
+      const auto share = [&](std::size_t n) { return percent_text(100.0 * static_cast<double>(n) / static_cast<double>(instances)); };
+      md += row({v.suite, strategy, std::to_string(instances), share(successes), share(timeouts), value_text(quantile(times, 0.5)),
+                 hardest->point + " (" + percent_text(hardest->percent(hardest->successes)) + ")"});
+    }
+  }
+  return md;
+}
+
+}  // namespace
+
+LoadedResults load_results(const std::vector<std::filesystem::path>& files) {
+  LoadedResults loaded;
+  std::map<std::string, std::string> seen;  // key → "file:line"
+  for (const std::filesystem::path& path : files) {
+    planner::ResultsContents contents = planner::read_results_file(path);
+    loaded.sources.push_back({path, contents.lines.size(), contents.incomplete_line});
+    for (planner::ResultsLine& line : contents.lines) {
+      const std::string where = path.string() + ":" + std::to_string(line.line);
+      const auto [it, fresh] = seen.emplace(line.record.key, where);
+      if (!fresh) throw UserError(where + ": instance " + line.record.key + " is already at " + it->second + "; give every result once");
+      loaded.records.push_back(std::move(line.record));
+    }
+  }
+  return loaded;
+}
+
+std::filesystem::path write_report(const LoadedResults& results, const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw UserError(dir.string() + ": cannot create the report folder: " + error.message());
+
+  std::ostringstream md;
+  md << "# Experiment report\n\n" << results.records.size() << " results from:\n\n";
+  for (const ResultsSource& s : results.sources) {
+    md << "* `" << s.path.string() << "`: " << s.records << " results";
+    if (s.incomplete_line != 0) md << " (incomplete line " << s.incomplete_line << " skipped: a run still writing, or killed)";
+    md << "\n";
+  }
+  md << "\nShares are over all instances of a row. Planning time, n_local (local plans simulated) and n_config "
+        "(configurations explored) are over all instances, a timed-out one with the time it took; cost (rad) "
+        "and stack (local plans in the final plan) are over the successful plans. Quantiles interpolate "
+        "linearly between order statistics. Boxes span the quartiles with the median marked; whiskers reach "
+        "the furthest points within 1.5 interquartile ranges; rings are the points beyond.\n";
+  if (results.records.empty()) {
+    md << "\nNo results.\n";
+  }
+  const std::vector<GroupStatistics> groups = group_statistics(results.records);
+  const std::vector<SuiteView> views = suite_views(groups);
+  if (!views.empty()) md << "\n## Summary\n\n" << summary_table(views);
+  for (const SuiteView& view : views) {
+    md << "\n## Suite " << view.suite << "\n\n"
+       << planner::suite_description(planner::parse_suite(view.suite).value()) << ".\n\n"
+       << charts(view, dir) << "\n"
+       << groups_table(view) << "\nFailures by reason:\n\n"
+       << failures_table(view);
+    if (view.suite == planner::to_string(planner::Suite::kReliability)) md << agreement_table(reliability_agreement(results.records));
+  }
+  const std::filesystem::path report = dir / "report.md";
+  write_text_file(report, md.str());
+  return report;
+}
+
+}  // namespace mmc::tools
