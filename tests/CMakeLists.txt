@@ -53,10 +53,14 @@ mmc_add_test_suite(mmc_sim_tests
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
+    planner/experiment_runner_test.cpp
+    planner/experiment_suites_test.cpp
     planner/instance_generators_test.cpp
     planner/local_planner_test.cpp
     planner/portable_random_test.cpp
+    planner/results_file_test.cpp
     planner/shape_library_test.cpp
+    planner/start_perturbation_test.cpp
     planner/tcsa_graph_test.cpp
     planner/two_cuts_test.cpp
   LIBS mmc_planner nlohmann_json::nlohmann_json)

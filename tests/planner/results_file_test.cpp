@@ -1,0 +1,146 @@
+// Experiment records and results files: round trips, incomplete last lines, and bad lines.
+
+#include "planner/results_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using ::testing::HasSubstr;
+
+ExperimentRecord sample_record(int sample, bool success) {
+  const ParameterPoint point{0, "n=3", {3, 1, 20.0, 20.0, "", "", 0.0}};
+  SuiteOptions options;
+  options.strategies = {Strategy::kGrowLargest};
+  const Instance instance = point_instances(Suite::kSize, point, sample, options).front();
+  GlobalPlan plan;
+  plan.success = success;
+  plan.failure = success ? "" : "no connection option left to try";
+  plan.planning_time_s = 0.25 + sample;
+  plan.cost = success ? 12.5 : 0.0;
+  plan.n_local = 4;
+  plan.n_config = 3;
+  plan.tcsa_nodes = 5;
+  plan.tcsa_edges = 7;
+  plan.local_outcomes = {{"success", 2}, {"stuck", 2}};
+  return make_record(instance, 30.0, 3, true, plan);
+}
+
+std::string line_of(const ExperimentRecord& r) { return to_json(r).dump() + "\n"; }
+
+void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ExperimentRecord, JsonRoundTripIsExact) {
+  for (const bool success : {true, false}) {
+    const ExperimentRecord r = sample_record(2, success);
+    const nlohmann::json j = nlohmann::json::parse(to_json(r).dump());
+    EXPECT_EQ(experiment_record_from_json(JsonReader(j, "line")), r);
+    EXPECT_EQ(j["failure"].is_null(), success);
+    EXPECT_EQ(j["key"], "size/n=3/2/seed=1/grow-largest");
+    EXPECT_EQ(j["n_plan_stack"], 0);
+  }
+}
+
+TEST(ExperimentRecord, TimeoutMeansFailingAtTheTimeLimit) {
+  SuiteOptions options;
+  const Instance instance = point_instances(Suite::kSize, {0, "n=3", {3, 1, 20.0, 20.0, "", "", 0.0}}, 0, options).front();
+  GlobalPlan plan;
+  plan.failure = "time limit";
+  plan.planning_time_s = 30.0004;
+  EXPECT_TRUE(make_record(instance, 30.0, 3, true, plan).timeout);
+  plan.failure = "no connection option left to try";
+  plan.planning_time_s = 12.0;
+  EXPECT_FALSE(make_record(instance, 30.0, 3, true, plan).timeout);
+}
+
+TEST(ResultsFile, ReadsEveryLineAndSkipsBlankOnes) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "r.jsonl";
+  write(path, line_of(sample_record(0, true)) + "\n  \n" + line_of(sample_record(1, false)));
+  const ResultsContents c = read_results_file(path);
+  ASSERT_EQ(c.lines.size(), 2u);
+  EXPECT_EQ(c.lines[0].line, 1u);
+  EXPECT_EQ(c.lines[1].line, 4u);
+  EXPECT_EQ(c.lines[1].record, sample_record(1, false));
+  EXPECT_EQ(c.incomplete_line, 0u);
+  EXPECT_FALSE(c.missing_final_newline);
+}
+
+TEST(ResultsFile, AnIncompleteLastLineIsCutOffBeforeAppending) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "r.jsonl";
+  const std::string first = line_of(sample_record(0, true));
+  const std::string cut = line_of(sample_record(1, true)).substr(0, 200);
+  write(path, first + cut);
+  const ResultsContents c = read_results_file(path);
+  ASSERT_EQ(c.lines.size(), 1u);
+  EXPECT_EQ(c.incomplete_line, 2u);
+  EXPECT_EQ(c.kept_bytes, first.size());
+  {
+    ResultsAppender appender(path, c);
+    appender.append(sample_record(2, false));
+  }
+  EXPECT_EQ(read(path), first + line_of(sample_record(2, false)));
+}
+
+TEST(ResultsFile, ACompleteLastLineWithoutNewlineIsKept) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "r.jsonl";
+  std::string last = line_of(sample_record(0, true));
+  last.pop_back();
+  write(path, last);
+  const ResultsContents c = read_results_file(path);
+  ASSERT_EQ(c.lines.size(), 1u);
+  EXPECT_TRUE(c.missing_final_newline);
+  {
+    ResultsAppender appender(path, c);
+    appender.append(sample_record(1, true));
+  }
+  EXPECT_EQ(read(path), last + "\n" + line_of(sample_record(1, true)));
+}
+
+TEST(ResultsFile, BadLinesNameFileAndLine) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "bad.jsonl";
+  const auto expect_error = [&](const std::string& text, const std::string& what) {
+    write(path, text);
+    try {
+      read_results_file(path);
+      FAIL() << "accepted: " << text.substr(0, 80);
+    } catch (const UserError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(what));
+    }
+  };
+  const std::string good = line_of(sample_record(0, true));
+  // A cut line that is not the last is damage, not an interrupted write.
+  expect_error(good + good.substr(0, 100) + "\n" + good, path.string() + ":2: not a JSON object");
+  nlohmann::json extra = nlohmann::json::parse(good);
+  extra["colour"] = "green";
+  expect_error(good + extra.dump() + "\n", path.string() + ":2");
+  expect_error(good + extra.dump() + "\n", "colour");
+  nlohmann::json missing = nlohmann::json::parse(good);
+  missing.erase("cost");
+  expect_error(missing.dump() + "\n", path.string() + ":1");
+  nlohmann::json wrong = nlohmann::json::parse(good);
+  wrong["strategy"] = "fastest";
+  expect_error(good + good + wrong.dump() + "\n", path.string() + ":3: /strategy: unknown strategy");
+  EXPECT_THROW(read_results_file(dir.path() / "absent.jsonl"), UserError);
+}
+
+}  // namespace
+}  // namespace mmc::planner
