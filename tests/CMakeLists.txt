@@ -68,6 +68,8 @@ mmc_add_test_suite(mmc_planner_tests
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/describe_test.cpp
+    tools/experiment_command_test.cpp
     tools/planner_commands_test.cpp
+    tools/report_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_core nlohmann_json::nlohmann_json)
+  LIBS mmc_core mmc_report nlohmann_json::nlohmann_json)

@@ -1,0 +1,266 @@
+// `mmc report`: statistics from hand-made results, the tables built from them, the charts,
+// and bad input.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "planner/experiment_record.hpp"
+#include "tests/support/mmc_command.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tools/report/charts.hpp"
+#include "tools/report/experiment_statistics.hpp"
+
+namespace mmc::tools {
+namespace {
+
+using ::testing::HasSubstr;
+using planner::ExperimentRecord;
+
+constexpr const char* kNoOptions = "no connection option left to try";
+constexpr const char* kOffGraph = "the initial structures are not a node of the assembly graph";
+
+// A record of `suite` at `point` with the outcome and figures given; its instance is a real one,
+// so that the line reads back like any other.
+struct Outcome {
+  bool success = true;
+  double time = 1.0;
+  double cost = 0.0;
+  int n_local = 0;
+  int n_config = 0;
+  int stack = 0;
+  bool timeout = false;
+  bool in_graph = true;
+};
+
+ExperimentRecord record(planner::Suite suite, int point_index, int sample, planner::Strategy strategy, const Outcome& o) {
+  planner::SuiteOptions options;
+  options.strategies = {strategy};
+  const planner::ParameterPoint point = planner::suite_points(suite)[static_cast<std::size_t>(point_index)];
+  const planner::Instance instance = planner::point_instances(suite, point, sample, options).front();
+  planner::GlobalPlan plan;
+  plan.success = o.success;
+  plan.failure = o.success ? "" : o.timeout ? "time limit" : o.in_graph ? kNoOptions : kOffGraph;
+  plan.planning_time_s = o.time;
+  plan.cost = o.cost;
+  plan.n_local = o.n_local;
+  plan.n_config = o.n_config;
+  plan.steps.resize(static_cast<std::size_t>(o.stack));
+  ExperimentRecord r = planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), o.in_graph, plan);
+  EXPECT_EQ(r.timeout, o.timeout);  // time limit 4 s: only the timed-out outcomes reach it
+  return r;
+}
+
+constexpr auto kMinDist = planner::Strategy::kMinDist;
+constexpr auto kGrowLargest = planner::Strategy::kGrowLargest;
+constexpr auto kSize = planner::Suite::kSize;
+constexpr auto kReliability = planner::Suite::kReliability;
+
+// Size suite, n=5 (point 0) and n=6 (point 1); every figure below is worked out by hand.
+std::vector<ExperimentRecord> size_records() {
+  return {
+      record(kSize, 0, 0, kMinDist, {true, 1.0, 10.0, 2, 1, 4}),
+      record(kSize, 0, 1, kMinDist, {true, 2.0, 20.0, 4, 2, 4}),
+      record(kSize, 0, 2, kMinDist, {true, 3.0, 30.0, 6, 3, 5}),
+      record(kSize, 0, 3, kMinDist, {false, 4.0, 0.0, 8, 4, 0, true}),
+      record(kSize, 0, 0, kGrowLargest, {true, 0.5, 7.0, 3, 2, 4}),
+      record(kSize, 0, 1, kGrowLargest, {false, 1.5, 0.0, 5, 2, 0}),
+      record(kSize, 1, 0, kMinDist, {false, 0.001, 0.0, 0, 0, 0, false, false}),
+  };
+}
+
+// Reliability: the bases (point 0) of samples 0, 1, 2 succeed, succeed, fail; their starts
+// perturbed by 0.2 r_C (point 3) succeed, fail, succeed: one outcome kept, one success lost,
+// one gained.
+std::vector<ExperimentRecord> reliability_records() {
+  return {
+      record(kReliability, 0, 0, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
+      record(kReliability, 0, 1, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
+      record(kReliability, 0, 2, kMinDist, {false, 1.0}),
+      record(kReliability, 3, 0, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
+      record(kReliability, 3, 1, kMinDist, {false, 1.0}),
+      record(kReliability, 3, 2, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
+      record(kReliability, 3, 3, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),  // no base in the results
+  };
+}
+
+void write_lines(const std::filesystem::path& path, const std::vector<ExperimentRecord>& records) {
+  std::ofstream out(path);
+  for (const ExperimentRecord& r : records) out << planner::to_json(r).dump() << "\n";
+}
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ReportStatistics, QuantilesInterpolateBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.9), 3.7);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(quantile({7}, 0.9), 7.0);
+  EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 100}, 0.5), 3.0);
+  EXPECT_DOUBLE_EQ(mean({1, 2, 3, 4, 100}), 22.0);
+}
+
+TEST(ReportStatistics, GroupsCountOutcomesApart) {
+  const std::vector<GroupStatistics> groups = group_statistics(size_records());
+  ASSERT_EQ(groups.size(), 3u);
+  const GroupStatistics& a = groups[0];
+  EXPECT_EQ(a.point, "n=5");
+  EXPECT_EQ(a.strategy, "min-dist");
+  EXPECT_EQ(a.instances, 4u);
+  EXPECT_EQ(a.successes, 3u);
+  EXPECT_EQ(a.timeouts, 1u);
+  EXPECT_EQ(a.other_failures, 0u);
+  EXPECT_THAT(a.costs, ::testing::ElementsAre(10.0, 20.0, 30.0));
+  EXPECT_THAT(a.plan_stacks, ::testing::ElementsAre(4.0, 4.0, 5.0));
+  EXPECT_EQ(a.planning_times.size(), 4u);
+  EXPECT_EQ(a.time_limit, 4.0);
+  EXPECT_EQ(a.failures.at("time limit"), 1u);
+  EXPECT_EQ(groups[1].strategy, "grow-largest");
+  EXPECT_EQ(groups[1].other_failures, 1u);
+  EXPECT_EQ(groups[2].point, "n=6");
+  EXPECT_EQ(groups[2].start_off_graph, 1u);
+  EXPECT_EQ(groups[2].other_failures, 0u);
+  EXPECT_DOUBLE_EQ(groups[2].percent(groups[2].start_off_graph), 100.0);
+}
+
+TEST(ReportStatistics, ReliabilityComparesEveryPerturbedStartWithItsBase) {
+  const std::vector<AgreementStatistics> agreement = reliability_agreement(reliability_records());
+  ASSERT_EQ(agreement.size(), 1u);
+  EXPECT_EQ(agreement[0].point, "perturbation=0.2");
+  EXPECT_EQ(agreement[0].pairs, 3u);
+  EXPECT_EQ(agreement[0].same_outcome, 1u);
+  EXPECT_EQ(agreement[0].lost, 1u);
+  EXPECT_EQ(agreement[0].gained, 1u);
+}
+
+TEST(ReportCharts, BarsScaleWithTheirValues) {
+  const sim::Rgb red{200, 30, 30};
+  ChartSpec spec;
+  spec.title = "bars";
+  spec.y_label = "success (%)";
+  spec.categories = {"a", "b"};
+  spec.series = {{"one", red, {{100.0}, {50.0}}}};
+  spec.y_min = 0.0;
+  spec.y_max = 100.0;
+  const cv::Mat image = draw_bar_chart(spec);
+  ASSERT_EQ(image.size(), chart_size(spec));
+  EXPECT_EQ(image.rows, kChartHeight);
+  EXPECT_EQ(image.cols, kChartMinWidth);
+  // The tallest run of the bar colour in each half of the picture.
+  const auto tallest = [&](int from, int to) {
+    int best = 0;
+    for (int col = from; col < to; ++col) {
+      int run = 0;
+      for (int row = 0; row < image.rows; ++row) run += sim::pixel_rgb(image, col, row) == red;
+      best = std::max(best, run);
+    }
+    return best;
+  };
+  const int full = tallest(image.cols / 4, image.cols / 2);
+  const int half = tallest(image.cols / 2, image.cols);
+  EXPECT_GT(full, 250);  // most of the plot's height
+  EXPECT_NEAR(static_cast<double>(half), full / 2.0, 3.0);
+}
+
+TEST(ReportCharts, ManyCategoriesWidenTheChart) {
+  ChartSpec spec;
+  spec.title = "shapes";
+  spec.y_label = "cost (rad)";
+  for (int i = 0; i < 17; ++i) spec.categories.push_back("plus-checkerboard");
+  for (const char* name : {"min-dist", "grow-largest", "grow-smallest"}) {
+    spec.series.push_back({name, {10, 20, 30}, std::vector<std::vector<double>>(17, {1.0, 2.0, 3.0, 4.0, 9.0})});
+  }
+  const cv::Size size = chart_size(spec);
+  EXPECT_GT(size.width, 17 * 3 * 26);
+  EXPECT_EQ(size.height, kChartHeight);
+  const cv::Mat image = draw_box_plot(spec);
+  EXPECT_EQ(image.size(), size);
+}
+
+class MmcReport : public ::testing::Test {
+ protected:
+  testing::TempDir dir_;
+  std::filesystem::path results_ = dir_.path() / "results.jsonl";
+  std::filesystem::path out_ = dir_.path() / "report";
+};
+
+TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
+  write_lines(results_, size_records());
+  write_lines(dir_.path() / "reliability.jsonl", reliability_records());
+  const auto r = testing::run_mmc({"report", results_.string(), (dir_.path() / "reliability.jsonl").string(), "--out", out_.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = file_text(out_ / "report.md");
+  EXPECT_THAT(md, HasSubstr("14 results from"));
+  // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30.
+  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 20 | 5 | 2.5 | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 7 | 4 | 2 | 4 |"));
+  // A start outside the graph is counted in its own column; nothing succeeded, so no cost.
+  EXPECT_THAT(md, HasSubstr("start not in graph %"));
+  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | – | 0 | 0 | – |"));
+  // Summary: 5 min-dist instances of the size suite, 3 successes, 1 timeout, median time 2 s.
+  EXPECT_THAT(md, HasSubstr("| size | min-dist | 5 | 60.0 | 20.0 | 2 | n=6 (0.0) |"));
+  EXPECT_THAT(md, HasSubstr("| time limit | 1 | 0 |"));
+  EXPECT_THAT(md, HasSubstr(std::string("| ") + kNoOptions + " | 0 | 1 |"));
+  EXPECT_THAT(md, HasSubstr("| perturbation=0.2 | min-dist | 3 | 33.3 | 1 | 1 |"));
+  for (const char* chart : {"size_success.png", "size_time.png", "size_cost.png", "reliability_time.png"}) {
+    EXPECT_THAT(md, HasSubstr(std::string("](") + chart + ")"));
+    const cv::Mat image = cv::imread((out_ / chart).string());
+    ASSERT_FALSE(image.empty()) << chart;
+    EXPECT_EQ(image.rows, kChartHeight) << chart;
+    EXPECT_EQ(image.cols, kChartMinWidth) << chart;
+  }
+}
+
+TEST_F(MmcReport, MalformedLinesNameFileAndLine) {
+  write_lines(results_, size_records());
+  std::ofstream(results_, std::ios::app) << "{\"key\": 3}\n";
+  const auto r = testing::run_mmc({"report", results_.string(), "--out", out_.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr(results_.string() + ":8"));
+  EXPECT_FALSE(std::filesystem::exists(out_ / "report.md"));
+}
+
+TEST_F(MmcReport, AnInstanceGivenTwiceIsAnError) {
+  write_lines(results_, size_records());
+  const auto again = dir_.path() / "again.jsonl";
+  write_lines(again, {size_records()[2]});
+  const auto r = testing::run_mmc({"report", results_.string(), again.string(), "--out", out_.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr(again.string() + ":1"));
+  EXPECT_THAT(r.err, HasSubstr(results_.string() + ":3"));
+}
+
+TEST_F(MmcReport, AnIncompleteLastLineIsSkippedWithANote) {
+  write_lines(results_, size_records());
+  std::ofstream(results_, std::ios::app) << planner::to_json(size_records()[0]).dump().substr(0, 120);
+  const auto r = testing::run_mmc({"report", results_.string(), "--out", out_.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(results_.string() + ":8 is an incomplete last line"));
+  EXPECT_THAT(file_text(out_ / "report.md"), HasSubstr("7 results from"));
+}
+
+TEST_F(MmcReport, MissingFilesAndArgumentsExitTwo) {
+  const auto missing = testing::run_mmc({"report", (dir_.path() / "none.jsonl").string(), "--out", out_.string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("none.jsonl"));
+  const auto no_files = testing::run_mmc({"report", "--out", out_.string()});
+  EXPECT_EQ(no_files.exit_code, 2);
+  EXPECT_THAT(no_files.err, HasSubstr("RESULTS.jsonl"));
+  write_lines(results_, size_records());
+  const auto no_out = testing::run_mmc({"report", results_.string()});
+  EXPECT_EQ(no_out.exit_code, 2);
+  EXPECT_THAT(no_out.err, HasSubstr("--out"));
+}
+
+}  // namespace
+}  // namespace mmc::tools
