@@ -57,18 +57,7 @@ int count_from_json(const JsonReader& in) {
 ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
                              const GlobalPlan& plan) {
   ExperimentRecord r;
-  r.key = instance.key();
-  r.suite = std::string(to_string(instance.suite));
-  r.point = instance.point.label;
-  r.point_index = instance.point.index;
-  r.parameters = instance.point.parameters;
-  r.sample = instance.sample;
-  r.base_seed = instance.base_seed;
-  r.seed = instance.seed;
-  r.config_seed = instance.config_seed;
-  r.perturbation_seed = instance.perturbation_seed;
-  r.allow_contacts = instance.allow_contacts;
-  r.strategy = std::string(to_string(instance.strategy));
+  r.instance = instance;
   r.timeout_s = timeout_s;
   r.start_structures = start_structures;
   r.start_in_graph = start_in_graph;
@@ -86,26 +75,25 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, int sta
   r.tcsa_nodes = plan.tcsa_nodes;
   r.tcsa_edges = plan.tcsa_edges;
   r.local_outcomes = plan.local_outcomes;
-  r.target = instance.target;
-  r.start = instance.start;
   return r;
 }
 
 nlohmann::ordered_json to_json(const ExperimentRecord& r) {
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : r.local_outcomes) outcomes[reason] = count;
-  return {{"key", r.key},
-          {"suite", r.suite},
-          {"point", r.point},
-          {"point_index", r.point_index},
-          {"parameters", parameters_json(r.parameters)},
-          {"sample", r.sample},
-          {"base_seed", r.base_seed},
-          {"seed", r.seed},
-          {"config_seed", r.config_seed},
-          {"perturbation_seed", r.perturbation_seed},
-          {"allow_contacts", r.allow_contacts},
-          {"strategy", r.strategy},
+  const Instance& i = r.instance;
+  return {{"key", i.key()},
+          {"suite", to_string(i.suite)},
+          {"point", i.point.label},
+          {"point_index", i.point.index},
+          {"parameters", parameters_json(i.point.parameters)},
+          {"sample", i.sample},
+          {"base_seed", i.base_seed},
+          {"seed", i.seed},
+          {"config_seed", i.config_seed},
+          {"perturbation_seed", i.perturbation_seed},
+          {"allow_contacts", i.allow_contacts},
+          {"strategy", to_string(i.strategy)},
           {"timeout_s", r.timeout_s},
           {"start_structures", r.start_structures},
           {"start_in_graph", r.start_in_graph},
@@ -120,8 +108,8 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"tcsa_nodes", r.tcsa_nodes},
           {"tcsa_edges", r.tcsa_edges},
           {"local_outcomes", outcomes},
-          {"target", to_json(r.target)},
-          {"start", to_json(r.start)}};
+          {"target", to_json(i.target)},
+          {"start", to_json(i.start)}};
 }
 
 ExperimentRecord experiment_record_from_json(const JsonReader& in) {
@@ -130,22 +118,30 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
                   "success", "failure", "timeout", "planning_time_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "target", "start"});
   ExperimentRecord r;
-  r.key = in.at("key").string();
-  r.suite = in.at("suite").string();
-  if (!parse_suite(r.suite)) in.at("suite").fail("unknown suite \"" + r.suite + "\" (expected " + suite_names() + ")");
-  r.point = in.at("point").string();
-  r.point_index = count_from_json(in.at("point_index"));
-  r.parameters = parameters_from_json(in.at("parameters"));
-  r.sample = count_from_json(in.at("sample"));
-  r.base_seed = seed_from_json(in.at("base_seed"));
-  r.seed = seed_from_json(in.at("seed"));
-  r.config_seed = seed_from_json(in.at("config_seed"));
-  r.perturbation_seed = seed_from_json(in.at("perturbation_seed"));
-  r.allow_contacts = in.at("allow_contacts").boolean();
-  r.strategy = in.at("strategy").string();
-  if (!parse_strategy(r.strategy)) {
-    in.at("strategy").fail("unknown strategy \"" + r.strategy + "\" (expected min-dist, grow-largest or grow-smallest)");
+  Instance& i = r.instance;
+  const std::string suite = in.at("suite").string();
+  const auto parsed_suite = parse_suite(suite);
+  if (!parsed_suite) in.at("suite").fail("unknown suite \"" + suite + "\" (expected " + suite_names() + ")");
+  i.suite = *parsed_suite;
+  i.point.label = in.at("point").string();
+  i.point.index = count_from_json(in.at("point_index"));
+  i.point.parameters = parameters_from_json(in.at("parameters"));
+  i.sample = count_from_json(in.at("sample"));
+  i.base_seed = seed_from_json(in.at("base_seed"));
+  i.seed = seed_from_json(in.at("seed"));
+  i.config_seed = seed_from_json(in.at("config_seed"));
+  i.perturbation_seed = seed_from_json(in.at("perturbation_seed"));
+  i.allow_contacts = in.at("allow_contacts").boolean();
+  const std::string strategy = in.at("strategy").string();
+  const auto parsed_strategy = parse_strategy(strategy);
+  if (!parsed_strategy) {
+    in.at("strategy").fail("unknown strategy \"" + strategy + "\" (expected min-dist, grow-largest or grow-smallest)");
   }
+  i.strategy = *parsed_strategy;
+  i.target = target_from_json(in.at("target"));
+  i.start = configuration_from_json(in.at("start"));
+  const std::string key = in.at("key").string();
+  if (key != i.key()) in.at("key").fail("\"" + key + "\" is not the key of the instance the line describes (\"" + i.key() + "\")");
   r.timeout_s = in.at("timeout_s").positive_number();
   r.start_structures = count_from_json(in.at("start_structures"));
   r.start_in_graph = in.at("start_in_graph").boolean();
@@ -163,8 +159,6 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   const JsonReader outcomes = in.at("local_outcomes");
   if (!outcomes.json().is_object()) outcomes.fail("expected an object of counts");
   for (const auto& [reason, count] : outcomes.json().items()) r.local_outcomes[reason] = count_from_json(outcomes.at(reason));
-  r.target = target_from_json(in.at("target"));
-  r.start = configuration_from_json(in.at("start"));
   return r;
 }
 

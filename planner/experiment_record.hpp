@@ -16,7 +16,8 @@
 //    "local_outcomes": {"success": 7, "stuck": 5}, "target": {...}, "start": {...}}
 //
 // `timeout` is true when the plan failed at the time limit (its planning time reached
-// timeout_s). Reading is strict: unknown or missing keys are errors naming the line.
+// timeout_s). Reading is strict: unknown or missing keys are errors naming the line, and so is
+// a key that is not the one its instance fields make.
 
 #include <cstddef>
 #include <cstdint>
@@ -32,18 +33,7 @@
 namespace mmc::planner {
 
 struct ExperimentRecord {
-  std::string key;
-  std::string suite;
-  std::string point;
-  int point_index = 0;
-  InstanceParameters parameters;
-  int sample = 0;
-  std::uint64_t base_seed = 0;
-  std::uint64_t seed = 0;
-  std::uint64_t config_seed = 0;
-  std::uint64_t perturbation_seed = 0;
-  bool allow_contacts = false;
-  std::string strategy;
+  Instance instance;  // its key() is the line's "key"
   double timeout_s = 0.0;
   int start_structures = 0;
   bool start_in_graph = true;  // the start's structures are a node of the target's TCSA graph
@@ -59,9 +49,6 @@ struct ExperimentRecord {
   std::size_t tcsa_nodes = 0;
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;
-
-  Target target;
-  Configuration start;
 
   bool operator==(const ExperimentRecord&) const = default;
 };

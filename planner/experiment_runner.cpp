@@ -36,20 +36,19 @@ int slurm_int(const EnvironmentLookup& environment, const std::string& name) {
 // The lines already in the output, by key (the first of each key).
 std::map<std::string, const ResultsLine*> by_key(const ResultsContents& contents) {
   std::map<std::string, const ResultsLine*> keys;
-  for (const ResultsLine& line : contents.lines) keys.emplace(line.record.key, &line);
+  for (const ResultsLine& line : contents.lines) keys.emplace(line.record.instance.key(), &line);
   return keys;
 }
 
 void check_consistent(const ResultsLine& line, const Instance& instance, double timeout_s,
                       const std::filesystem::path& output) {
-  const std::string where = output.string() + ":" + std::to_string(line.line) + ": " + line.record.key;
+  const std::string where = output.string() + ":" + std::to_string(line.line) + ": " + instance.key();
   if (line.record.timeout_s != timeout_s) {
     throw UserError(where + " was planned with a time limit of " + std::to_string(line.record.timeout_s) +
                     " s, this run uses " + std::to_string(timeout_s) +
                     " s; use the same --timeout to resume, or another output file");
   }
-  if (line.record.seed != instance.seed || line.record.config_seed != instance.config_seed ||
-      line.record.target.shape != instance.target.shape || line.record.start != instance.start) {
+  if (line.record.instance != instance) {
     throw UserError(where + " holds another instance under this key (written by another version of the "
                     "instance generators?); use another output file");
   }

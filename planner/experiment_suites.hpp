@@ -106,6 +106,7 @@ struct Instance {
   /// "size/n=8/3/seed=1/min-dist" (suite/point/sample/base seed/strategy, and "/contacts" when
   /// contacts are allowed): stable, unique within any run, the resume key of result files.
   std::string key() const;
+  bool operator==(const Instance&) const = default;
 };
 
 /// The instance of `point` of `suite`, sample `sample`, for every strategy of `options` (in

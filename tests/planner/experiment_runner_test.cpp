@@ -7,7 +7,6 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,6 +14,7 @@
 #include "core/error.hpp"
 #include "planner/results_file.hpp"
 #include "tests/support/shapes.hpp"
+#include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc::planner {
@@ -112,16 +112,10 @@ std::map<std::string, std::string> comparable_lines(const std::filesystem::path&
   for (const ResultsLine& line : contents.lines) {
     nlohmann::ordered_json j = to_json(line.record);
     j.erase("planning_time_s");
-    EXPECT_TRUE(lines.emplace(line.record.key, j.dump()).second) << "twice: " << line.record.key;
+    const std::string key = line.record.instance.key();
+    EXPECT_TRUE(lines.emplace(key, j.dump()).second) << "twice: " << key;
   }
   return lines;
-}
-
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // One reference run with one job, shared by the tests that compare against it.
@@ -152,7 +146,7 @@ TEST_F(ExperimentRun, WritesOneSelfContainedLinePerInstance) {
   std::size_t successes = 0;
   for (const ResultsLine& line : contents.lines) {
     const ExperimentRecord& r = line.record;
-    written.insert(r.key);
+    written.insert(r.instance.key());
     successes += r.success;
     EXPECT_EQ(r.timeout_s, 30.0);
     EXPECT_FALSE(r.timeout);
@@ -160,7 +154,7 @@ TEST_F(ExperimentRun, WritesOneSelfContainedLinePerInstance) {
     EXPECT_EQ(r.start_structures, 3);
     EXPECT_GT(r.planning_time_s, 0.0);
     EXPECT_GT(r.tcsa_nodes, 0u);
-    EXPECT_EQ(r.target.shape.size(), 3u);
+    EXPECT_EQ(r.instance.target.shape.size(), 3u);
     if (r.success) {
       EXPECT_GT(r.cost, 0.0);
       EXPECT_GE(r.n_plan_stack, 1);
@@ -180,7 +174,7 @@ TEST_F(ExperimentRun, JobsDoNotChangeTheLines) {
 
 TEST_F(ExperimentRun, ResumeSkipsDoneInstancesAndSurvivesATruncatedLastLine) {
   // A run killed while writing its third line.
-  const std::string text = file_text(reference_);
+  const std::string text = testing::file_text(reference_);
   const std::size_t second_end = text.find('\n', text.find('\n') + 1) + 1;
   const auto path = scratch_.path() / "killed.jsonl";
   std::ofstream(path, std::ios::binary) << text.substr(0, second_end + 150);
@@ -192,7 +186,7 @@ TEST_F(ExperimentRun, ResumeSkipsDoneInstancesAndSurvivesATruncatedLastLine) {
   EXPECT_EQ(summary.progress.already_done, 2u);
   EXPECT_EQ(summary.progress.planned, 2u);
   EXPECT_EQ(comparable_lines(path), comparable_lines(reference_));
-  EXPECT_EQ(file_text(path).substr(0, second_end), text.substr(0, second_end));  // what was there is kept
+  EXPECT_EQ(testing::file_text(path).substr(0, second_end), text.substr(0, second_end));  // what was there is kept
   ASSERT_EQ(reports.size(), 3u);  // before planning, then after each instance
   EXPECT_EQ(reports.front().planned, 0u);
   EXPECT_EQ(reports.back().planned, 2u);
@@ -205,7 +199,7 @@ TEST_F(ExperimentRun, ARerunOfAFinishedFilePlansNothing) {
   const RunSummary summary = run_experiment(instances_, path, run_options(2));
   EXPECT_EQ(summary.progress.planned, 0u);
   EXPECT_EQ(summary.progress.already_done, 4u);
-  EXPECT_EQ(file_text(path), file_text(reference_));
+  EXPECT_EQ(testing::file_text(path), testing::file_text(reference_));
 }
 
 TEST_F(ExperimentRun, ResumeRefusesAnotherTimeLimit) {
@@ -218,13 +212,13 @@ TEST_F(ExperimentRun, ResumeRefusesAnotherTimeLimit) {
     EXPECT_THAT(e.what(), HasSubstr(path.string() + ":1"));
     EXPECT_THAT(e.what(), HasSubstr("--timeout"));
   }
-  EXPECT_EQ(file_text(path), file_text(reference_));
+  EXPECT_EQ(testing::file_text(path), testing::file_text(reference_));
 }
 
 TEST_F(ExperimentRun, ResumeRefusesAnotherInstanceUnderTheSameKey) {
   const ResultsContents contents = read_results_file(reference_);
   ExperimentRecord changed = contents.lines[1].record;
-  changed.start.cubes[0].pose.position.x() += 1e-4;
+  changed.instance.start.cubes[0].pose.position.x() += 1e-4;
   const auto path = scratch_.path() / "changed.jsonl";
   std::ofstream(path) << to_json(changed).dump() << "\n";
   try {

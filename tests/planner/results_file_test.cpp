@@ -3,12 +3,12 @@
 #include "planner/results_file.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc::planner {
@@ -37,13 +37,6 @@ ExperimentRecord sample_record(int sample, bool success) {
 std::string line_of(const ExperimentRecord& r) { return to_json(r).dump() + "\n"; }
 
 void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(ExperimentRecord, JsonRoundTripIsExact) {
   for (const bool success : {true, false}) {
@@ -95,7 +88,7 @@ TEST(ResultsFile, AnIncompleteLastLineIsCutOffBeforeAppending) {
     ResultsAppender appender(path, c);
     appender.append(sample_record(2, false));
   }
-  EXPECT_EQ(read(path), first + line_of(sample_record(2, false)));
+  EXPECT_EQ(testing::file_text(path), first + line_of(sample_record(2, false)));
 }
 
 TEST(ResultsFile, ACompleteLastLineWithoutNewlineIsKept) {
@@ -111,7 +104,7 @@ TEST(ResultsFile, ACompleteLastLineWithoutNewlineIsKept) {
     ResultsAppender appender(path, c);
     appender.append(sample_record(1, true));
   }
-  EXPECT_EQ(read(path), last + "\n" + line_of(sample_record(1, true)));
+  EXPECT_EQ(testing::file_text(path), last + "\n" + line_of(sample_record(1, true)));
 }
 
 TEST(ResultsFile, BadLinesNameFileAndLine) {

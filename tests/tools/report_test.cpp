@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 
 #include "planner/experiment_record.hpp"
 #include "tests/support/mmc_command.hpp"
+#include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/report/charts.hpp"
 #include "tools/report/experiment_statistics.hpp"
@@ -93,13 +93,6 @@ void write_lines(const std::filesystem::path& path, const std::vector<Experiment
   for (const ExperimentRecord& r : records) out << planner::to_json(r).dump() << "\n";
 }
 
-std::string file_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ReportStatistics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.9), 3.7);
@@ -114,8 +107,8 @@ TEST(ReportStatistics, GroupsCountOutcomesApart) {
   const std::vector<GroupStatistics> groups = group_statistics(size_records());
   ASSERT_EQ(groups.size(), 3u);
   const GroupStatistics& a = groups[0];
-  EXPECT_EQ(a.point, "n=5");
-  EXPECT_EQ(a.strategy, "min-dist");
+  EXPECT_EQ(a.point.label, "n=5");
+  EXPECT_EQ(a.strategy, kMinDist);
   EXPECT_EQ(a.instances, 4u);
   EXPECT_EQ(a.successes, 3u);
   EXPECT_EQ(a.timeouts, 1u);
@@ -125,9 +118,9 @@ TEST(ReportStatistics, GroupsCountOutcomesApart) {
   EXPECT_EQ(a.planning_times.size(), 4u);
   EXPECT_EQ(a.time_limit, 4.0);
   EXPECT_EQ(a.failures.at("time limit"), 1u);
-  EXPECT_EQ(groups[1].strategy, "grow-largest");
+  EXPECT_EQ(groups[1].strategy, kGrowLargest);
   EXPECT_EQ(groups[1].other_failures, 1u);
-  EXPECT_EQ(groups[2].point, "n=6");
+  EXPECT_EQ(groups[2].point.label, "n=6");
   EXPECT_EQ(groups[2].start_off_graph, 1u);
   EXPECT_EQ(groups[2].other_failures, 0u);
   EXPECT_DOUBLE_EQ(groups[2].percent(groups[2].start_off_graph), 100.0);
@@ -136,7 +129,7 @@ TEST(ReportStatistics, GroupsCountOutcomesApart) {
 TEST(ReportStatistics, ReliabilityComparesEveryPerturbedStartWithItsBase) {
   const std::vector<AgreementStatistics> agreement = reliability_agreement(reliability_records());
   ASSERT_EQ(agreement.size(), 1u);
-  EXPECT_EQ(agreement[0].point, "perturbation=0.2");
+  EXPECT_EQ(agreement[0].point.label, "perturbation=0.2");
   EXPECT_EQ(agreement[0].pairs, 3u);
   EXPECT_EQ(agreement[0].same_outcome, 1u);
   EXPECT_EQ(agreement[0].lost, 1u);
@@ -199,7 +192,7 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
   write_lines(dir_.path() / "reliability.jsonl", reliability_records());
   const auto r = testing::run_mmc({"report", results_.string(), (dir_.path() / "reliability.jsonl").string(), "--out", out_.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string md = file_text(out_ / "report.md");
+  const std::string md = testing::file_text(out_ / "report.md");
   EXPECT_THAT(md, HasSubstr("14 results from"));
   // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30.
   EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 20 | 5 | 2.5 | 4 |"));
@@ -246,7 +239,7 @@ TEST_F(MmcReport, AnIncompleteLastLineIsSkippedWithANote) {
   const auto r = testing::run_mmc({"report", results_.string(), "--out", out_.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr(results_.string() + ":8 is an incomplete last line"));
-  EXPECT_THAT(file_text(out_ / "report.md"), HasSubstr("7 results from"));
+  EXPECT_THAT(testing::file_text(out_ / "report.md"), HasSubstr("7 results from"));
 }
 
 TEST_F(MmcReport, MissingFilesAndArgumentsExitTwo) {

@@ -23,9 +23,14 @@ using planner::ExperimentRecord;
 // Time axes turn logarithmic when the times span more than this factor.
 constexpr double kLogSpan = 30.0;
 
-sim::Rgb strategy_colour(const std::string& strategy) {
+using planner::Strategy;
+
+std::string name_of(Strategy s) { return std::string(planner::to_string(s)); }
+std::string name_of(planner::Suite s) { return std::string(planner::to_string(s)); }
+
+sim::Rgb strategy_colour(Strategy strategy) {
   // The first three colours of the common "tab10" palette: told apart also by most colour-blind readers.
-  switch (planner::parse_strategy(strategy).value()) {
+  switch (strategy) {
     case planner::Strategy::kMinDist: return {31, 119, 180};
     case planner::Strategy::kGrowLargest: return {255, 127, 14};
     case planner::Strategy::kGrowSmallest: return {44, 160, 44};
@@ -58,26 +63,24 @@ std::string header(const std::vector<std::string>& cells, std::size_t text_colum
 }
 
 struct SuiteView {
-  std::string suite;
+  planner::Suite suite = planner::Suite::kSize;
+  std::string name;
   std::vector<const GroupStatistics*> groups;
-  std::vector<std::string> points;      // by point index
-  std::vector<std::string> strategies;  // in strategy order
+  std::vector<std::string> points;   // labels, by point index
+  std::vector<Strategy> strategies;  // in strategy order
 };
 
 std::vector<SuiteView> suite_views(const std::vector<GroupStatistics>& groups) {
   std::vector<SuiteView> views;
   for (const GroupStatistics& g : groups) {
-    if (views.empty() || views.back().suite != g.suite) views.push_back({g.suite, {}, {}, {}});
+    if (views.empty() || views.back().suite != g.suite) views.push_back({g.suite, name_of(g.suite), {}, {}, {}});
     SuiteView& v = views.back();
     v.groups.push_back(&g);
-    if (std::find(v.points.begin(), v.points.end(), g.point) == v.points.end()) v.points.push_back(g.point);
+    // Groups come by point, so a new label is the next point.
+    if (v.points.empty() || v.points.back() != g.point.label) v.points.push_back(g.point.label);
     if (std::find(v.strategies.begin(), v.strategies.end(), g.strategy) == v.strategies.end()) v.strategies.push_back(g.strategy);
   }
-  for (SuiteView& v : views) {
-    std::sort(v.strategies.begin(), v.strategies.end(), [](const std::string& a, const std::string& b) {
-      return planner::parse_strategy(a).value() < planner::parse_strategy(b).value();
-    });
-  }
+  for (SuiteView& v : views) std::sort(v.strategies.begin(), v.strategies.end());
   return views;
 }
 
@@ -88,11 +91,11 @@ ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, c
   spec.title = std::move(title);
   spec.y_label = std::move(y_label);
   spec.categories = view.points;
-  for (const std::string& strategy : view.strategies) {
-    ChartSeries series{strategy, strategy_colour(strategy), std::vector<std::vector<double>>(view.points.size())};
+  for (const Strategy strategy : view.strategies) {
+    ChartSeries series{name_of(strategy), strategy_colour(strategy), std::vector<std::vector<double>>(view.points.size())};
     for (const GroupStatistics* g : view.groups) {
       if (g->strategy != strategy) continue;
-      const auto at = std::find(view.points.begin(), view.points.end(), g->point) - view.points.begin();
+      const auto at = std::find(view.points.begin(), view.points.end(), g->point.label) - view.points.begin();
       series.values[static_cast<std::size_t>(at)] = values(*g);
     }
     spec.series.push_back(std::move(series));
@@ -112,13 +115,13 @@ void write_png(const std::filesystem::path& path, const cv::Mat& image) {
 
 // Writes the suite's three charts into `dir`; returns their markdown.
 std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
-  ChartSpec success = chart(view, view.suite + ": success rate", "success (%)", [](const GroupStatistics& g) {
+  ChartSpec success = chart(view, view.name + ": success rate", "success (%)", [](const GroupStatistics& g) {
     return std::vector<double>{g.percent(g.successes)};
   });
   success.y_min = 0.0;
   success.y_max = 100.0;
 
-  ChartSpec time = chart(view, view.suite + ": planning time, all instances", "planning time (s)",
+  ChartSpec time = chart(view, view.name + ": planning time, all instances", "planning time (s)",
                          [](const GroupStatistics& g) { return g.planning_times; });
   std::vector<double> times;
   double limit = 0.0;
@@ -131,14 +134,14 @@ std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
   time.log_y = slowest / fastest > kLogSpan;
   time.reference = ReferenceLine{limit, "time limit " + value_text(limit) + " s"};
 
-  ChartSpec cost = chart(view, view.suite + ": cost of the successful plans", "cost (rad)",
+  ChartSpec cost = chart(view, view.name + ": cost of the successful plans", "cost (rad)",
                                [](const GroupStatistics& g) { return g.costs; });
 
   std::string md;
   for (const auto& [spec, kind, draw] : {std::tuple{&success, "success", &draw_bar_chart},
                                           std::tuple{&time, "time", &draw_box_plot},
                                           std::tuple{&cost, "cost", &draw_box_plot}}) {
-    const std::string name = view.suite + "_" + kind + ".png";
+    const std::string name = view.name + "_" + kind + ".png";
     write_png(dir / name, draw(*spec));
     md += "![" + spec->title + "](" + name + ")\n";
   }
@@ -156,7 +159,7 @@ std::string groups_table(const SuiteView& view) {
   }
   std::string md = header(columns);
   for (const GroupStatistics* g : view.groups) {
-    std::vector<std::string> cells = {g->point, g->strategy, std::to_string(g->instances), percent_text(g->percent(g->successes)),
+    std::vector<std::string> cells = {g->point.label, name_of(g->strategy), std::to_string(g->instances), percent_text(g->percent(g->successes)),
                                       percent_text(g->percent(g->timeouts))};
     if (off_graph) cells.push_back(percent_text(g->percent(g->start_off_graph)));
     cells.push_back(percent_text(g->percent(g->other_failures)));
@@ -173,17 +176,17 @@ std::string groups_table(const SuiteView& view) {
 }
 
 std::string failures_table(const SuiteView& view) {
-  std::map<std::string, std::map<std::string, std::size_t>> counts;  // reason → strategy → count
+  std::map<std::string, std::map<Strategy, std::size_t>> counts;  // reason → strategy → count
   for (const GroupStatistics* g : view.groups) {
     for (const auto& [reason, n] : g->failures) counts[reason][g->strategy] += n;
   }
   if (counts.empty()) return "No failures.\n";
   std::vector<std::string> columns = {"failure (all points)"};
-  columns.insert(columns.end(), view.strategies.begin(), view.strategies.end());
+  for (const Strategy s : view.strategies) columns.push_back(name_of(s));
   std::string md = header(columns, 1);
   for (const auto& [reason, by_strategy] : counts) {
     std::vector<std::string> cells = {reason};
-    for (const std::string& s : view.strategies) cells.push_back(std::to_string(by_strategy.contains(s) ? by_strategy.at(s) : 0));
+    for (const Strategy s : view.strategies) cells.push_back(std::to_string(by_strategy.contains(s) ? by_strategy.at(s) : 0));
     md += row(cells);
   }
   return md;
@@ -196,7 +199,7 @@ std::string agreement_table(const std::vector<AgreementStatistics>& agreement) {
       "planner keeps its outcome.\n\n" +
       header({"point", "strategy", "pairs", "same outcome %", "successes lost", "successes gained"});
   for (const AgreementStatistics& a : agreement) {
-    md += row({a.point, a.strategy, std::to_string(a.pairs),
+    md += row({a.point.label, name_of(a.strategy), std::to_string(a.pairs),
                percent_text(100.0 * static_cast<double>(a.same_outcome) / static_cast<double>(a.pairs)),
                std::to_string(a.lost), std::to_string(a.gained)});
   }
@@ -208,7 +211,7 @@ std::string agreement_table(const std::vector<AgreementStatistics>& agreement) {
 std::string summary_table(const std::vector<SuiteView>& views) {
   std::string md = header({"suite", "strategy", "instances", "success %", "timeout %", "time median (s)", "hardest point (success %)"});
   for (const SuiteView& v : views) {
-    for (const std::string& strategy : v.strategies) {
+    for (const Strategy strategy : v.strategies) {
       std::size_t instances = 0, successes = 0, timeouts = 0;
       std::vector<double> times;
       const GroupStatistics* hardest = nullptr;
@@ -221,8 +224,8 @@ std::string summary_table(const std::vector<SuiteView>& views) {
         if (!hardest || g->percent(g->successes) < hardest->percent(hardest->successes)) hardest = g;
       }
       const auto share = [&](std::size_t n) { return percent_text(100.0 * static_cast<double>(n) / static_cast<double>(instances)); };
-      md += row({v.suite, strategy, std::to_string(instances), share(successes), share(timeouts), value_text(quantile(times, 0.5)),
-                 hardest->point + " (" + percent_text(hardest->percent(hardest->successes)) + ")"});
+      md += row({v.name, name_of(strategy), std::to_string(instances), share(successes), share(timeouts), value_text(quantile(times, 0.5)),
+                 hardest->point.label + " (" + percent_text(hardest->percent(hardest->successes)) + ")"});
     }
   }
   return md;
@@ -238,8 +241,9 @@ LoadedResults load_results(const std::vector<std::filesystem::path>& files) {
     loaded.sources.push_back({path, contents.lines.size(), contents.incomplete_line});
     for (planner::ResultsLine& line : contents.lines) {
       const std::string where = path.string() + ":" + std::to_string(line.line);
-      const auto [it, fresh] = seen.emplace(line.record.key, where);
-      if (!fresh) throw UserError(where + ": instance " + line.record.key + " is already at " + it->second + "; give every result once");
+      const std::string key = line.record.instance.key();
+      const auto [it, fresh] = seen.emplace(key, where);
+      if (!fresh) throw UserError(where + ": instance " + key + " is already at " + it->second + "; give every result once");
       loaded.records.push_back(std::move(line.record));
     }
   }
@@ -270,12 +274,11 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
   const std::vector<SuiteView> views = suite_views(groups);
   if (!views.empty()) md << "\n## Summary\n\n" << summary_table(views);
   for (const SuiteView& view : views) {
-    md << "\n## Suite " << view.suite << "\n\n"
-       << planner::suite_description(planner::parse_suite(view.suite).value()) << ".\n\n"
+    md << "\n## Suite " << view.name << "\n\n" << planner::suite_description(view.suite) << ".\n\n"
        << charts(view, dir) << "\n"
        << groups_table(view) << "\nFailures by reason:\n\n"
        << failures_table(view);
-    if (view.suite == planner::to_string(planner::Suite::kReliability)) md << agreement_table(reliability_agreement(results.records));
+    if (view.suite == planner::Suite::kReliability) md << agreement_table(reliability_agreement(results.records));
   }
   const std::filesystem::path report = dir / "report.md";
   write_text_file(report, md.str());

@@ -11,15 +11,12 @@ namespace {
 
 using planner::ExperimentRecord;
 
-// Suites and strategies sort in the order of their enums; the record reader admits no others.
-int suite_rank(const std::string& suite) { return static_cast<int>(planner::parse_suite(suite).value()); }
-int strategy_rank(const std::string& strategy) { return static_cast<int>(planner::parse_strategy(strategy).value()); }
-
-auto group_key(const ExperimentRecord& r) { return std::tuple(suite_rank(r.suite), r.point_index, strategy_rank(r.strategy)); }
+// Groups sort by suite, point and strategy, in the order of the enums and of the suite's points.
+auto group_key(const ExperimentRecord& r) { return std::tuple(r.instance.suite, r.instance.point.index, r.instance.strategy); }
 
 // The base instance a reliability record was perturbed from: everything but the point.
 auto base_key(const ExperimentRecord& r) {
-  return std::tuple(r.sample, r.base_seed, r.allow_contacts, strategy_rank(r.strategy));
+  return std::tuple(r.instance.sample, r.instance.base_seed, r.instance.allow_contacts, r.instance.strategy);
 }
 
 }  // namespace
@@ -43,10 +40,9 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
   for (const ExperimentRecord& r : records) {
     GroupStatistics& g = groups[group_key(r)];
     if (g.instances == 0) {
-      g.suite = r.suite;
-      g.point_index = r.point_index;
-      g.point = r.point;
-      g.strategy = r.strategy;
+      g.suite = r.instance.suite;
+      g.point = r.instance.point;
+      g.strategy = r.instance.strategy;
     }
     ++g.instances;
     g.planning_times.push_back(r.planning_time_s);
@@ -74,20 +70,20 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
 }
 
 std::vector<AgreementStatistics> reliability_agreement(const std::vector<ExperimentRecord>& records) {
-  const std::string suite(planner::to_string(planner::Suite::kReliability));
+  const auto perturbed = [](const ExperimentRecord& r) { return r.instance.point.parameters.perturbation > 0.0; };
+  const auto reliability = [](const ExperimentRecord& r) { return r.instance.suite == planner::Suite::kReliability; };
   std::map<decltype(base_key(records.front())), bool> base_success;
   for (const ExperimentRecord& r : records) {
-    if (r.suite == suite && r.parameters.perturbation == 0.0) base_success.emplace(base_key(r), r.success);
+    if (reliability(r) && !perturbed(r)) base_success.emplace(base_key(r), r.success);
   }
-  std::map<std::tuple<int, int>, AgreementStatistics> groups;
+  std::map<decltype(group_key(records.front())), AgreementStatistics> groups;
   for (const ExperimentRecord& r : records) {
-    if (r.suite != suite || r.parameters.perturbation == 0.0) continue;
+    if (!reliability(r) || !perturbed(r)) continue;
     const auto base = base_success.find(base_key(r));
     if (base == base_success.end()) continue;
-    AgreementStatistics& a = groups[std::tuple(r.point_index, strategy_rank(r.strategy))];
-    a.point_index = r.point_index;
-    a.point = r.point;
-    a.strategy = r.strategy;
+    AgreementStatistics& a = groups[group_key(r)];
+    a.point = r.instance.point;
+    a.strategy = r.instance.strategy;
     ++a.pairs;
     a.same_outcome += base->second == r.success;
     a.lost += base->second && !r.success;

@@ -24,10 +24,9 @@ double quantile(std::vector<double> values, double q);
 double mean(const std::vector<double>& values);
 
 struct GroupStatistics {
-  std::string suite;
-  int point_index = 0;
-  std::string point;
-  std::string strategy;
+  planner::Suite suite = planner::Suite::kSize;
+  planner::ParameterPoint point;
+  planner::Strategy strategy = planner::Strategy::kMinDist;
 
   std::size_t instances = 0;
   std::size_t successes = 0;
@@ -47,15 +46,14 @@ struct GroupStatistics {
 };
 
 /// One group per (suite, point, strategy) present, ordered by suite (in the order of
-/// planner::Suite), point index and strategy (min-dist, grow-largest, grow-smallest).
+/// planner::Suite), point index and strategy (in the order of planner::Strategy).
 std::vector<GroupStatistics> group_statistics(const std::vector<planner::ExperimentRecord>& records);
 
 /// Reliability: how perturbed starts fare against the unperturbed start of the same base
 /// instance (same sample, seed, strategy and start rule) in the reliability suite.
 struct AgreementStatistics {
-  int point_index = 0;
-  std::string point;
-  std::string strategy;
+  planner::ParameterPoint point;
+  planner::Strategy strategy = planner::Strategy::kMinDist;
   std::size_t pairs = 0;          // perturbed instances whose unperturbed base is in the results
   std::size_t same_outcome = 0;   // both succeeded or both failed
   std::size_t lost = 0;           // the base succeeded, the perturbed start failed
