@@ -1,5 +1,6 @@
 #include "planner/experiment_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -111,7 +112,8 @@ ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings&
 RunSummary run_experiment(const std::vector<Instance>& instances, const std::filesystem::path& output,
                           const RunOptions& options) {
   if (options.jobs < 1) throw UserError("the number of jobs must be at least 1");
-  const ResultsContents existing = std::filesystem::exists(output) ? read_results_file(output) : ResultsContents{};
+  ResultsWriter writer(output);
+  const ResultsContents& existing = writer.existing();
   const auto done = by_key(existing);
   std::vector<const Instance*> todo;
   RunSummary summary;
@@ -127,11 +129,10 @@ RunSummary run_experiment(const std::vector<Instance>& instances, const std::fil
     ++summary.progress.already_done;
   }
 
-  ResultsAppender appender(output, existing);
   PlanningSettings settings = options.planning;
   settings.local.parallel = settings.local.parallel && options.jobs == 1;
   const auto began = Clock::now();
-  std::mutex mutex;  // guards appender, summary, failure and the progress callback
+  std::mutex mutex;  // guards writer, summary, failure and the progress callback
   std::exception_ptr failure;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
@@ -147,7 +148,7 @@ RunSummary run_experiment(const std::vector<Instance>& instances, const std::fil
       try {
         const ExperimentRecord record = plan_instance(*todo[i], settings);
         const std::lock_guard lock(mutex);
-        appender.append(record);
+        writer.append(record);
         ++summary.progress.planned;
         summary.progress.successes += record.success;
         report();

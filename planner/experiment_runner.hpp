@@ -15,7 +15,7 @@
 // left by the kill is cut off and its instance planned again. A line whose key matches an
 // instance of this run but that was planned with another time limit, or holds another
 // instance under the same key (a different version of the generators), is an error: mixing
-// them would make the statistics lie.
+// them would make the statistics lie. So is a file that another run is writing (it is locked).
 
 #include <cstddef>
 #include <filesystem>

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include "core/error.hpp"
@@ -56,24 +57,39 @@ ResultsContents read_results_file(const std::filesystem::path& path) {
   return contents;
 }
 
-ResultsAppender::ResultsAppender(std::filesystem::path path, const ResultsContents& existing) : path_(std::move(path)) {
-  if (existing.incomplete_line != 0) {
-    std::error_code error;
-    std::filesystem::resize_file(path_, existing.kept_bytes, error);
-    if (error) throw UserError(path_.string() + ": cannot cut off the incomplete last line: " + error.message());
-  }
+ResultsWriter::ResultsWriter(std::filesystem::path path) : path_(std::move(path)) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw UserError(system_error(path_, "open the results file for writing"));
-  if (existing.incomplete_line == 0 && existing.missing_final_newline) write_all("\n");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    fd_ = -1;
+    errno = error;
+    if (error == EWOULDBLOCK) {
+      throw UserError(path_.string() + ": another run is writing this results file; give each run its own --out");
+    }
+    throw UserError(system_error(path_, "lock the results file"));
+  }
+  try {
+    existing_ = read_results_file(path_);
+    if (existing_.incomplete_line != 0) {
+      if (::ftruncate(fd_, static_cast<off_t>(existing_.kept_bytes)) != 0) {
+        throw UserError(system_error(path_, "cut off the incomplete last line"));
+      }
+    } else if (existing_.missing_final_newline) {
+      write_all("\n");
+    }
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
 }
 
-ResultsAppender::~ResultsAppender() {
-  if (fd_ >= 0) ::close(fd_);
-}
+ResultsWriter::~ResultsWriter() { ::close(fd_); }
 
-void ResultsAppender::append(const ExperimentRecord& record) { write_all(to_json(record).dump() + "\n"); }
+void ResultsWriter::append(const ExperimentRecord& record) { write_all(to_json(record).dump() + "\n"); }
 
-void ResultsAppender::write_all(const std::string& bytes) {
+void ResultsWriter::write_all(const std::string& bytes) {
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);

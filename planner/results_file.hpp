@@ -34,18 +34,21 @@ struct ResultsContents {
 /// for a line that is not a record.
 ResultsContents read_results_file(const std::filesystem::path& path);
 
-/// Appends records to a results file, one line per record, each written with one write() on a
-/// file opened for appending, so lines of other writers never interleave within a line.
-class ResultsAppender {
+/// The output file of a run: holds an exclusive lock on it for the run's length (so that two
+/// runs never plan into one file by mistake), reads what it holds, and appends records, one
+/// line each, with one write() on a file opened for appending.
+class ResultsWriter {
  public:
-  /// Opens (creating) `path` for appending. `existing` is what read_results_file found in it
-  /// (empty for a new file): an incomplete last line is cut off first, and a missing final
-  /// newline added. Throws UserError naming the file when it cannot be opened.
-  ResultsAppender(std::filesystem::path path, const ResultsContents& existing);
-  ~ResultsAppender();
-  ResultsAppender(const ResultsAppender&) = delete;
-  ResultsAppender& operator=(const ResultsAppender&) = delete;
+  /// Opens (creating) and locks `path`, then reads it: an incomplete last line is cut off, and
+  /// a missing final newline added. Throws UserError naming the file when it cannot be opened,
+  /// is locked by another run, or holds a line that is not a record.
+  explicit ResultsWriter(std::filesystem::path path);
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
 
+  /// What the file held when opened.
+  const ResultsContents& existing() const { return existing_; }
   void append(const ExperimentRecord& record);
 
  private:
@@ -53,6 +56,7 @@ class ResultsAppender {
 
   std::filesystem::path path_;
   int fd_ = -1;
+  ResultsContents existing_;
 };
 
 }  // namespace mmc::planner

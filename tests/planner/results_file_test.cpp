@@ -85,8 +85,10 @@ TEST(ResultsFile, AnIncompleteLastLineIsCutOffBeforeAppending) {
   EXPECT_EQ(c.incomplete_line, 2u);
   EXPECT_EQ(c.kept_bytes, first.size());
   {
-    ResultsAppender appender(path, c);
-    appender.append(sample_record(2, false));
+    ResultsWriter writer(path);
+    EXPECT_EQ(writer.existing().incomplete_line, 2u);
+    EXPECT_EQ(writer.existing().lines.size(), 1u);
+    writer.append(sample_record(2, false));
   }
   EXPECT_EQ(testing::file_text(path), first + line_of(sample_record(2, false)));
 }
@@ -101,10 +103,25 @@ TEST(ResultsFile, ACompleteLastLineWithoutNewlineIsKept) {
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_TRUE(c.missing_final_newline);
   {
-    ResultsAppender appender(path, c);
-    appender.append(sample_record(1, true));
+    ResultsWriter writer(path);
+    writer.append(sample_record(1, true));
   }
   EXPECT_EQ(testing::file_text(path), last + "\n" + line_of(sample_record(1, true)));
+}
+
+TEST(ResultsFile, AWriterCreatesTheFileAndLocksOutOtherWriters) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "new.jsonl";
+  ResultsWriter writer(path);
+  EXPECT_TRUE(writer.existing().lines.empty());
+  writer.append(sample_record(0, true));
+  try {
+    ResultsWriter second(path);
+    FAIL() << "two writers on one file";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path.string() + ": another run is writing"));
+  }
+  EXPECT_EQ(testing::file_text(path), line_of(sample_record(0, true)));
 }
 
 TEST(ResultsFile, BadLinesNameFileAndLine) {
