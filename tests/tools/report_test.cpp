@@ -24,35 +24,33 @@ using planner::ExperimentRecord;
 constexpr const char* kNoOptions = "no connection option left to try";
 constexpr const char* kOffGraph = "the initial structures are not a node of the assembly graph";
 
-// A record of `suite` at `point` with the outcome and figures given; its instance is a real one,
-// so that the line reads back like any other.
-struct Outcome {
-  bool success = true;
-  double time = 1.0;
-  double cost = 0.0;
-  int n_local = 0;
-  int n_config = 0;
-  int stack = 0;
-  bool timeout = false;
-  bool in_graph = true;
-};
+planner::GlobalPlan succeeded(double time, double cost, int n_local, int n_config, int stack) {
+  planner::GlobalPlan plan;
+  plan.success = true;
+  plan.planning_time_s = time;
+  plan.cost = cost;
+  plan.n_local = n_local;
+  plan.n_config = n_config;
+  plan.steps.resize(static_cast<std::size_t>(stack));
+  return plan;
+}
 
-ExperimentRecord record(planner::Suite suite, int point_index, int sample, planner::Strategy strategy, const Outcome& o) {
+planner::GlobalPlan failed(double time, int n_local, int n_config, const char* reason) {
+  planner::GlobalPlan plan = succeeded(time, 0.0, n_local, n_config, 0);
+  plan.success = false;
+  plan.failure = reason;
+  return plan;
+}
+
+// A record of `suite` at point `point_index` planned into `plan` with a time limit of 4 s; its
+// instance is a real one, so that the line reads back like any other.
+ExperimentRecord record(planner::Suite suite, int point_index, int sample, planner::Strategy strategy,
+                        const planner::GlobalPlan& plan, bool start_in_graph = true) {
   planner::SuiteOptions options;
   options.strategies = {strategy};
   const planner::ParameterPoint point = planner::suite_points(suite)[static_cast<std::size_t>(point_index)];
   const planner::Instance instance = planner::point_instances(suite, point, sample, options).front();
-  planner::GlobalPlan plan;
-  plan.success = o.success;
-  plan.failure = o.success ? "" : o.timeout ? "time limit" : o.in_graph ? kNoOptions : kOffGraph;
-  plan.planning_time_s = o.time;
-  plan.cost = o.cost;
-  plan.n_local = o.n_local;
-  plan.n_config = o.n_config;
-  plan.steps.resize(static_cast<std::size_t>(o.stack));
-  ExperimentRecord r = planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), o.in_graph, plan);
-  EXPECT_EQ(r.timeout, o.timeout);  // time limit 4 s: only the timed-out outcomes reach it
-  return r;
+  return planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), start_in_graph, plan);
 }
 
 constexpr auto kMinDist = planner::Strategy::kMinDist;
@@ -63,13 +61,13 @@ constexpr auto kReliability = planner::Suite::kReliability;
 // Size suite, n=5 (point 0) and n=6 (point 1); every figure below is worked out by hand.
 std::vector<ExperimentRecord> size_records() {
   return {
-      record(kSize, 0, 0, kMinDist, {true, 1.0, 10.0, 2, 1, 4}),
-      record(kSize, 0, 1, kMinDist, {true, 2.0, 20.0, 4, 2, 4}),
-      record(kSize, 0, 2, kMinDist, {true, 3.0, 30.0, 6, 3, 5}),
-      record(kSize, 0, 3, kMinDist, {false, 4.0, 0.0, 8, 4, 0, true}),
-      record(kSize, 0, 0, kGrowLargest, {true, 0.5, 7.0, 3, 2, 4}),
-      record(kSize, 0, 1, kGrowLargest, {false, 1.5, 0.0, 5, 2, 0}),
-      record(kSize, 1, 0, kMinDist, {false, 0.001, 0.0, 0, 0, 0, false, false}),
+      record(kSize, 0, 0, kMinDist, succeeded(1.0, 10.0, 2, 1, 4)),
+      record(kSize, 0, 1, kMinDist, succeeded(2.0, 20.0, 4, 2, 4)),
+      record(kSize, 0, 2, kMinDist, succeeded(3.0, 30.0, 6, 3, 5)),
+      record(kSize, 0, 3, kMinDist, failed(4.0, 8, 4, "time limit")),  // at the time limit
+      record(kSize, 0, 0, kGrowLargest, succeeded(0.5, 7.0, 3, 2, 4)),
+      record(kSize, 0, 1, kGrowLargest, failed(1.5, 5, 2, kNoOptions)),
+      record(kSize, 1, 0, kMinDist, failed(0.001, 0, 0, kOffGraph), false),
   };
 }
 
@@ -78,13 +76,13 @@ std::vector<ExperimentRecord> size_records() {
 // one gained.
 std::vector<ExperimentRecord> reliability_records() {
   return {
-      record(kReliability, 0, 0, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
-      record(kReliability, 0, 1, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
-      record(kReliability, 0, 2, kMinDist, {false, 1.0}),
-      record(kReliability, 3, 0, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
-      record(kReliability, 3, 1, kMinDist, {false, 1.0}),
-      record(kReliability, 3, 2, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),
-      record(kReliability, 3, 3, kMinDist, {true, 1.0, 5.0, 1, 1, 7}),  // no base in the results
+      record(kReliability, 0, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
+      record(kReliability, 0, 1, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
+      record(kReliability, 0, 2, kMinDist, failed(1.0, 1, 1, kNoOptions)),
+      record(kReliability, 3, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
+      record(kReliability, 3, 1, kMinDist, failed(1.0, 1, 1, kNoOptions)),
+      record(kReliability, 3, 2, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
+      record(kReliability, 3, 3, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),  // no base in the results
   };
 }
 
@@ -104,7 +102,10 @@ TEST(ReportStatistics, QuantilesInterpolateBetweenOrderStatistics) {
 }
 
 TEST(ReportStatistics, GroupsCountOutcomesApart) {
-  const std::vector<GroupStatistics> groups = group_statistics(size_records());
+  const std::vector<ExperimentRecord> records = size_records();
+  EXPECT_TRUE(records[3].timeout);  // failed when its 4 s were up
+  EXPECT_FALSE(records[5].timeout);
+  const std::vector<GroupStatistics> groups = group_statistics(records);
   ASSERT_EQ(groups.size(), 3u);
   const GroupStatistics& a = groups[0];
   EXPECT_EQ(a.point.label, "n=5");
