@@ -56,11 +56,15 @@ mmc_add_test_suite(mmc_sim_tests
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
+    planner/experiment_runner_test.cpp
+    planner/experiment_suites_test.cpp
     planner/global_planner_test.cpp
     planner/instance_generators_test.cpp
     planner/local_planner_test.cpp
     planner/portable_random_test.cpp
+    planner/results_file_test.cpp
     planner/shape_library_test.cpp
+    planner/start_perturbation_test.cpp
     planner/tcsa_graph_test.cpp
     planner/two_cuts_test.cpp
   LIBS mmc_planner nlohmann_json::nlohmann_json)
@@ -68,10 +72,12 @@ mmc_add_test_suite(mmc_planner_tests
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/describe_test.cpp
+    tools/experiment_command_test.cpp
     tools/plan_commands_test.cpp
     tools/planner_commands_test.cpp
+    tools/report_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_core nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES

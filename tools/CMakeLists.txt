@@ -24,6 +24,11 @@ add_library(mmc_vision_bridge lcm_bridge/vision_convert.cpp)
 target_include_directories(mmc_vision_bridge PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_vision_bridge PUBLIC mmc_lcm_bridge mmc_vision)
 
+# Statistics, tables and charts of experiment results (mmc report).
+add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
+target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_sim ${OpenCV_LIBS})
+
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
   mmc/main.cpp
@@ -37,9 +42,11 @@ add_executable(mmc
   mmc/plan_command.cpp
   mmc/recording.cpp
   mmc/render_command.cpp
+  mmc/experiment_command.cpp
+  mmc/report_command.cpp
   mmc/simulate_command.cpp
   mmc/tcsa_command.cpp
   mmc/vision_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_coil_node mmc_vision_bridge)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge)

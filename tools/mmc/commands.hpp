@@ -21,5 +21,7 @@ int run_coil_emulator(const Args& args);
 int run_calibrate_coils(const Args& args);
 int run_vision(const Args& args);
 int run_calibrate_camera(const Args& args);
+int run_experiment(const Args& args);
+int run_report(const Args& args);
 
 }  // namespace mmc::tools

@@ -35,6 +35,8 @@ constexpr Command kCommands[] = {
     {"vision", "the vision node: AprilTag tracking from camera frames to MMC_STATE", mmc::tools::run_vision},
     {"calibrate-camera", "fit the camera-to-table calibration to reference tags in a frame",
      mmc::tools::run_calibrate_camera},
+    {"experiment", "plan the instances of an experiment suite into a JSON Lines file", mmc::tools::run_experiment},
+    {"report", "tables and charts (markdown, PNG) of experiment results", mmc::tools::run_report},
 };
 
 void print_usage(std::ostream& out) {
