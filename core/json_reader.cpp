@@ -147,6 +147,29 @@ std::string JsonReader::string() const {
   return value_->get<std::string>();
 }
 
+void read_optional_positive(const JsonReader& in, std::string_view key, double& value) {
+  if (const auto v = in.find(key)) value = v->positive_number();
+}
+
+void read_optional_non_negative(const JsonReader& in, std::string_view key, double& value) {
+  if (const auto v = in.find(key)) value = v->non_negative_number();
+}
+
+void read_optional_int(const JsonReader& in, std::string_view key, int& value, int min, int max) {
+  const auto v = in.find(key);
+  if (!v) return;
+  const int read = v->int32();
+  if (read < min || read > max) {
+    v->fail("expected an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found " +
+            std::to_string(read));
+  }
+  value = read;
+}
+
+void read_optional_bool(const JsonReader& in, std::string_view key, bool& value) {
+  if (const auto v = in.find(key)) value = v->boolean();
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) {

@@ -59,6 +59,13 @@ class JsonReader {
   std::string path_;
 };
 
+/// Optional members of parameter objects: when `key` is present its value replaces `value`
+/// (checked as the name says), otherwise the default in `value` stays.
+void read_optional_positive(const JsonReader& in, std::string_view key, double& value);
+void read_optional_non_negative(const JsonReader& in, std::string_view key, double& value);
+void read_optional_int(const JsonReader& in, std::string_view key, int& value, int min, int max);
+void read_optional_bool(const JsonReader& in, std::string_view key, bool& value);
+
 /// Parses a JSON file; a missing file or a syntax error is a UserError naming the file.
 nlohmann::json read_json_file(const std::filesystem::path& path);
 /// Writes `value` (indented) to `path` through a temporary file in the same folder and a

@@ -9,32 +9,20 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   in.expect_keys({}, {"critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "walk_fraction",
                       "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
                       "budget_factor", "max_rounds", "parallel"});
-  const auto positive = [&](const char* key, double& v) {
-    if (const auto r = in.find(key)) v = r->positive_number();
-  };
-  const auto non_negative = [&](const char* key, double& v) {
-    if (const auto r = in.find(key)) v = r->non_negative_number();
-  };
-  const auto count = [&](const char* key, int& v) {
-    if (const auto r = in.find(key)) {
-      v = r->int32();
-      if (v < 1) r->fail("expected an integer >= 1");
-    }
-  };
-  positive("critical_distance", o.critical_distance);
-  positive("offset", o.offset);
-  positive("alpha_far", o.alpha_far);
-  positive("alpha_near", o.alpha_near);
-  non_negative("wait_near", o.wait_near);
-  positive("walk_fraction", o.walk_fraction);
-  count("max_cycles_per_walk", o.max_cycles_per_walk);
-  non_negative("min_rotation", o.min_rotation);
-  count("stuck_window", o.stuck_window);
-  positive("stuck_distance", o.stuck_distance);
-  non_negative("stuck_wait", o.stuck_wait);
-  positive("budget_factor", o.budget_factor);
-  count("max_rounds", o.max_rounds);
-  if (const auto r = in.find("parallel")) o.parallel = r->boolean();
+  read_optional_positive(in, "critical_distance", o.critical_distance);
+  read_optional_positive(in, "offset", o.offset);
+  read_optional_positive(in, "alpha_far", o.alpha_far);
+  read_optional_positive(in, "alpha_near", o.alpha_near);
+  read_optional_non_negative(in, "wait_near", o.wait_near);
+  read_optional_positive(in, "walk_fraction", o.walk_fraction);
+  read_optional_int(in, "max_cycles_per_walk", o.max_cycles_per_walk, 1, 1000000);
+  read_optional_non_negative(in, "min_rotation", o.min_rotation);
+  read_optional_int(in, "stuck_window", o.stuck_window, 1, 1000000);
+  read_optional_positive(in, "stuck_distance", o.stuck_distance);
+  read_optional_non_negative(in, "stuck_wait", o.stuck_wait);
+  read_optional_positive(in, "budget_factor", o.budget_factor);
+  read_optional_int(in, "max_rounds", o.max_rounds, 1, 1000000);
+  read_optional_bool(in, "parallel", o.parallel);
   if (o.alpha_far >= kPi) in.at("alpha_far").fail("a pivot-walking angle must be below pi");
   if (o.alpha_near >= kPi) in.at("alpha_near").fail("a pivot-walking angle must be below pi");
   return o;

@@ -3,74 +3,54 @@
 #include <nlohmann/json.hpp>
 
 namespace mmc::sim {
-namespace {
-
-void read_positive(const JsonReader& in, const char* key, double& value) {
-  if (const auto v = in.find(key)) value = v->positive_number();
-}
-
-void read_non_negative(const JsonReader& in, const char* key, double& value) {
-  if (const auto v = in.find(key)) value = v->non_negative_number();
-}
-
-void read_count(const JsonReader& in, const char* key, int& value, int min, int max) {
-  const auto v = in.find(key);
-  if (!v) return;
-  value = v->int32();
-  if (value < min || value > max) {
-    v->fail("expected an integer from " + std::to_string(min) + " to " + std::to_string(max));
-  }
-}
-
-}  // namespace
 
 SimParams sim_params_from_json(const JsonReader& in) {
   SimParams p;
   in.expect_keys({}, {"time_step", "velocity_iterations", "position_iterations",
                       "max_angular_speed", "magnet", "alignment", "friction", "bonds", "settle",
                       "connection"});
-  read_positive(in, "time_step", p.time_step);
-  read_count(in, "velocity_iterations", p.velocity_iterations, 1, 100);
-  read_count(in, "position_iterations", p.position_iterations, 1, 100);
-  read_positive(in, "max_angular_speed", p.max_angular_speed);
+  read_optional_positive(in, "time_step", p.time_step);
+  read_optional_int(in, "velocity_iterations", p.velocity_iterations, 1, 100);
+  read_optional_int(in, "position_iterations", p.position_iterations, 1, 100);
+  read_optional_positive(in, "max_angular_speed", p.max_angular_speed);
   if (const auto m = in.find("magnet")) {
     m->expect_keys({}, {"strength", "offset", "critical_distance", "nearest_pairs", "min_separation"});
-    read_non_negative(*m, "strength", p.magnet.strength);
-    read_positive(*m, "offset", p.magnet.offset);
-    read_positive(*m, "critical_distance", p.magnet.critical_distance);
-    read_count(*m, "nearest_pairs", p.magnet.nearest_pairs, 1, 16);
-    read_positive(*m, "min_separation", p.magnet.min_separation);
+    read_optional_non_negative(*m, "strength", p.magnet.strength);
+    read_optional_positive(*m, "offset", p.magnet.offset);
+    read_optional_positive(*m, "critical_distance", p.magnet.critical_distance);
+    read_optional_int(*m, "nearest_pairs", p.magnet.nearest_pairs, 1, 16);
+    read_optional_positive(*m, "min_separation", p.magnet.min_separation);
     if (p.magnet.offset >= 1.0) m->at("offset").fail("magnets must sit inside the cube (offset < 1)");
   }
   if (const auto a = in.find("alignment")) {
     a->expect_keys({}, {"stiffness"});
-    read_non_negative(*a, "stiffness", p.alignment.stiffness);
+    read_optional_non_negative(*a, "stiffness", p.alignment.stiffness);
   }
   if (const auto f = in.find("friction")) {
     f->expect_keys({}, {"rate", "nominal_fraction", "angular_rate", "cube_cube", "cube_wall"});
-    read_non_negative(*f, "rate", p.friction.rate);
-    read_non_negative(*f, "nominal_fraction", p.friction.nominal_fraction);
-    read_non_negative(*f, "angular_rate", p.friction.angular_rate);
-    read_non_negative(*f, "cube_cube", p.friction.cube_cube);
-    read_non_negative(*f, "cube_wall", p.friction.cube_wall);
+    read_optional_non_negative(*f, "rate", p.friction.rate);
+    read_optional_non_negative(*f, "nominal_fraction", p.friction.nominal_fraction);
+    read_optional_non_negative(*f, "angular_rate", p.friction.angular_rate);
+    read_optional_non_negative(*f, "cube_cube", p.friction.cube_cube);
+    read_optional_non_negative(*f, "cube_wall", p.friction.cube_wall);
     if (p.friction.nominal_fraction > 1.0) f->at("nominal_fraction").fail("expected a fraction in [0, 1]");
   }
   if (const auto b = in.find("bonds")) {
     b->expect_keys({}, {"break_force", "break_torque", "rebond_delay"});
-    read_positive(*b, "break_force", p.bonds.break_force);
-    read_positive(*b, "break_torque", p.bonds.break_torque);
-    read_non_negative(*b, "rebond_delay", p.bonds.rebond_delay);
+    read_optional_positive(*b, "break_force", p.bonds.break_force);
+    read_optional_positive(*b, "break_torque", p.bonds.break_torque);
+    read_optional_non_negative(*b, "rebond_delay", p.bonds.rebond_delay);
   }
   if (const auto s = in.find("settle")) {
     s->expect_keys({}, {"angle_tolerance", "angular_speed_tolerance", "max_time"});
-    read_positive(*s, "angle_tolerance", p.settle.angle_tolerance);
-    read_positive(*s, "angular_speed_tolerance", p.settle.angular_speed_tolerance);
-    read_non_negative(*s, "max_time", p.settle.max_time);
+    read_optional_positive(*s, "angle_tolerance", p.settle.angle_tolerance);
+    read_optional_positive(*s, "angular_speed_tolerance", p.settle.angular_speed_tolerance);
+    read_optional_non_negative(*s, "max_time", p.settle.max_time);
   }
   if (const auto c = in.find("connection")) {
     c->expect_keys({}, {"position", "heading"});
-    read_positive(*c, "position", p.connection.position);
-    read_positive(*c, "heading", p.connection.heading);
+    read_optional_positive(*c, "position", p.connection.position);
+    read_optional_positive(*c, "heading", p.connection.heading);
   }
   return p;
 }

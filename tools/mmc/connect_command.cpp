@@ -60,9 +60,7 @@ int run_connect(const Args& args) {
   p.add_option("--options", "LOCAL.json", "local planner options (planner/local_planner_options.hpp)");
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--out", "PLAN.json", "write the plan: success, failure, cost, planning_time_s, motions, final");
-  p.add_option("--png", "FINAL.png", "picture of the final configuration");
-  p.add_option("--video", "PLAN.mp4", "video of the plan, with the paths of cubes I and J (.mp4 or .avi)");
-  p.add_option("--speedup", "X", "simulated seconds per video second", "4");
+  add_media_options(p, "video of the plan, with the paths of cubes I and J", "4");
   p.add_flag("--serial", "run the variants one after another (same result, slower)");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 
@@ -74,14 +72,13 @@ int run_connect(const Args& args) {
   if (p.flag("--serial")) options.parallel = false;
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
 
-  const double speedup = p.get_double("--speedup");
-  if (!(speedup > 0.0)) throw cli::UsageError("mmc connect: --speedup must be positive");
+  const MediaRequest media = media_request(p);
   const planner::LocalPlan plan = planner::plan_local(start, {cube_a, face_a, cube_b, face_b}, options, params);
   if (p.has("--out")) write_json_file(p.get("--out"), to_json(plan));
   const std::string title = "join " + p.get("--a") + " to " + p.get("--b");
-  if (p.has("--png")) write_picture(p.get("--png"), plan.final_state, title, plan.cost);
-  if (p.has("--video")) {
-    RunRecorder recorder(std::filesystem::path(p.get("--video")), start.workspace, speedup, title);
+  if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
+  if (media.video) {
+    RunRecorder recorder(media, start.workspace, title);
     recorder.replay(start, plan.motions, params, {cube_a, cube_b});
     recorder.finish();
   }

@@ -64,9 +64,7 @@ int run_plan(const Args& args) {
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--local-options", "LOCAL.json", "local planner options");
   p.add_option("--out", "PLAN.json", "write the plan result (ARCHITECTURE §4)");
-  p.add_option("--png", "FINAL.png", "picture of the final configuration");
-  p.add_option("--video", "PLAN.mp4", "video of the whole assembly (.mp4 or .avi)");
-  p.add_option("--speedup", "X", "simulated seconds per video second", "8");
+  add_media_options(p, "video of the whole assembly", "8");
   p.add_flag("--quiet", "print nothing but errors");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 
@@ -97,8 +95,7 @@ int run_plan(const Args& args) {
   if (!(options.timeout_s > 0.0)) throw cli::UsageError("mmc plan: --timeout must be positive");
   if (p.has("--local-options")) options.local = planner::read_local_planner_options_file(p.get("--local-options"));
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
-  const double speedup = p.get_double("--speedup");
-  if (!(speedup > 0.0)) throw cli::UsageError("mmc plan: --speedup must be positive");
+  const MediaRequest media = media_request(p);
   const bool quiet = p.flag("--quiet");
   if (!quiet) {
     options.on_local_plan = [](const planner::SearchEvent& e) {
@@ -111,10 +108,10 @@ int run_plan(const Args& args) {
   const planner::GlobalPlan plan = planner::plan_global(start, target.shape, options, params);
   if (p.has("--out")) write_json_file(p.get("--out"), plan_json(plan, options.strategy));
   const std::string title = target.name.empty() ? p.get("--target") : target.name;
-  if (p.has("--png")) write_picture(p.get("--png"), plan.final_state, title, plan.cost);
-  if (p.has("--video")) {
+  if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
+  if (media.video) {
     // Each join replays from the snapshot it was planned from, so the video is the plan.
-    RunRecorder recorder(std::filesystem::path(p.get("--video")), start.workspace, speedup, title);
+    RunRecorder recorder(media, start.workspace, title);
     recorder.replay(start, plan.settle, params);
     for (std::size_t k = 0; k < plan.steps.size(); ++k) {
       const planner::PlanStep& s = plan.steps[k];

@@ -5,13 +5,27 @@
 
 namespace mmc::tools {
 
-RunRecorder::RunRecorder(const std::optional<std::filesystem::path>& video, const Workspace& workspace,
-                         double speedup, std::string title)
+void add_media_options(cli::ArgParser& p, const std::string& video_help, const std::string& default_speedup) {
+  p.add_option("--png", "FINAL.png", "picture of the final configuration");
+  p.add_option("--video", "FILE", video_help + " (.mp4 or .avi)");
+  p.add_option("--speedup", "X", "simulated seconds per video second", default_speedup);
+}
+
+MediaRequest media_request(const cli::ArgParser& p) {
+  MediaRequest m;
+  if (p.has("--png")) m.png = p.get("--png");
+  if (p.has("--video")) m.video = p.get("--video");
+  m.speedup = p.get_double("--speedup");
+  if (!(m.speedup > 0.0)) throw cli::UsageError("--speedup must be positive, got " + p.get("--speedup"));
+  return m;
+}
+
+RunRecorder::RunRecorder(const MediaRequest& media, const Workspace& workspace, std::string title)
     : title_(std::move(title)) {
-  if (!video) return;
+  if (!media.video) return;
   sim::VideoOptions options;
-  options.speedup = speedup;
-  video_.emplace(*video, workspace, options);
+  options.speedup = media.speedup;
+  video_.emplace(*media.video, workspace, options);
 }
 
 Configuration RunRecorder::replay(const Configuration& start, const std::vector<Motion>& motions,

@@ -40,9 +40,7 @@ int run_simulate(const Args& args) {
   p.add_option("--motions", "M.json", "motions to run ({\"motions\": [...]})");
   p.add_option("--params", "SIM.json", "simulator parameters (defaults otherwise; see sim/sim_params.hpp)");
   p.add_option("--out", "FINAL.json", "write the final configuration (cube order preserved)");
-  p.add_option("--png", "FINAL.png", "picture of the final configuration");
-  p.add_option("--video", "RUN.mp4", "video of the run (.mp4 or .avi)");
-  p.add_option("--speedup", "X", "simulated seconds per video second", "4");
+  add_media_options(p, "video of the run", "4");
   p.add_flag("--json", "print a JSON summary instead of text");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 
@@ -50,16 +48,15 @@ int run_simulate(const Args& args) {
   const std::vector<Motion> motions = read_motions_file(p.get("--motions"));
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
 
-  const double speedup = p.get_double("--speedup");
-  if (!(speedup > 0.0)) throw cli::UsageError("mmc simulate: --speedup must be positive");
+  const MediaRequest media = media_request(p);
   sim::Simulator simulator(start, params);
   const sim::Execution run = sim::execute(simulator, motions);
   const Configuration final_state = simulator.snapshot();
   const std::vector<Structure> structures = simulator.structures();
   if (p.has("--out")) write_json_file(p.get("--out"), to_json(final_state));
-  if (p.has("--png")) write_picture(p.get("--png"), final_state, p.get("--config"), total_cost(motions));
-  if (p.has("--video")) {
-    RunRecorder recorder(std::filesystem::path(p.get("--video")), start.workspace, speedup, p.get("--config"));
+  if (media.png) write_picture(*media.png, final_state, p.get("--config"), total_cost(motions));
+  if (media.video) {
+    RunRecorder recorder(media, start.workspace, p.get("--config"));
     recorder.replay(start, motions, params);
     recorder.finish();
   }
