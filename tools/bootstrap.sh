@@ -47,10 +47,17 @@ run_tests() {  # run_tests DIR
 
 main_job() {
   local mmc="$root/build/tools/mmc"
-  echo "== main job: describe the example targets (tools/examples/targets)"
-  for target in "$root"/tools/examples/targets/*.json; do
+  local out="$root/build/main_job"
+  mkdir -p "$out"
+  echo "== main job: plan the assembly of example targets from random scatters (50 x 50 r_C)"
+  for name in l_tetromino square plus; do
+    local target="$root/tools/examples/targets/$name.json"
     echo
-    "$mmc" describe "$target"
+    "$mmc" describe "$target" | head -3
+    "$mmc" plan --target "$target" --random-config 1 --workspace 50x50 --timeout 300 \
+      --out "$out/$name.plan.json" --png "$out/$name.png" --video "$out/$name.mp4" --speedup 16 \
+      && echo "files: $out/$name.plan.json, $name.png, $name.mp4" \
+      || echo "not assembled (see $out/$name.plan.json)"
   done
 }
 

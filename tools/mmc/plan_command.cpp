@@ -65,6 +65,7 @@ int run_plan(const Args& args) {
   p.add_option("--local-options", "LOCAL.json", "local planner options");
   p.add_option("--out", "PLAN.json", "write the plan result (ARCHITECTURE §4)");
   add_media_options(p, "video of the whole assembly", "8");
+  p.add_flag("--verbose", "print every local plan the search tries (on stderr)");
   p.add_flag("--quiet", "print nothing but errors");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 
@@ -97,7 +98,7 @@ int run_plan(const Args& args) {
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
   const MediaRequest media = media_request(p);
   const bool quiet = p.flag("--quiet");
-  if (!quiet) {
+  if (p.flag("--verbose")) {
     options.on_local_plan = [](const planner::SearchEvent& e) {
       std::fprintf(stderr, "  depth %zu  option %zu/%zu  %s  cost %.1f  %.0f ms%s\n", e.depth, e.option + 1, e.options,
                    e.plan->success() ? "success" : e.plan->failure_reason().c_str(), e.plan->cost,
