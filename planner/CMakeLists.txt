@@ -16,6 +16,7 @@ add_library(mmc_planner
   shape_library.cpp
   start_perturbation.cpp
   tcsa_graph.cpp
+  thread_cpu_clock.cpp
   two_cuts.cpp
 )
 target_include_directories(mmc_planner PUBLIC ${MMC_SOURCE_ROOT})

@@ -68,6 +68,7 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, int sta
   // that took the whole time limit is the time limit's.
   r.timeout = !plan.success && plan.planning_time_s >= timeout_s;
   r.planning_time_s = plan.planning_time_s;
+  r.planning_cpu_s = plan.planning_cpu_s;
   r.cost = plan.cost;
   r.n_local = plan.n_local;
   r.n_config = plan.n_config;
@@ -101,6 +102,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"failure", text_or_null(r.failure)},
           {"timeout", r.timeout},
           {"planning_time_s", r.planning_time_s},
+          {"planning_cpu_s", r.planning_cpu_s},
           {"cost", r.cost},
           {"n_local", r.n_local},
           {"n_config", r.n_config},
@@ -115,7 +117,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
 ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "suite", "point", "point_index", "parameters", "sample", "base_seed", "seed", "config_seed",
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
-                  "success", "failure", "timeout", "planning_time_s", "cost", "n_local", "n_config", "n_plan_stack",
+                  "success", "failure", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "target", "start"});
   ExperimentRecord r;
   Instance& i = r.instance;
@@ -150,6 +152,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   if (r.success != r.failure.empty()) in.at("failure").fail(r.success ? "a success has no failure" : "a failure needs its reason");
   r.timeout = in.at("timeout").boolean();
   r.planning_time_s = in.at("planning_time_s").non_negative_number();
+  r.planning_cpu_s = in.at("planning_cpu_s").non_negative_number();
   r.cost = in.at("cost").non_negative_number();
   r.n_local = count_from_json(in.at("n_local"));
   r.n_config = count_from_json(in.at("n_config"));

@@ -42,6 +42,7 @@ struct ExperimentRecord {
   std::string failure;  // empty on success
   bool timeout = false;
   double planning_time_s = 0.0;
+  double planning_cpu_s = 0.0;  // CPU seconds: what a free core would have needed
   double cost = 0.0;
   int n_local = 0;
   int n_config = 0;

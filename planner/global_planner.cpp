@@ -7,6 +7,7 @@
 #include "core/structures.hpp"
 #include "sim/simulator.hpp"
 #include "planner/tcsa_graph.hpp"
+#include "planner/thread_cpu_clock.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -49,8 +50,11 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   GlobalPlan result;
   result.final_state = start;
   int simulated = 0;  // local plans run, including those planned ahead and never used
+  const double cpu_start = thread_cpu_seconds();
+  double other_threads_cpu = 0.0;  // look-ahead threads, and variants on threads of their own
   const auto done = [&](std::string failure) {
     result.n_local_ahead = simulated - result.n_local;
+    result.planning_cpu_s = thread_cpu_seconds() - cpu_start + other_threads_cpu;
     result.success = failure.empty();
     result.failure = std::move(failure);
     result.planning_time_s = std::chrono::duration<double>(Clock::now() - began).count();
@@ -100,15 +104,23 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
       if (!f.ready.contains(k)) todo.push_back(k);
     }
     std::vector<LocalPlan> plans(todo.size());
+    std::vector<double> thread_cpu(todo.size(), 0.0);
     const auto run = [&](std::size_t i) {
       plans[i] = plan_local(f.config, f.options[todo[i]].request, local, sim_params, in_graph, deadline);
     };
     std::vector<std::thread> threads;
-    for (std::size_t i = 1; i < todo.size(); ++i) threads.emplace_back(run, i);
+    for (std::size_t i = 1; i < todo.size(); ++i) {
+      threads.emplace_back([&, i] {
+        const double cpu = thread_cpu_seconds();
+        run(i);
+        thread_cpu[i] = thread_cpu_seconds() - cpu;
+      });
+    }
     if (!todo.empty()) run(0);
     for (std::thread& t : threads) t.join();
     for (std::size_t i = 0; i < todo.size(); ++i) {
       if (plans[i].stats.sim_steps_total > 0) ++simulated;
+      other_threads_cpu += thread_cpu[i] + plans[i].stats.helper_cpu_s;
       f.ready.emplace(todo[i], std::move(plans[i]));
     }
   };

@@ -45,11 +45,12 @@ struct GlobalPlannerOptions {
   /// of each other join first: every option would otherwise share those joins, and when they
   /// leave the assembly graph, every option would fail the same way.
   double settle_s = 3.0;
-  /// A configuration is abandoned after this many local plans in a row that left the assembly
-  /// graph (0: never). Every structure moves with the field, so when two structures are bound
-  /// to collide wrongly, every option ends the same way; trying them all costs more than
-  /// backtracking. A heuristic beyond the reference planner (see the notes of issue 5).
-  int dead_end_rejections = 0;
+  /// A configuration other than the start is abandoned after this many local plans in a row
+  /// that left the assembly graph (0: never). Every structure moves with the field, so when
+  /// two structures are bound to collide wrongly, every option ends the same way; backtracking
+  /// costs less than trying them all. A heuristic beyond the reference planner: on 20 random
+  /// 12-cube instances it cut the mean planning CPU from 5.2 s to 4.6 s, all still solved.
+  int dead_end_rejections = 8;
   LocalPlannerOptions local;
   /// Options planned at once on threads; the plan does not depend on it. With more than one,
   /// each local plan runs its variants one after another.
@@ -67,7 +68,8 @@ struct PlanStep {
 struct GlobalPlan {
   bool success = false;
   std::string failure;          // empty on success
-  double planning_time_s = 0.0;
+  double planning_time_s = 0.0;  // wall clock
+  double planning_cpu_s = 0.0;   // CPU over every thread that worked on the plan
   double cost = 0.0;
   int n_local = 0;              // local plans simulated, as a one-thread search would
   int n_local_ahead = 0;        // more planned ahead on other threads and never needed

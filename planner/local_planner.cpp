@@ -11,6 +11,7 @@
 
 #include "core/structures.hpp"
 #include "planner/alignment.hpp"
+#include "planner/thread_cpu_clock.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 
@@ -306,9 +307,16 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
       }
     }
   };
+  std::vector<double> helper_cpu(variants.size(), 0.0);
   if (options.parallel && variants.size() > 1) {
     std::vector<std::thread> threads;
-    for (std::size_t k = 1; k < variants.size(); ++k) threads.emplace_back(run_one, k);
+    for (std::size_t k = 1; k < variants.size(); ++k) {
+      threads.emplace_back([&, k] {
+        const double cpu = thread_cpu_seconds();
+        run_one(k);
+        helper_cpu[k] = thread_cpu_seconds() - cpu;
+      });
+    }
     run_one(0);
     for (std::thread& t : threads) t.join();
   } else {
@@ -325,6 +333,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   LocalPlan chosen = plans[best];
   chosen.stats.variants = static_cast<int>(plans.size());
   for (const LocalPlan& plan : plans) chosen.stats.sim_steps_total += plan.stats.sim_steps;
+  for (const double cpu : helper_cpu) chosen.stats.helper_cpu_s += cpu;
   return with_time(chosen);
 }
 

@@ -55,6 +55,7 @@ struct LocalStats {
   std::int64_t sim_steps = 0;        // of the returned variant
   std::int64_t sim_steps_total = 0;  // over all variants (fewer when cheap successes cut others short)
   double wall_time_s = 0.0;
+  double helper_cpu_s = 0.0;   // CPU of variants run on threads other than the caller's
   std::size_t motions = 0;     // of the returned plan
   double distance_walked = 0.0;  // m, path of cube A in the returned plan
   int variants = 0;

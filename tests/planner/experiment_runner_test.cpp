@@ -104,7 +104,7 @@ RunOptions run_options(int jobs, double timeout_s = 30.0) {
   return options;
 }
 
-// Each line without its measured planning time, by key: what must not depend on threads.
+// Each line without its measured planning times, by key: what must not depend on threads.
 std::map<std::string, std::string> comparable_lines(const std::filesystem::path& path) {
   const ResultsContents contents = read_results_file(path);
   EXPECT_EQ(contents.incomplete_line, 0u);
@@ -112,6 +112,7 @@ std::map<std::string, std::string> comparable_lines(const std::filesystem::path&
   for (const ResultsLine& line : contents.lines) {
     nlohmann::ordered_json j = to_json(line.record);
     j.erase("planning_time_s");
+    j.erase("planning_cpu_s");
     const std::string key = line.record.instance.key();
     EXPECT_TRUE(lines.emplace(key, j.dump()).second) << "twice: " << key;
   }
@@ -153,6 +154,8 @@ TEST_F(ExperimentRun, WritesOneSelfContainedLinePerInstance) {
     EXPECT_TRUE(r.start_in_graph);
     EXPECT_EQ(r.start_structures, 3);
     EXPECT_GT(r.planning_time_s, 0.0);
+    EXPECT_GT(r.planning_cpu_s, 0.0);
+    EXPECT_LT(r.planning_cpu_s, 2.0 * r.planning_time_s + 0.1);  // one thread per instance here
     EXPECT_GT(r.tcsa_nodes, 0u);
     EXPECT_EQ(r.instance.target.shape.size(), 3u);
     if (r.success) {

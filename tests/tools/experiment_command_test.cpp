@@ -56,7 +56,7 @@ TEST(MmcExperiment, PlansTheSuiteIntoJsonLinesAndResumes) {
   EXPECT_EQ(line["parameters"]["n_red"], 2);
   EXPECT_EQ(line["timeout_s"], 60.0);
   EXPECT_EQ(line["start"]["cubes"].size(), 5u);
-  for (const char* key : {"success", "failure", "timeout", "planning_time_s", "cost", "n_local", "n_config",
+  for (const char* key : {"success", "failure", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config",
                           "n_plan_stack", "tcsa_nodes", "tcsa_edges", "local_outcomes", "seed"}) {
     EXPECT_TRUE(line.contains(key)) << key;
   }

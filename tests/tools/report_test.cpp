@@ -28,6 +28,7 @@ planner::GlobalPlan succeeded(double time, double cost, int n_local, int n_confi
   planner::GlobalPlan plan;
   plan.success = true;
   plan.planning_time_s = time;
+  plan.planning_cpu_s = 0.5 * time;  // as if the machine had been busy
   plan.cost = cost;
   plan.n_local = n_local;
   plan.n_config = n_config;
@@ -196,11 +197,11 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
   const std::string md = testing::file_text(out_ / "report.md");
   EXPECT_THAT(md, HasSubstr("14 results from"));
   // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30.
-  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 20 | 5 | 2.5 | 4 |"));
-  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 7 | 4 | 2 | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 1.25 | 20 | 5 | 2.5 | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 0.5 | 7 | 4 | 2 | 4 |"));
   // A start outside the graph is counted in its own column; nothing succeeded, so no cost.
   EXPECT_THAT(md, HasSubstr("start not in graph %"));
-  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | – | 0 | 0 | – |"));
+  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | 0.0005 | – | 0 | 0 | – |"));
   // Summary: 5 min-dist instances of the size suite, 3 successes, 1 timeout, median time 2 s.
   EXPECT_THAT(md, HasSubstr("| size | min-dist | 5 | 60.0 | 20.0 | 2 | n=6 (0.0) |"));
   EXPECT_THAT(md, HasSubstr("| time limit | 1 | 0 |"));

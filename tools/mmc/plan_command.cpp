@@ -37,6 +37,7 @@ nlohmann::json plan_json(const planner::GlobalPlan& plan, planner::Strategy stra
           {"failure", plan.success ? nlohmann::json(nullptr) : nlohmann::json(plan.failure)},
           {"strategy", planner::to_string(strategy)},
           {"planning_time_s", plan.planning_time_s},
+          {"planning_cpu_s", plan.planning_cpu_s},
           {"cost", plan.cost},
           {"n_local", plan.n_local},
           {"n_config", plan.n_config},

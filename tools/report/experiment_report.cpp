@@ -153,7 +153,7 @@ std::string groups_table(const SuiteView& view) {
                                      [](const GroupStatistics* g) { return g->start_off_graph > 0; });
   std::vector<std::string> columns = {"point", "strategy", "instances", "success %", "timeout %"};
   if (off_graph) columns.push_back("start not in graph %");
-  for (const char* c : {"other failures %", "time median (s)", "time mean (s)", "time p90 (s)", "cost median",
+  for (const char* c : {"other failures %", "time median (s)", "time mean (s)", "time p90 (s)", "CPU median (s)", "cost median",
                         "n_local median", "n_config median", "stack median"}) {
     columns.push_back(c);
   }
@@ -166,6 +166,7 @@ std::string groups_table(const SuiteView& view) {
     cells.push_back(value_text(quantile(g->planning_times, 0.5)));
     cells.push_back(value_text(mean(g->planning_times)));
     cells.push_back(value_text(quantile(g->planning_times, 0.9)));
+    cells.push_back(value_text(quantile(g->planning_cpus, 0.5)));
     cells.push_back(median_text(g->costs));
     cells.push_back(median_text(g->n_local));
     cells.push_back(median_text(g->n_config));

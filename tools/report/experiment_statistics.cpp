@@ -46,6 +46,7 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
     }
     ++g.instances;
     g.planning_times.push_back(r.planning_time_s);
+    g.planning_cpus.push_back(r.planning_cpu_s);
     g.n_local.push_back(r.n_local);
     g.n_config.push_back(r.n_config);
     g.time_limit = std::max(g.time_limit, r.timeout_s);

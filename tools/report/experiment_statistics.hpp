@@ -36,6 +36,7 @@ struct GroupStatistics {
   std::map<std::string, std::size_t> failures;  // reason → count, timeouts and off-graph starts included
 
   std::vector<double> planning_times;  // s, every instance
+  std::vector<double> planning_cpus;   // CPU s, every instance
   std::vector<double> costs;           // successes
   std::vector<double> n_local;         // every instance
   std::vector<double> n_config;        // every instance
