@@ -60,6 +60,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/experiment_suites_test.cpp
     planner/global_planner_test.cpp
     planner/instance_generators_test.cpp
+    planner/join_checks_test.cpp
     planner/local_planner_test.cpp
     planner/portable_random_test.cpp
     planner/results_file_test.cpp
@@ -71,13 +72,14 @@ mmc_add_test_suite(mmc_planner_tests
 
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
+    tools/arg_parser_test.cpp
     tools/describe_test.cpp
     tools/experiment_command_test.cpp
     tools/plan_commands_test.cpp
     tools/planner_commands_test.cpp
     tools/report_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS mmc_cli mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES

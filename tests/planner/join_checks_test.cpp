@@ -1,0 +1,106 @@
+// Grid checks of a requested join, and the rotation that lines the join up.
+
+#include "planner/join_checks.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "planner/alignment.hpp"
+#include "planner/local_planner_options.hpp"
+#include "tests/support/shapes.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using testing::shape_from_rows;
+
+const Polyomino kRed = Polyomino::single(CubeType::kRed);
+const Polyomino kBlue = Polyomino::single(CubeType::kBlue);
+
+TEST(JoinChecks, CavesAreFacesBetweenTwoArms) {
+  const Polyomino u = shape_from_rows({"B.B", "RBR"});
+  EXPECT_TRUE(in_cave(u, {{1, 0}, Face::kNorth}));
+  EXPECT_FALSE(in_cave(u, {{0, 1}, Face::kNorth}));
+  const Polyomino l = shape_from_rows({"R.", "BR"});
+  EXPECT_FALSE(in_cave(l, {{1, 0}, Face::kNorth}));  // one arm: a corner, not a cave
+  const Polyomino c = shape_from_rows({"RB", "B.", "RB"});
+  EXPECT_TRUE(in_cave(c, {{0, 1}, Face::kEast}));
+}
+
+TEST(JoinChecks, EastWestJoinsComeStraightNorthSouthOnesSideways) {
+  const JoinCheck ew = check_join(kRed, {{0, 0}, Face::kEast}, kBlue, {{0, 0}, Face::kWest});
+  EXPECT_EQ(ew.failure, JoinFailure::kNone);
+  EXPECT_EQ(ew.slide_ins, std::vector<SlideIn>{SlideIn::kStraight});
+  EXPECT_EQ(ew.joined, shape_from_rows({"RB"}));
+  const JoinCheck ns = check_join(kRed, {{0, 0}, Face::kSouth}, kBlue, {{0, 0}, Face::kNorth});
+  EXPECT_EQ(ns.slide_ins, (std::vector<SlideIn>{SlideIn::kFromWest, SlideIn::kFromEast}));
+  EXPECT_EQ(ns.joined, shape_from_rows({"R", "B"}));
+}
+
+TEST(JoinChecks, EachFailureInOrder) {
+  const Polyomino domino = shape_from_rows({"RB"});
+  EXPECT_EQ(check_join(domino, {{0, 0}, Face::kEast}, kBlue, {{0, 0}, Face::kWest}).failure, JoinFailure::kFaceNotFree);
+  EXPECT_EQ(check_join(kRed, {{0, 0}, Face::kEast}, kBlue, {{0, 0}, Face::kEast}).failure, JoinFailure::kNotOpposite);
+  EXPECT_EQ(check_join(shape_from_rows({"R.", "BR"}), {{1, 0}, Face::kNorth}, shape_from_rows({"BR"}), {{1, 0}, Face::kSouth}).failure,
+            JoinFailure::kOverlap);
+  EXPECT_EQ(check_join(kRed, {{0, 0}, Face::kEast}, kRed, {{0, 0}, Face::kWest}).failure, JoinFailure::kInvalidResult);
+  EXPECT_EQ(check_join(kRed, {{0, 0}, Face::kSouth}, shape_from_rows({"B.B", "RBR"}), {{1, 0}, Face::kNorth}).failure,
+            JoinFailure::kCave);
+  const JoinCheck blocked = check_join(shape_from_rows({"RB"}), {{0, 0}, Face::kSouth}, shape_from_rows({"B..R", "RBRB"}),
+                                       {{1, 0}, Face::kNorth});
+  EXPECT_EQ(blocked.failure, JoinFailure::kNoSlideIn);
+  EXPECT_TRUE(blocked.slide_ins.empty());
+}
+
+TEST(Alignment, FindsTheTurnThatPointsTheFaceAtTheOtherCube) {
+  // Two single cubes: turning moves neither (each turns about itself), so only the heading of
+  // the face changes, and the best turn points east at the other cube exactly.
+  AlignmentGoal g;
+  g.center_a = g.cube_a = {0.0, 0.0};
+  g.center_b = g.cube_b = {1.0, 1.0};
+  g.azimuth = 0.2;
+  g.direction = face_normal(Face::kEast);
+  const Alignment a = best_alignment(g);
+  EXPECT_NEAR(a.error, 0.0, 1e-9);
+  EXPECT_NEAR(wrap_angle(g.azimuth + a.beta), kPi / 4, 1e-9);
+  EXPECT_NEAR((a.to_aim - Vec2(1.0, 1.0)).norm(), 0.0, 1e-12);
+}
+
+TEST(Alignment, UnreachableDirectionsLeaveTheSmallestError) {
+  // Cube A far off its structure's centre, B close: A swings on a circle of radius 5 around
+  // its centre, so the aim 1 away from that centre cannot always be straight east of A.
+  AlignmentGoal g;
+  g.center_a = {0.0, 0.0};
+  g.cube_a = {5.0, 0.0};
+  g.center_b = g.cube_b = {1.0, 0.0};
+  g.direction = {1.0, 0.0};
+  const Alignment best = best_alignment(g);
+  for (double beta = -kPi; beta <= kPi; beta += 0.01) {
+    const Vec2 v = rotate(aim_vector_after(g, beta), -beta);
+    const double error = std::abs(wrap_angle(heading_of(v)));
+    EXPECT_GE(error, best.error - 1e-6) << beta;
+  }
+  EXPECT_GT(best.error, 0.1);
+}
+
+TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
+  LocalPlannerOptions o;
+  o.offset = 2.5;
+  o.max_rounds = 50;
+  o.parallel = false;
+  const nlohmann::json j = to_json(o);
+  const LocalPlannerOptions back = local_planner_options_from_json(JsonReader(j, "local.json"));
+  EXPECT_EQ(to_json(back), j);
+  const nlohmann::json bad = {{"alpha_far", 4.0}};
+  EXPECT_THROW(local_planner_options_from_json(JsonReader(bad, "local.json")), UserError);
+  const nlohmann::json unknown = {{"ofset", 2.0}};
+  try {
+    local_planner_options_from_json(JsonReader(unknown, "local.json"));
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key \"ofset\""), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace mmc::planner
