@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,10 +66,13 @@ void run_namespaced(const std::function<int()>& body) {
   EXPECT_EQ(run.exit_code, 0) << "failed checks in the namespaced run (see the log above)";
 }
 
-std::filesystem::path write_config(const std::filesystem::path& dir, const nlohmann::json& backend) {
+// The example configuration with another backend and, when given, another watchdog timeout.
+std::filesystem::path write_config(const std::filesystem::path& dir, const nlohmann::json& backend,
+                                   std::optional<double> watchdog_timeout = std::nullopt) {
   std::ifstream in(kExample);
   nlohmann::json doc = nlohmann::json::parse(in);
   doc["backend"] = backend;
+  if (watchdog_timeout) doc["watchdog_timeout"] = *watchdog_timeout;
   const auto path = dir / "coils.json";
   std::ofstream(path) << doc.dump(2);
   return path;
@@ -148,7 +152,9 @@ int serial_backend_round_trip() {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (!std::filesystem::exists(device)) return 50;
-  const auto config_path = write_config(dir.path(), {{"kind", "serial"}, {"device", device.string()}});
+  // A long watchdog too: a loaded CI machine may stall this test's command stream for longer
+  // than the example's 0.5 s, and here the watchdog must not be what stops the currents.
+  const auto config_path = write_config(dir.path(), {{"kind", "serial"}, {"device", device.string()}}, 3.0);
   const CoilDriverConfig config = read_coil_driver_config(config_path);
   const Vec3 expected = config.model.currents(field_vector(kCommand, config.controller.command));
 
