@@ -15,6 +15,7 @@
 
 #include "core/structures.hpp"
 #include "planner/local_planner.hpp"
+#include "planner/thread_cpu_clock.hpp"
 
 namespace {
 
@@ -116,17 +117,19 @@ void reference_job() {
   for (const bool parallel : {false, true}) {
     planner::LocalPlannerOptions options;
     options.parallel = parallel;
-    std::vector<double> times;
+    std::vector<double> times, cpus;
     planner::LocalPlan plan;
     for (int k = 0; k < 20; ++k) {
+      const double cpu = planner::thread_cpu_seconds();
       plan = planner::plan_local(c, {0, Face::kEast, 1, Face::kWest}, options);
       times.push_back(plan.stats.wall_time_s);
+      cpus.push_back(planner::thread_cpu_seconds() - cpu + plan.stats.helper_cpu_s);
     }
-    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad, median %.1f ms "
-                "(min %.1f) over 20 runs, %lld sim steps\n",
+    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad, wall median %.1f ms "
+                "(min %.1f), CPU median %.1f ms over 20 runs, %lld sim steps (%lld over all variants)\n",
                 parallel ? "variants on threads" : "one thread", plan.success() ? "success" : plan.failure_reason().c_str(),
-                plan.cost, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0),
-                static_cast<long long>(plan.stats.sim_steps));
+                plan.cost, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
+                static_cast<long long>(plan.stats.sim_steps), static_cast<long long>(plan.stats.sim_steps_total));
   }
 }
 
@@ -138,12 +141,14 @@ int main(int argc, char** argv) {
   reference_job();
   Draw draw(seed);
   std::map<std::string, int> outcomes;
-  std::vector<double> times, costs, success_times;
+  std::vector<double> times, cpus, costs, success_times;
   planner::LocalPlannerOptions options;
   options.parallel = false;  // one core per problem: the figures are single-thread
   for (int k = 0; k < problems; ++k) {
     const Problem problem = random_problem(draw);
+    const double cpu = planner::thread_cpu_seconds();
     const planner::LocalPlan plan = planner::plan_local(problem.start, problem.request, options);
+    cpus.push_back(planner::thread_cpu_seconds() - cpu);
     ++outcomes[plan.success() ? "success" : plan.failure_reason()];
     times.push_back(plan.stats.wall_time_s);
     if (plan.success()) {
@@ -156,6 +161,8 @@ int main(int argc, char** argv) {
   for (const auto& [what, n] : outcomes) std::printf("  %-40s %4d  (%.1f %%)\n", what.c_str(), n, 100.0 * n / problems);
   std::printf("wall time: median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(times, 0.5),
               1e3 * percentile(times, 0.9), 1e3 * percentile(times, 1.0));
+  std::printf("CPU time:  median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(cpus, 0.5),
+              1e3 * percentile(cpus, 0.9), 1e3 * percentile(cpus, 1.0));
   std::printf("successes: median cost %.2f rad, median time %.1f ms\n", percentile(costs, 0.5),
               1e3 * percentile(success_times, 0.5));
   return 0;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <time.h>
 
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
@@ -33,8 +34,16 @@ Configuration grid_of(int n, double spacing, double workspace_rc) {
   return c;
 }
 
+// CPU time of this thread: what the work costs on a free core, even when the machine is busy.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Timing {
   double wall_s = 0.0;
+  double cpu_s = 0.0;
   double sim_s = 0.0;
   long steps = 0;
 };
@@ -43,15 +52,19 @@ Timing timed(sim::Simulator& s, const std::function<void()>& work) {
   const double t0 = s.time();
   const long k0 = static_cast<long>(s.step_count());
   const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_s();
   work();
+  const double c1 = thread_cpu_s();
   const auto w1 = std::chrono::steady_clock::now();
-  return {std::chrono::duration<double>(w1 - w0).count(), s.time() - t0, static_cast<long>(s.step_count()) - k0};
+  return {std::chrono::duration<double>(w1 - w0).count(), c1 - c0, s.time() - t0,
+          static_cast<long>(s.step_count()) - k0};
 }
 
 void scaling(bool quick) {
-  std::printf("== wall time per motion (alpha = 40 deg, rotation 90 deg with settling), one thread\n");
-  std::printf("%-6s %-7s %14s %16s %14s %14s %12s\n", "cubes", "layout", "ms/walk cycle", "ms/90deg turn",
-              "sim s/wall s", "steps/s", "structures");
+  std::printf("== time per motion (alpha = 40 deg, rotation 90 deg with settling), one thread; CPU ms\n"
+              "   (wall ms in brackets: larger when the machine is shared)\n");
+  std::printf("%-6s %-7s %20s %20s %14s %14s %12s\n", "cubes", "layout", "ms/walk cycle", "ms/90deg turn",
+              "sim s/CPU s", "steps/CPU s", "structures");
   const int cycles = quick ? 2 : 10;
   const int turns = quick ? 1 : 4;
   for (int n : {2, 10, 20}) {
@@ -62,17 +75,18 @@ void scaling(bool quick) {
       const Timing turn = timed(s, [&] {
         for (int k = 0; k < turns; ++k) sim::execute(s, {Rotate{kPi / 2}});
       });
-      const double wall = walk.wall_s + turn.wall_s;
-      std::printf("%-6d %-7s %14.3f %16.3f %14.0f %14.0f %12zu\n", n, clump ? "clump" : "spread",
-                  1e3 * walk.wall_s / cycles, 1e3 * turn.wall_s / turns, (walk.sim_s + turn.sim_s) / wall,
-                  static_cast<double>(walk.steps + turn.steps) / wall, s.structures().size());
+      const double cpu = walk.cpu_s + turn.cpu_s;
+      std::printf("%-6d %-7s %9.3f (%8.3f) %9.3f (%8.3f) %14.0f %14.0f %12zu\n", n, clump ? "clump" : "spread",
+                  1e3 * walk.cpu_s / cycles, 1e3 * walk.wall_s / cycles, 1e3 * turn.cpu_s / turns,
+                  1e3 * turn.wall_s / turns, (walk.sim_s + turn.sim_s) / cpu,
+                  static_cast<double>(walk.steps + turn.steps) / cpu, s.structures().size());
     }
   }
 }
 
 void magnet_pairs(bool quick) {
   std::printf("\n== magnet pairs per cube pair (k): cost in a 10-cube clump, and behaviour\n");
-  std::printf("%-4s %16s %22s %22s %18s\n", "k", "ms/walk cycle", "N-S 3 r_C: connect s", "R-B E-W 3 r_C: connect s",
+  std::printf("%-4s %16s %22s %22s %18s\n", "k", "CPU ms/cycle", "N-S 3 r_C: connect s", "R-B E-W 3 r_C: connect s",
               "clump structures");
   for (int k : {1, 4, 16}) {
     sim::SimParams p;
@@ -87,7 +101,7 @@ void magnet_pairs(bool quick) {
       while (s.connections().empty() && s.time() < 20.0) s.step();
       return s.connections().empty() ? -1.0 : s.time();
     };
-    std::printf("%-4d %16.3f %22.2f %22.2f %18zu\n", k, 1e3 * walk.wall_s / cycles,
+    std::printf("%-4d %16.3f %22.2f %22.2f %18zu\n", k, 1e3 * walk.cpu_s / cycles,
                 connect_time(CubeType::kRed, {0.0, 3.0}), connect_time(CubeType::kBlue, {3.0, 0.0}),
                 clump.structures().size());
   }
