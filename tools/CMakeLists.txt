@@ -1,6 +1,6 @@
 # tools: thin executables that parse, wire and run. Only tools (and integration tests) know LCM.
 
-add_library(mmc_cli cli/arg_parser.cpp)
+add_library(mmc_cli cli/arg_parser.cpp cli/progress_line.cpp)
 target_include_directories(mmc_cli PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_cli PUBLIC mmc_core)
 

@@ -11,6 +11,7 @@
 #include "planner/experiment_runner.hpp"
 #include "planner/experiment_suites.hpp"
 #include "tools/cli/arg_parser.hpp"
+#include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
 
 namespace mmc::tools {
@@ -56,27 +57,16 @@ std::string output_path(std::string pattern, planner::Shard shard) {
   return pattern;
 }
 
-std::string duration_text(double seconds) {
-  const long long s = static_cast<long long>(seconds + 0.5);
-  char text[32];
-  if (s >= 3600) {
-    std::snprintf(text, sizeof text, "%lldh%02lldm", s / 3600, s / 60 % 60);
-  } else {
-    std::snprintf(text, sizeof text, "%lldm%02llds", s / 60, s % 60);
-  }
-  return text;
-}
-
 // One line, rewritten in place: "size: 34/720 (12 before) | 30 ok, 4 failed | 1m12s | ETA 23m05s".
-void print_progress(const std::string& suite, const planner::RunProgress& p) {
+void print_progress(cli::ProgressLine& out, const std::string& suite, const planner::RunProgress& p) {
   const std::size_t done = p.already_done + p.planned;
   const std::size_t left = p.total - done;
   std::string line = suite + ": " + std::to_string(done) + "/" + std::to_string(p.total);
   if (p.already_done > 0) line += " (" + std::to_string(p.already_done) + " before)";
   line += " | " + std::to_string(p.successes) + " ok, " + std::to_string(p.planned - p.successes) + " failed | " +
-          duration_text(p.elapsed_s);
-  if (p.planned > 0 && left > 0) line += " | ETA " + duration_text(p.elapsed_s / static_cast<double>(p.planned) * static_cast<double>(left));
-  std::cerr << "\r" << line << "\033[K" << std::flush;
+          cli::duration_text(p.elapsed_s);
+  if (p.planned > 0 && left > 0) line += " | ETA " + cli::duration_text(p.elapsed_s / static_cast<double>(p.planned) * static_cast<double>(left));
+  out.show(line);
 }
 
 }  // namespace
@@ -146,10 +136,14 @@ int run_experiment(const Args& args) {
     return cli::kExitOk;
   }
 
-  const bool show_progress = ::isatty(STDERR_FILENO) != 0;
-  if (show_progress) run.on_progress = [&](const planner::RunProgress& progress) { print_progress(suite_name, progress); };
-  const planner::RunSummary summary = planner::run_experiment(mine, out, run);
-  if (show_progress) std::cerr << "\n";
+  planner::RunSummary summary;
+  {
+    cli::ProgressLine progress_line;
+    if (progress_line.enabled()) {
+      run.on_progress = [&](const planner::RunProgress& progress) { print_progress(progress_line, suite_name, progress); };
+    }
+    summary = planner::run_experiment(mine, out, run);
+  }
   if (summary.dropped_line != 0) {
     std::cerr << "note: " << out << ":" << summary.dropped_line
               << " was an incomplete line left by an interrupted run; it was removed and its instance planned again\n";
@@ -157,7 +151,7 @@ int run_experiment(const Args& args) {
   const planner::RunProgress& done = summary.progress;
   std::cout << suite_name << " shard " << shard_text << ": " << done.total << " instances, " << done.already_done
             << " already in " << out << ", " << done.planned << " planned (" << done.successes << " succeeded) in "
-            << duration_text(done.elapsed_s) << "\n";
+            << cli::duration_text(done.elapsed_s) << "\n";
   return cli::kExitOk;
 }
 

@@ -42,10 +42,14 @@ constexpr Command kCommands[] = {
 void print_usage(std::ostream& out) {
   out << "usage: mmc <command> [arguments]   (mmc <command> --help for details)\n\n"
          "Magnetic modular cubes: simulate, plan and run assembly.\n\ncommands:\n";
-  for (const Command& c : kCommands) {
-    out << "  " << c.name << std::string(std::max<std::size_t>(16, c.name.size() + 1) - c.name.size(), ' ') << c.summary << "\n";
-  }
-  out << "\n  --version       print the version\n";
+  std::size_t width = std::string_view("--version").size();
+  for (const Command& c : kCommands) width = std::max(width, c.name.size());
+  const auto line = [&](std::string_view name, std::string_view summary) {
+    out << "  " << name << std::string(width + 2 - name.size(), ' ') << summary << "\n";
+  };
+  for (const Command& c : kCommands) line(c.name, c.summary);
+  out << "\n";
+  line("--version", "print the version");
 }
 
 }  // namespace

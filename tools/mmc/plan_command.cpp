@@ -1,7 +1,9 @@
 // mmc plan --target T.json (--config C.json | --random-config SEED --workspace WxH): assemble a
 // target with the global planner.
 
+#include <chrono>
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,7 @@
 #include "planner/global_planner.hpp"
 #include "planner/instance_generators.hpp"
 #include "tools/cli/arg_parser.hpp"
+#include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
 #include "tools/mmc/recording.hpp"
 
@@ -99,15 +102,25 @@ int run_plan(const Args& args) {
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
   const MediaRequest media = media_request(p);
   const bool quiet = p.flag("--quiet");
-  if (p.flag("--verbose")) {
-    options.on_local_plan = [](const planner::SearchEvent& e) {
+  std::optional<cli::ProgressLine> progress;
+  if (!quiet && !p.flag("--verbose")) progress.emplace();
+  int local_plans = 0;
+  const auto began = std::chrono::steady_clock::now();
+  options.on_local_plan = [&](const planner::SearchEvent& e) {
+    ++local_plans;
+    if (progress) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      progress->show("planning: " + std::to_string(local_plans) + " local plans, " + std::to_string(e.depth + e.kept) +
+                     " of " + std::to_string(target.shape.size() - 1) + " joins on the stack, " + cli::duration_text(s));
+    } else if (p.flag("--verbose")) {
       std::fprintf(stderr, "  depth %zu  option %zu/%zu  %s  cost %.1f  %.0f ms%s\n", e.depth, e.option + 1, e.options,
                    e.plan->success() ? "success" : e.plan->failure_reason().c_str(), e.plan->cost,
                    e.plan->stats.wall_time_s * 1e3, e.kept ? "  (kept)" : "");
-    };
-  }
+    }
+  };
 
   const planner::GlobalPlan plan = planner::plan_global(start, target.shape, options, params);
+  progress.reset();
   if (p.has("--out")) write_json_file(p.get("--out"), plan_json(plan, options.strategy));
   const std::string title = target.name.empty() ? p.get("--target") : target.name;
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
