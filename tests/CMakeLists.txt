@@ -2,6 +2,7 @@
 
 add_library(mmc_test_support support/private_network.cpp support/subprocess.cpp)
 target_include_directories(mmc_test_support PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_test_support PUBLIC mmc_process)
 
 # mmc_add_test_suite(name SOURCES... LIBS ...): an executable `name` run by CTest.
 function(mmc_add_test_suite name)

@@ -9,6 +9,10 @@ add_library(mmc_lcm_bridge lcm_bridge/convert.cpp)
 target_include_directories(mmc_lcm_bridge PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lcm_bridge PUBLIC mmc_core mmc_lcm_types)
 
+# Child processes with RAII and private network namespaces: mmcd and the integration tests.
+add_library(mmc_process process/child_process.cpp process/private_network.cpp)
+target_include_directories(mmc_process PUBLIC ${MMC_SOURCE_ROOT})
+
 # The event loop, heartbeat and stop-signal handling shared by every LCM node.
 add_library(mmc_node node/node_loop.cpp node/stop_signal.cpp)
 target_include_directories(mmc_node PUBLIC ${MMC_SOURCE_ROOT})

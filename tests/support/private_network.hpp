@@ -1,17 +1,13 @@
 #pragma once
 // Running multi-process LCM tests in a private network namespace, so that their multicast
-// traffic never leaves this machine's loopback (ARCHITECTURE §9).
+// traffic never leaves this machine's loopback (ARCHITECTURE §9). The namespace itself is made
+// by tools/process/private_network.hpp, the same code `mmcd --private-network` uses.
 
 #include <functional>
 #include <optional>
 #include <string>
 
 namespace mmc::testing {
-
-/// Moves the calling process into a new network namespace with the loopback interface up,
-/// multicast on and 224.0.0.0/4 routed to it. Returns the reason when that is not permitted.
-/// Call it only in a child process: it changes the namespace of the whole process.
-std::optional<std::string> enter_private_network();
 
 struct NamespacedRun {
   std::optional<std::string> skipped;  // set when the namespace could not be made

@@ -1,15 +1,12 @@
 #include "tests/support/subprocess.hpp"
 
 #include <poll.h>
-#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstring>
 #include <stdexcept>
-#include <thread>
 
 extern char** environ;
 
@@ -89,36 +86,6 @@ ProcessResult run_process(const std::vector<std::string>& argv, const std::strin
   waitpid(pid, &status, 0);
   result.exit_code = decode_status(status);
   return result;
-}
-
-ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
-  std::vector<char*> args = c_args(argv);
-  const int rc = posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
-}
-
-ChildProcess::~ChildProcess() {
-  if (pid_ > 0) stop(SIGTERM, 5.0);
-}
-
-int ChildProcess::stop(int signal, double timeout_s) {
-  if (pid_ <= 0) return exit_code_;
-  kill(pid_, signal);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      exit_code_ = decode_status(status);
-      return exit_code_;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  kill(pid_, SIGKILL);
-  waitpid(pid_, &status, 0);
-  pid_ = -1;
-  exit_code_ = -1;
-  return -1;
 }
 
 }  // namespace mmc::testing

@@ -2,10 +2,10 @@
 // Running the project's executables from tests: capture their output and exit code, or keep
 // one running in the background for the length of a test.
 
-#include <sys/types.h>
-
 #include <string>
 #include <vector>
+
+#include "tools/process/child_process.hpp"
 
 namespace mmc::testing {
 
@@ -18,22 +18,7 @@ struct ProcessResult {
 /// Runs argv[0] with arguments, feeding `input` on stdin, and waits for it.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& input = "");
 
-/// A background process, killed (SIGTERM, then SIGKILL) when the object is destroyed.
-class ChildProcess {
- public:
-  explicit ChildProcess(const std::vector<std::string>& argv);
-  ~ChildProcess();
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-
-  pid_t pid() const { return pid_; }
-  /// Sends `signal` (0: none, only wait) and waits up to `timeout_s` for the exit; returns the
-  /// exit code, or −1 on timeout (the process is then killed).
-  int stop(int signal, double timeout_s);
-
- private:
-  pid_t pid_ = -1;
-  int exit_code_ = -1;
-};
+/// A background process, stopped (SIGTERM, then SIGKILL) when the object is destroyed.
+using ChildProcess = process::ChildProcess;
 
 }  // namespace mmc::testing
