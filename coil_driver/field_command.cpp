@@ -54,4 +54,19 @@ Vec3 field_vector(const FieldCommand& command, const FieldCommandSettings& setti
   return command.magnitude * Vec3(std::cos(e) * n.x(), std::cos(e) * n.y(), std::sin(e));
 }
 
+FieldCommand field_command_of(const Vec3& b) {
+  const double horizontal = std::hypot(b.x(), b.y());
+  // n̂(φ) = (−sin φ, cos φ), so φ = atan2(−b_x, b_y).
+  const double azimuth = horizontal > 0.0 ? std::atan2(-b.x(), b.y()) : 0.0;
+  return {azimuth, ElevationMode::kExplicit, std::atan2(b.z(), horizontal), b.norm()};
+}
+
+ElevationMode nearest_pivot_mode(double elevation_angle, const FieldCommandSettings& settings) {
+  assert(settings.pivot_elevation > 0.0);
+  const double half = 0.5 * settings.pivot_elevation;
+  if (elevation_angle <= -half) return ElevationMode::kSouthUp;
+  if (elevation_angle >= half) return ElevationMode::kNorthUp;
+  return ElevationMode::kNeutral;
+}
+
 }  // namespace mmc::coil

@@ -46,4 +46,13 @@ double elevation_angle(const FieldCommand& command, const FieldCommandSettings& 
 /// The field vector b of a valid command, tesla.
 Vec3 field_vector(const FieldCommand& command, const FieldCommandSettings& settings);
 
+/// The inverse of field_vector: the explicit command (azimuth in (−π, π], elevation angle,
+/// magnitude) whose field is `b`. A field without an in-plane part (straight up or down, or
+/// zero) has no azimuth; it reads as 0.
+FieldCommand field_command_of(const Vec3& b);
+
+/// The pivoting elevation an elevation angle is nearest to: neutral (0), south-up (−e_p) or
+/// north-up (+e_p) — what the cubes do in a field tilted by `elevation_angle`.
+ElevationMode nearest_pivot_mode(double elevation_angle, const FieldCommandSettings& settings);
+
 }  // namespace mmc::coil

@@ -114,6 +114,20 @@ mmc_add_test_suite(mmc_vision_tests
     vision/vision_tools_test.cpp
   LIBS mmc_synthetic_lab mmc_vision_bridge)
 
+# The lab: the sim node, mmcd end to end, LCM logs, the lab configuration.
+mmc_add_test_suite(mmc_lab_tests
+  SOURCES
+    lab/lab_config_test.cpp
+    lab/lcm_log_test.cpp
+    lab/mmcd_test.cpp
+    lab/sim_node_test.cpp
+    lab/table_field_test.cpp
+    lab/test_lab.cpp
+    lab/tracked_state_test.cpp
+  LIBS mmc_daemon mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json)
+target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>")
+add_dependencies(mmc_lab_tests mmcd)
+
 if(MMC_BUILD_BENCHMARKS)
   add_executable(mmc_vision_bench bench/vision_bench.cpp)
   target_link_libraries(mmc_vision_bench PRIVATE mmc_synthetic_lab)

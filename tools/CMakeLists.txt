@@ -28,6 +28,30 @@ add_library(mmc_vision_bridge lcm_bridge/vision_convert.cpp)
 target_include_directories(mmc_vision_bridge PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_vision_bridge PUBLIC mmc_lcm_bridge mmc_vision)
 
+# The lab configuration (mmcd and the sim node) and the lab clock.
+add_library(mmc_lab lab/lab_config.cpp)
+target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_planner mmc_sim mmc_vision)
+
+# The simulated table as an LCM node: field in, truth and camera frames out.
+add_library(mmc_sim_node sim_node/camera_feed.cpp sim_node/sim_node.cpp sim_node/simulated_table.cpp
+            sim_node/table_camera.cpp sim_node/table_field.cpp)
+target_include_directories(mmc_sim_node PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_sim_node PUBLIC mmc_lab mmc_vision_bridge mmc_node Threads::Threads)
+
+# LCM event logs: record, replay, summarise (mmc record / replay / log-summary).
+add_library(mmc_lcm_log lcm_log/event_log.cpp lcm_log/log_summary.cpp lcm_log/recorder.cpp lcm_log/replayer.cpp)
+target_include_directories(mmc_lcm_log PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
+
+# The lab control daemon: supervision of the nodes, planning and executing goals.
+add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
+            mmcd/plan_message.cpp mmcd/tracked_state.cpp)
+target_include_directories(mmc_daemon PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads)
+add_executable(mmcd mmcd/main.cpp)
+target_link_libraries(mmcd PRIVATE mmc_cli mmc_daemon)
+
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
@@ -43,14 +67,18 @@ add_executable(mmc
   mmc/connect_command.cpp
   mmc/describe_command.cpp
   mmc/generate_command.cpp
+  mmc/log_summary_command.cpp
   mmc/plan_command.cpp
+  mmc/record_command.cpp
   mmc/recording.cpp
   mmc/render_command.cpp
+  mmc/replay_command.cpp
   mmc/experiment_command.cpp
   mmc/report_command.cpp
+  mmc/sim_node_command.cpp
   mmc/simulate_command.cpp
   mmc/tcsa_command.cpp
   mmc/vision_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log)

@@ -88,5 +88,28 @@ TEST(FieldCommand, NonFiniteAndOutOfRangeCommandsAreRefused) {
   EXPECT_FALSE(field_command_problem({0.0, ElevationMode::kSouthUp, nan, 0.001}, kSettings));
 }
 
+TEST(FieldCommand, FieldCommandOfInvertsFieldVector) {
+  for (double phi = -3.1; phi < 3.14; phi += 0.41) {
+    for (const ElevationMode mode : {ElevationMode::kNeutral, ElevationMode::kSouthUp, ElevationMode::kNorthUp}) {
+      const FieldCommand c{phi, mode, 0.0, 0.0031};
+      const FieldCommand back = field_command_of(field_vector(c, kSettings));
+      EXPECT_NEAR(back.azimuth, phi, 1e-12);
+      EXPECT_NEAR(back.elevation_angle, elevation_angle(c, kSettings), 1e-12);
+      EXPECT_NEAR(back.magnitude, 0.0031, 1e-15);
+      EXPECT_EQ(nearest_pivot_mode(back.elevation_angle, kSettings), mode) << phi;
+    }
+  }
+  // Straight down: no azimuth, south-up; nothing at all: neutral.
+  const FieldCommand down = field_command_of(Vec3(0.0, 0.0, -0.002));
+  EXPECT_EQ(down.azimuth, 0.0);
+  EXPECT_DOUBLE_EQ(down.elevation_angle, -kPi / 2.0);
+  EXPECT_EQ(nearest_pivot_mode(down.elevation_angle, kSettings), ElevationMode::kSouthUp);
+  EXPECT_EQ(nearest_pivot_mode(field_command_of(Vec3::Zero()).elevation_angle, kSettings), ElevationMode::kNeutral);
+  // Half the pivot elevation is the boundary.
+  EXPECT_EQ(nearest_pivot_mode(0.149, kSettings), ElevationMode::kNeutral);
+  EXPECT_EQ(nearest_pivot_mode(0.151, kSettings), ElevationMode::kNorthUp);
+  EXPECT_EQ(nearest_pivot_mode(-0.151, kSettings), ElevationMode::kSouthUp);
+}
+
 }  // namespace
 }  // namespace mmc::coil

@@ -23,6 +23,7 @@ TEST(LcmBridge, ConfigurationRoundTripsThroughWorkspaceState) {
   EXPECT_EQ(m.num_structures, 1);
   EXPECT_EQ(m.structures[0].num_cells, 2);
   EXPECT_EQ(lcm_bridge::configuration_from_lcm(m), c);
+  EXPECT_EQ(lcm_bridge::shapes_from_lcm(m), shapes_of(structures));
 }
 
 TEST(LcmBridge, TargetAndMotionsRoundTrip) {

@@ -94,6 +94,16 @@ Configuration configuration_from_lcm(const workspace_state_t& state) {
   return c;
 }
 
+PolyominoMultiset shapes_from_lcm(const workspace_state_t& state) {
+  PolyominoMultiset shapes;
+  for (const structure_t& s : state.structures) {
+    std::vector<Cell> cells;
+    for (const grid_cell_t& c : s.cells) cells.push_back({{c.x, c.y}, cube_type_from_lcm(c.type)});
+    shapes.add(Polyomino(std::move(cells)));
+  }
+  return shapes;
+}
+
 goal_t to_lcm(const Target& target, Stamp stamp) {
   goal_t g;
   g.utime = stamp.utime;

@@ -13,6 +13,7 @@
 #include "core/configuration.hpp"
 #include "core/json_io.hpp"
 #include "core/motion.hpp"
+#include "core/polyomino_multiset.hpp"
 #include "core/structures.hpp"
 
 namespace mmc::lcm_bridge {
@@ -34,6 +35,9 @@ workspace_state_t to_lcm(const Configuration& config, const std::vector<Structur
                          Stamp stamp);
 /// The configuration of a state message; velocities are kept.
 Configuration configuration_from_lcm(const workspace_state_t& state);
+/// The shapes of a state message's structures (as its sender inferred them). Throws
+/// std::invalid_argument for a structure with two cubes in one cell.
+PolyominoMultiset shapes_from_lcm(const workspace_state_t& state);
 
 goal_t to_lcm(const Target& target, Stamp stamp);
 Target target_from_lcm(const goal_t& goal);

@@ -1,5 +1,5 @@
 #pragma once
-// Typed LCM subscriptions with RAII: unsubscribed when destroyed.
+// Typed (and raw) LCM subscriptions with RAII: unsubscribed when destroyed.
 //
 // LCM 1.3's C++ API takes member-function handlers only, and its typed dispatch corrupts its
 // own stack under UBSan builds; this subscribes through the C API and decodes the message
@@ -66,6 +66,33 @@ class Inbox {
  private:
   std::vector<Message> messages_;
   Subscription<Message> subscription_;
+};
+
+/// Every message on the channels matching `channel_regex` (LCM's syntax: ".*" is every
+/// channel), undecoded — for recording. The handler gets the channel and LCM's receive buffer
+/// (its bytes and receive time), valid during the call only.
+class RawSubscription {
+ public:
+  using Handler = std::function<void(const std::string& channel, const lcm_recv_buf_t& buffer)>;
+
+  RawSubscription(lcm::LCM& lcm, const std::string& channel_regex, Handler handler)
+      : lcm_(lcm.getUnderlyingLCM()), handler_(std::move(handler)) {
+    subscription_ = lcm_subscribe(lcm_, channel_regex.c_str(), &RawSubscription::on_message, this);
+  }
+  ~RawSubscription() {
+    if (subscription_ != nullptr) lcm_unsubscribe(lcm_, subscription_);
+  }
+  RawSubscription(const RawSubscription&) = delete;
+  RawSubscription& operator=(const RawSubscription&) = delete;
+
+ private:
+  static void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* self_ptr) {
+    static_cast<RawSubscription*>(self_ptr)->handler_(channel, *buffer);
+  }
+
+  lcm_t* lcm_;
+  Handler handler_;
+  lcm_subscription_t* subscription_ = nullptr;
 };
 
 }  // namespace mmc::lcm_bridge

@@ -23,5 +23,9 @@ int run_vision(const Args& args);
 int run_calibrate_camera(const Args& args);
 int run_experiment(const Args& args);
 int run_report(const Args& args);
+int run_sim_node(const Args& args);
+int run_record(const Args& args);
+int run_replay(const Args& args);
+int run_log_summary(const Args& args);
 
 }  // namespace mmc::tools

@@ -37,6 +37,10 @@ constexpr Command kCommands[] = {
      mmc::tools::run_calibrate_camera},
     {"experiment", "plan the instances of an experiment suite into a JSON Lines file", mmc::tools::run_experiment},
     {"report", "tables and charts (markdown, PNG) of experiment results", mmc::tools::run_report},
+    {"sim-node", "LCM node: the simulated table, its cubes and its camera", mmc::tools::run_sim_node},
+    {"record", "record LCM messages into an LCM event log", mmc::tools::run_record},
+    {"replay", "publish an LCM event log again", mmc::tools::run_replay},
+    {"log-summary", "channels, plans and tracked states of an LCM event log", mmc::tools::run_log_summary},
 };
 
 void print_usage(std::ostream& out) {

@@ -90,12 +90,14 @@ int run_vision(const Args& args) {
   p.add_option("--config", "vision.json", "node configuration (see tools/examples/vision/)");
   p.add_option("--overlay", "PNG", "write a debug picture of the latest frame here (overrides the config)");
   p.add_option("--max-frames", "N", "stop after N frames");
+  p.add_option("--lcm-url", "URL", "LCM provider URL (overrides the config's lcm_url)");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   if (!p.has("--config")) throw cli::UsageError("mmc vision: --config is required");
   vision::VisionConfig config = vision::read_vision_config(p.get("--config"));
   if (p.has("--overlay")) {
     config.overlay = vision::OverlaySpec{p.get("--overlay"), config.overlay ? config.overlay->period_s : 1.0};
   }
+  if (p.has("--lcm-url")) config.lcm_url = p.get("--lcm-url");
   const long max_frames = p.has("--max-frames") ? p.get_int("--max-frames") : -1;
 
   node::StopSignal stop;  // before LCM starts its threads

@@ -1,0 +1,216 @@
+// LCM event logs: recording, replaying and summarising, in process over memq:// and as the
+// mmc record / mmc replay commands over UDP multicast in a private network namespace.
+
+#include <unistd.h>
+
+#include <csignal>
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <mmc/heartbeat_t.hpp>
+#include <mmc/plan_t.hpp>
+
+#include "core/structures.hpp"
+#include "tests/lab/test_lab.hpp"
+#include "tests/support/private_network.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lcm_log/event_log.hpp"
+#include "tools/lcm_log/log_summary.hpp"
+#include "tools/lcm_log/recorder.hpp"
+#include "tools/lcm_log/replayer.hpp"
+
+namespace mmc {
+namespace {
+
+heartbeat_t beat(std::int64_t seq, const std::string& node) {
+  heartbeat_t h{};
+  h.utime = seq;
+  h.seq = seq;
+  h.node = node;
+  h.status = heartbeat_t::STATUS_OK;
+  h.message = "beat " + std::to_string(seq);
+  return h;
+}
+
+std::vector<lcm_log::LogEvent> read_all(const std::filesystem::path& path) {
+  lcm_log::EventLogReader log(path);
+  std::vector<lcm_log::LogEvent> events;
+  while (auto e = log.next()) events.push_back(*e);
+  return events;
+}
+
+// Channel and bytes, without the receive time.
+std::vector<std::pair<std::string, std::vector<std::uint8_t>>> contents(const std::vector<lcm_log::LogEvent>& events,
+                                                                       const lcm_log::ChannelFilter& filter = {}) {
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> out;
+  for (const lcm_log::LogEvent& e : events) {
+    if (filter.accepts(e.channel)) out.emplace_back(e.channel, e.data);
+  }
+  return out;
+}
+
+TEST(LcmLog, RecordsTheChosenChannelsInOrderAndReplaysThemInOrder) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "a.lcm";
+  lcm::LCM bus("memq://");
+  {
+    lcm_log::LogRecorder recorder(bus, path, lcm_log::ChannelFilter("TEST_.*", "--channels"));
+    for (int k = 0; k < 30; ++k) {
+      const heartbeat_t h = beat(k, "n");
+      bus.publish(k % 3 == 0 ? "TEST_A" : (k % 3 == 1 ? "TEST_B" : "OTHER"), &h);
+      bus.handle();
+    }
+    EXPECT_EQ(recorder.events(), 20);
+    EXPECT_EQ(recorder.channels(), 2u);
+  }
+  const std::vector<lcm_log::LogEvent> events = read_all(path);
+  ASSERT_EQ(events.size(), 20u);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    heartbeat_t h;
+    ASSERT_GE(h.decode(events[i].data.data(), 0, static_cast<int>(events[i].data.size())), 0);
+    const int k = static_cast<int>(i / 2 * 3 + i % 2);  // 0, 1, 3, 4, 6, ...
+    EXPECT_EQ(h.seq, k);
+    EXPECT_EQ(events[i].channel, k % 3 == 0 ? "TEST_A" : "TEST_B");
+    if (i > 0) {
+      EXPECT_GE(events[i].timestamp, events[i - 1].timestamp);
+    }
+  }
+
+  // Replayed onto a bus: the same messages in the same order; the filter drops TEST_B.
+  lcm_log::EventLogReader log(path);
+  lcm::LCM replay_bus("memq://");
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> seen;
+  lcm_bridge::RawSubscription all(replay_bus, ".*", [&](const std::string& channel, const lcm_recv_buf_t& b) {
+    const auto* bytes = static_cast<const std::uint8_t*>(b.data);
+    seen.emplace_back(channel, std::vector<std::uint8_t>(bytes, bytes + b.data_size));
+  });
+  lcm_log::ReplayOptions options;
+  options.speed = 1000.0;
+  options.channels = lcm_log::ChannelFilter("TEST_A", "--channels");
+  std::vector<double> waits;
+  const lcm_log::ReplayStats stats = lcm_log::replay_log(log, replay_bus, options, [&](double s) {
+    waits.push_back(s);
+    return true;
+  });
+  while (replay_bus.handleTimeout(0) > 0) {
+  }
+  EXPECT_EQ(stats.published, 10);
+  EXPECT_EQ(stats.skipped, 10);
+  EXPECT_EQ(seen, contents(events, lcm_log::ChannelFilter("TEST_A", "x")));
+  for (double w : waits) EXPECT_GE(w, 0.0);
+  EXPECT_THROW(lcm_log::ChannelFilter("TEST_(", "--channels"), UserError);
+}
+
+TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "run.lcm";
+  Configuration c;
+  c.workspace = {0.02, 0.02};
+  c.cube_radius = 0.001;
+  c.cubes = {{CubeType::kRed, {{0.005, 0.005}, 0.0}, std::nullopt}, {CubeType::kBlue, {{0.015, 0.015}, 0.0}, std::nullopt}};
+  {
+    lcm_log::EventLogWriter log(path);
+    const auto put = [&](std::int64_t utime, const std::string& channel, const auto& message) {
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+      message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      log.write(utime, channel, bytes.data(), bytes.size());
+    };
+    for (int k = 0; k < 11; ++k) {
+      if (k == 6) c.cubes[1].pose.position = {0.005, 0.007};  // joined north of cube 0
+      put(1000000 + k * 100000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {k, k}));
+    }
+    plan_t plan{};
+    plan.seq = 0;
+    plan.goal_seq = -1;
+    plan.state_seq = 3;
+    plan.success = true;
+    plan.cost = 12.5;
+    plan.motions = {lcm_bridge::to_lcm(Rotate{0.5}), lcm_bridge::to_lcm(PivotWalk{0.3, 2})};
+    plan.num_motions = 2;
+    put(1350000, "MMC_PLAN", plan);
+    put(1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
+    const std::uint8_t junk[3] = {1, 2, 3};
+    log.write(1500000, "MMC_PLAN", junk, sizeof junk);
+  }
+  const lcm_log::LogSummary s = lcm_log::summarize_log(path);
+  EXPECT_EQ(s.events, 14);
+  EXPECT_NEAR(s.duration_s(), 1.0, 1e-9);
+  ASSERT_EQ(s.channels.size(), 3u);
+  EXPECT_EQ(s.channels[2].channel, "MMC_STATE");
+  EXPECT_EQ(s.channels[2].messages, 11);
+  EXPECT_NEAR(s.channels[2].rate_hz(), 10.0, 1e-9);
+  ASSERT_EQ(s.plans.size(), 1u);
+  EXPECT_EQ(s.plans[0].motions, 2);
+  EXPECT_DOUBLE_EQ(s.plans[0].cost, 12.5);
+  EXPECT_NEAR(s.plans[0].at_s, 0.35, 1e-9);
+  ASSERT_EQ(s.state_changes.size(), 2u);
+  EXPECT_EQ(s.state_changes[1].seq, 6);
+  EXPECT_EQ(s.state_changes[1].shapes.total(), 1);
+  EXPECT_EQ(s.nodes.at("mmcd").message, "beat 0");
+  EXPECT_EQ(s.undecodable, 1);
+  std::ostringstream text;
+  lcm_log::print_summary(text, s);
+  EXPECT_NE(text.str().find("MMC_STATE                      11    10.0 Hz"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("success, cost 12.5 rad, 2 motions"), std::string::npos) << text.str();
+}
+
+// Exit codes of the namespaced body.
+enum RoundTrip { kOk = 0, kNoLcm = 10, kRecorderSilent = 11, kBadExit = 12, kFirstLog = 13, kSecondLog = 14 };
+
+// Waits until a recorder's heartbeat shows it is listening.
+bool wait_for_node(lcm::LCM& lcm, lcm_bridge::Inbox<heartbeat_t>& beats, const std::string& node, int pid) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline) {
+    lcm.handleTimeout(20);
+    for (const heartbeat_t& h : beats.messages()) {
+      if (h.node == node && h.pid == pid) return true;
+    }
+  }
+  return false;
+}
+
+TEST(LcmLog, RecordThenReplayThroughTheCommandsPreservesMessagesAndOrder) {
+  const testing::TempDir dir;
+  const std::string first = (dir.path() / "first.lcm").string();
+  const std::string second = (dir.path() / "second.lcm").string();
+  const std::string url = testing::kTestLcmUrl;
+  const auto run = testing::run_in_private_network([&] {
+    lcm::LCM lcm(url);
+    if (!lcm.good()) return static_cast<int>(kNoLcm);
+    lcm_bridge::Inbox<heartbeat_t> beats(lcm, "MMC_HEARTBEAT");
+    {
+      testing::ChildProcess recorder({MMC_BINARY, "record", "--out", first, "--channels", "TEST_.*", "--lcm-url", url});
+      if (!wait_for_node(lcm, beats, "record", recorder.pid())) return static_cast<int>(kRecorderSilent);
+      for (int k = 0; k < 60; ++k) {
+        const heartbeat_t h = beat(k, "test");
+        lcm.publish(k % 2 == 0 ? "TEST_A" : "TEST_B", &h);
+        lcm.publish("NOT_RECORDED", &h);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      if (recorder.stop(SIGTERM, 10.0) != 0) return static_cast<int>(kBadExit);
+    }
+    const auto recorded = contents(read_all(first));
+    if (recorded.size() != 60 || recorded.front().first != "TEST_A" || recorded.back().first != "TEST_B") {
+      return static_cast<int>(kFirstLog);
+    }
+    testing::ChildProcess recorder({MMC_BINARY, "record", "--out", second, "--lcm-url", url});
+    if (!wait_for_node(lcm, beats, "record", recorder.pid())) return static_cast<int>(kRecorderSilent);
+    const testing::ProcessResult replay =
+        testing::run_process({MMC_BINARY, "replay", first, "--speed", "4", "--lcm-url", url});
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (replay.exit_code != 0 || recorder.stop(SIGTERM, 10.0) != 0) return static_cast<int>(kBadExit);
+    const auto replayed = contents(read_all(second), lcm_log::ChannelFilter("TEST_.*", "test"));
+    return replayed == recorded ? static_cast<int>(kOk) : static_cast<int>(kSecondLog);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kOk) << "10 no LCM, 11 recorder silent, 12 bad exit, 13 first log wrong, 14 replay differs";
+}
+
+}  // namespace
+}  // namespace mmc

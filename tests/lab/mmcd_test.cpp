@@ -1,0 +1,184 @@
+// mmcd end to end in a private network namespace: a sim lab assembles a target from a seeded
+// start, replans when the world departs from the plan, and stops cleanly on SIGTERM with the
+// coils at zero — each checked from the lab's own messages, not from the daemon's claims.
+
+#include <dirent.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <mmc/coil_status_t.hpp>
+#include <mmc/plan_t.hpp>
+#include <mmc/sim_truth_t.hpp>
+#include <mmc/workspace_state_t.hpp>
+
+#include "core/json_io.hpp"
+#include "tests/lab/test_lab.hpp"
+#include "tests/support/private_network.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/subscription.hpp"
+
+namespace mmc {
+namespace {
+
+const std::string kDomino = std::string(MMC_SOURCE_DIR) + "/tools/examples/targets/domino.json";
+
+// What the test saw of a run of mmcd.
+struct LabRun {
+  lcm::LCM lcm{testing::kTestLcmUrl};
+  lcm_bridge::Inbox<workspace_state_t> states{lcm, "MMC_STATE"};
+  lcm_bridge::Inbox<sim_truth_t> truth{lcm, "MMC_SIM_TRUTH"};
+  lcm_bridge::Inbox<plan_t> plans{lcm, "MMC_PLAN"};
+  lcm_bridge::Inbox<coil_status_t> coils{lcm, "MMC_COIL_STATUS"};
+
+  /// Handles messages until the daemon exits (or `until` returns true); returns its exit code.
+  template <class Until>
+  std::optional<int> follow(testing::ChildProcess& mmcd, double seconds, Until&& until) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < deadline) {
+      lcm.handleTimeout(20);
+      if (const std::optional<int> code = mmcd.poll()) return code;
+      if (until()) return std::nullopt;
+    }
+    return std::nullopt;
+  }
+};
+
+bool holds(const workspace_state_t& state, const Polyomino& target) {
+  return lcm_bridge::shapes_from_lcm(state).contains(target);
+}
+
+void print_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::fprintf(stderr, "---- %s\n%s----\n", path.c_str(), std::string(std::istreambuf_iterator<char>(in), {}).c_str());
+}
+
+std::vector<std::string> daemon_argv(const std::filesystem::path& lab, const std::string& extra = "") {
+  std::vector<std::string> argv = {MMC_MMCD, "--config", lab.string(), "--goal", kDomino, "--timeout", "150"};
+  if (!extra.empty()) argv.push_back(extra);
+  return argv;
+}
+
+process::SpawnOptions logged_to(const std::filesystem::path& log) {
+  process::SpawnOptions options;
+  options.log_file = log;
+  return options;
+}
+
+enum Assembly { kOk = 0, kNoLcm = 10, kBadExit = 11, kNoPlan = 12, kTruthWithout = 13, kStateWithout = 14, kNoReplan = 15 };
+constexpr const char* kAssemblyCodes = "10 no LCM, 11 bad exit, 12 no plan, 13 truth without the target, "
+                                       "14 state without the target, 15 no replan";
+
+// Runs the domino goal to its end and checks the run; `replans` is the least number of plans
+// beyond the first.
+int assemble(const std::filesystem::path& lab_file, const std::filesystem::path& log, std::size_t replans) {
+  LabRun run;
+  if (!run.lcm.good()) return kNoLcm;
+  const Polyomino target = read_target_file(kDomino).shape;
+  testing::ChildProcess mmcd(daemon_argv(lab_file, "--exit-when-done"), logged_to(log));
+  const std::optional<int> code = run.follow(mmcd, 200.0, [] { return false; });
+  if (code != 0) return kBadExit;
+  if (run.plans.empty() || !run.plans.messages().front().success) return kNoPlan;
+  if (run.truth.empty() || !holds(run.truth.messages().back().state, target)) return kTruthWithout;
+  if (run.states.empty() || !holds(run.states.messages().back(), target)) return kStateWithout;
+  if (run.plans.size() < 1 + replans) return kNoReplan;
+  // Each replan starts from a state after the one before.
+  for (std::size_t k = 1; k < run.plans.size(); ++k) {
+    if (run.plans.messages()[k].state_seq <= run.plans.messages()[k - 1].state_seq) return kNoReplan;
+  }
+  return kOk;
+}
+
+TEST(Mmcd, AssemblesADominoFromASeededStart) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] { return assemble(lab, log, 0); });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kOk) << kAssemblyCodes;
+  if (run.exit_code != kOk) print_file(log);
+}
+
+TEST(Mmcd, ADepartureFromThePlanTriggersAReplan) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 3}, {"allow_contacts", false}};
+  o.disturbance = {{"separate_first_join", 0.008}};  // the first join is pulled apart again
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] { return assemble(lab, log, 1); });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kOk) << kAssemblyCodes;
+  std::ifstream in(log);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(text.find("mmcd: departure: after step 1/1"), std::string::npos);
+  if (run.exit_code != kOk) print_file(log);
+}
+
+// Processes other than this one whose command line mentions `text`.
+int processes_mentioning(const std::string& text) {
+  int found = 0;
+  DIR* proc = opendir("/proc");
+  while (dirent* entry = readdir(proc)) {
+    const std::string pid = entry->d_name;
+    if (pid.find_first_not_of("0123456789") != std::string::npos || std::stoi(pid) == getpid()) continue;
+    std::ifstream in("/proc/" + pid + "/cmdline");
+    const std::string cmdline(std::istreambuf_iterator<char>(in), {});
+    if (cmdline.find(text) != std::string::npos) ++found;
+  }
+  closedir(proc);
+  return found;
+}
+
+enum Stop { kStopped = 0, kStopNoLcm = 10, kNeverMoving = 11, kStopBadExit = 12, kNoStatus = 13, kNotZero = 14, kLeftOver = 15 };
+
+TEST(Mmcd, SigtermMidPlanStopsCleanlyWithTheCoilsAtZero) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const double zero_tolerance = read_json_file(dir.path() / "coils.json").at("zero_current_tolerance").get<double>();
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kStopNoLcm);
+    testing::ChildProcess mmcd(daemon_argv(lab), logged_to(log));
+    // Mid-plan: a plan is out and the emulated coils carry current.
+    const auto moving = [&] {
+      if (seen.plans.empty() || seen.coils.empty()) return false;
+      const coil_status_t& s = seen.coils.messages().back();
+      return s.link_ok && std::hypot(s.current[0], s.current[1], s.current[2]) > 0.5;
+    };
+    if (seen.follow(mmcd, 120.0, moving) || !moving()) return static_cast<int>(kNeverMoving);
+    seen.coils.take();
+    mmcd.signal(SIGTERM);
+    const std::optional<int> code = seen.follow(mmcd, 60.0, [] { return false; });
+    if (code != 0) return static_cast<int>(kStopBadExit);
+    if (seen.coils.empty()) return static_cast<int>(kNoStatus);
+    // The last word of the coil driver: the emulated device measures (near) zero current.
+    const coil_status_t& last = seen.coils.messages().back();
+    for (double i : last.current) {
+      if (!last.link_ok || !(std::abs(i) <= zero_tolerance)) return static_cast<int>(kNotZero);
+    }
+    // No node outlives the daemon.
+    return processes_mentioning(dir.path().string()) == 0 ? static_cast<int>(kStopped) : static_cast<int>(kLeftOver);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kStopped)
+      << "10 no LCM, 11 never moving, 12 bad exit, 13 no coil status, 14 currents not zero, 15 nodes left over";
+  if (run.exit_code != kStopped) print_file(log);
+}
+
+}  // namespace
+}  // namespace mmc

@@ -1,0 +1,255 @@
+#include "tools/lab/lab_config.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/json_io.hpp"
+#include "planner/instance_generators.hpp"
+
+namespace mmc::lab {
+namespace {
+
+std::filesystem::path relative_to(const std::filesystem::path& file, const JsonReader& name) {
+  const std::filesystem::path p(name.string());
+  return p.is_absolute() ? p : file.parent_path() / p;
+}
+
+std::string size_text(int width, int height) { return std::to_string(width) + "×" + std::to_string(height); }
+
+sim::ImagingEffects effects_from_json(const JsonReader& in) {
+  in.expect_keys({}, {"blur_sigma_px", "noise_sigma", "illumination_drop", "illumination_direction", "supersampling"});
+  sim::ImagingEffects e;
+  if (const auto v = in.find("blur_sigma_px")) e.blur_sigma_px = v->non_negative_number();
+  if (const auto v = in.find("noise_sigma")) e.noise_sigma = v->non_negative_number();
+  if (const auto v = in.find("illumination_drop")) {
+    e.illumination_drop = v->non_negative_number();
+    if (e.illumination_drop >= 1.0) v->fail("must be below 1 (a fraction of the light)");
+  }
+  if (const auto v = in.find("illumination_direction")) e.illumination_direction = v->number();
+  if (const auto v = in.find("supersampling")) {
+    e.supersampling = v->int32();
+    if (e.supersampling < 1 || e.supersampling > 16) v->fail("must be 1..16 samples per pixel and axis");
+  }
+  return e;
+}
+
+SimCamera camera_from_json(const JsonReader& in) {
+  in.expect_keys({"width", "height", "focal_px", "height_m", "aim", "fps"},
+                 {"tilt", "yaw", "jpeg_quality", "effects"});
+  SimCamera c;
+  c.spec.width = in.at("width").int32();
+  c.spec.height = in.at("height").int32();
+  if (c.spec.width <= 0 || c.spec.height <= 0) in.fail("width and height must be positive pixel counts");
+  c.spec.focal_px = in.at("focal_px").positive_number();
+  c.spec.height_m = in.at("height_m").positive_number();
+  const JsonReader aim = in.at("aim");
+  const std::vector<JsonReader> xy = aim.elements();
+  if (xy.size() != 2) aim.fail("expected [x, y] in metres");
+  c.spec.aim = {xy[0].number(), xy[1].number()};
+  if (const auto v = in.find("tilt")) c.spec.tilt = v->number();
+  if (const auto v = in.find("yaw")) c.spec.yaw = v->number();
+  c.fps = in.at("fps").positive_number();
+  if (const auto v = in.find("jpeg_quality")) {
+    c.jpeg_quality = v->int32();
+    if (c.jpeg_quality < 1 || c.jpeg_quality > 100) v->fail("must be 1..100");
+  }
+  if (const auto e = in.find("effects")) c.effects = effects_from_json(*e);
+  return c;
+}
+
+// The start must hold the lab's cubes in the lab's workspace, in tag-table order.
+void check_start(const Configuration& start, const JsonReader& where, const LabConfig& lab) {
+  const std::vector<CubeType> types = lab.cube_types();
+  const std::string vision = lab.vision_file.string();
+  if (start.cubes.size() != types.size()) {
+    where.fail("the start has " + std::to_string(start.cubes.size()) + " cubes, the tag table of " + vision + " " +
+               std::to_string(types.size()));
+  }
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    if (start.cubes[i].type != types[i]) {
+      where.fail("cube " + std::to_string(i) + " of the start is " + std::string(to_string(start.cubes[i].type)) +
+                 ", row " + std::to_string(i) + " of the tag table of " + vision + " is " +
+                 std::string(to_string(types[i])));
+    }
+  }
+  if (start.workspace != lab.workspace() || start.cube_radius != lab.cube_radius()) {
+    where.fail("the start's workspace and cube radius differ from those of " + vision);
+  }
+}
+
+InitialCubes initial_from_json(const JsonReader& in, const LabConfig& lab) {
+  if (in.has("configuration")) {
+    in.expect_keys({"configuration"});
+    const Configuration start = read_configuration_file(relative_to(lab.file, in.at("configuration")));
+    check_start(start, in.at("configuration"), lab);
+    return start;
+  }
+  in.expect_keys({"random_seed"}, {"allow_contacts"});
+  const std::int64_t seed = in.at("random_seed").integer();
+  if (seed < 0) in.at("random_seed").fail("must be a seed >= 0");
+  RandomStart r{static_cast<std::uint64_t>(seed), false};
+  if (const auto v = in.find("allow_contacts")) r.allow_contacts = v->boolean();
+  return r;
+}
+
+SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
+  in.expect_keys({"kind", "initial", "camera"}, {"input", "truth_rate", "min_field", "disturbance"});
+  SimTable t;
+  if (const auto v = in.find("input")) {
+    const std::string input = v->string();
+    if (input == "coil_cmd") t.input = SimInput::kCoilCommands;
+    else if (input == "field_cmd") t.input = SimInput::kFieldCommands;
+    else v->fail("unknown input \"" + input + "\" (expected \"coil_cmd\" or \"field_cmd\")");
+  }
+  if (t.input == SimInput::kCoilCommands && !lab.coils) {
+    in.fail("a table moved by coil set-points needs \"coils\" (or \"input\": \"field_cmd\")");
+  }
+  if (!std::holds_alternative<vision::LcmFrameSpec>(lab.vision.source)) {
+    in.fail("a simulated table publishes its camera frames over LCM: the \"source\" of " + lab.vision_file.string() +
+            " must be {\"lcm\": \"MMC_CAMERA\"}");
+  }
+  t.initial = initial_from_json(in.at("initial"), lab);
+  if (const auto v = in.find("truth_rate")) t.truth_rate = v->positive_number();
+  if (const auto v = in.find("min_field")) t.min_field = v->positive_number();
+  const JsonReader camera = in.at("camera");
+  t.camera = camera_from_json(camera);
+  const vision::CalibrationRecord& calibration = lab.vision.pipeline.calibration;
+  if (t.camera.spec.width != calibration.image_width || t.camera.spec.height != calibration.image_height) {
+    camera.fail(size_text(t.camera.spec.width, t.camera.spec.height) + " pixels, but the calibration of " +
+                lab.vision_file.string() + " is for " + size_text(calibration.image_width, calibration.image_height) +
+                " frames");
+  }
+  if (const auto d = in.find("disturbance")) {
+    d->expect_keys({"separate_first_join"});
+    t.separate_first_join = d->at("separate_first_join").positive_number();
+  }
+  return t;
+}
+
+PlannerSettings planner_from_json(const JsonReader& in) {
+  in.expect_keys({}, {"strategy", "timeout", "jobs", "local"});
+  PlannerSettings p;
+  if (const auto v = in.find("strategy")) {
+    const auto strategy = planner::parse_strategy(v->string());
+    if (!strategy) v->fail("unknown strategy (expected \"min-dist\", \"grow-largest\" or \"grow-smallest\")");
+    p.strategy = *strategy;
+  }
+  if (const auto v = in.find("timeout")) p.timeout_s = v->positive_number();
+  if (const auto v = in.find("jobs")) {
+    p.jobs = v->int32();
+    if (p.jobs < 1) v->fail("must be at least 1");
+  }
+  if (const auto v = in.find("local")) p.local = planner::local_planner_options_from_json(*v);
+  return p;
+}
+
+int count_at_least(const JsonReader& in, int least) {
+  const int n = in.int32();
+  if (n < least) in.fail("must be at least " + std::to_string(least));
+  return n;
+}
+
+ExecutorSettings executor_from_json(const JsonReader& in) {
+  in.expect_keys({}, {"command_rate", "field_magnitude", "max_angular_speed", "max_replans", "stable_states",
+                      "stable_distance", "state_timeout"});
+  ExecutorSettings e;
+  if (const auto v = in.find("command_rate")) e.command_rate = v->positive_number();
+  if (const auto v = in.find("field_magnitude")) e.field_magnitude = v->positive_number();
+  if (const auto v = in.find("max_angular_speed")) e.max_angular_speed = v->positive_number();
+  if (const auto v = in.find("max_replans")) e.max_replans = count_at_least(*v, 0);
+  if (const auto v = in.find("stable_states")) e.stable_states = count_at_least(*v, 1);
+  if (const auto v = in.find("stable_distance")) e.stable_distance = v->positive_number();
+  if (const auto v = in.find("state_timeout")) e.state_timeout = v->positive_number();
+  return e;
+}
+
+Supervision supervision_from_json(const JsonReader& in) {
+  in.expect_keys({}, {"max_restarts", "stop_timeout"});
+  Supervision s;
+  if (const auto v = in.find("max_restarts")) s.max_restarts = count_at_least(*v, 0);
+  if (const auto v = in.find("stop_timeout")) s.stop_timeout = v->positive_number();
+  return s;
+}
+
+// Inline parameters or a file; the angular speed limit is the executor's, never the file's.
+sim::SimParams sim_params_from(const JsonReader& in, const std::filesystem::path& file) {
+  if (!in.json().is_string()) {
+    if (in.has("max_angular_speed")) in.fail("set the lab's angular speed limit in executor.max_angular_speed");
+    return sim::sim_params_from_json(in);
+  }
+  const std::filesystem::path path = relative_to(file, in);
+  const nlohmann::json doc = read_json_file(path);
+  return sim_params_from(JsonReader(doc, path.string()), file);
+}
+
+}  // namespace
+
+std::vector<CubeType> LabConfig::cube_types() const {
+  std::vector<CubeType> types;
+  for (const vision::CubeTag& c : vision.pipeline.tags.cubes) types.push_back(c.type);
+  return types;
+}
+
+LabConfig read_lab_config(const std::filesystem::path& path) {
+  const nlohmann::json doc = read_json_file(path);
+  const JsonReader in(doc, path.string());
+  in.expect_keys({"lcm_url", "vision", "table"},
+                 {"coils", "time_scale", "sim_params", "planner", "executor", "supervision"});
+  LabConfig lab;
+  lab.file = path;
+  lab.lcm_url = in.at("lcm_url").string();
+  if (lab.lcm_url.empty()) in.at("lcm_url").fail("must name an LCM provider, e.g. \"udpm://239.255.76.67:7667?ttl=0\"");
+  lab.vision_file = relative_to(path, in.at("vision"));
+  lab.vision = vision::read_vision_config(lab.vision_file);
+  if (lab.vision.pipeline.tags.cubes.empty()) in.at("vision").fail("the tag table of the lab has no cubes");
+  if (const auto c = in.find("coils")) {
+    lab.coils_file = relative_to(path, *c);
+    lab.coils = coil::read_coil_driver_config(*lab.coils_file);
+  }
+  if (const auto v = in.find("time_scale")) lab.time_scale = v->positive_number();
+  if (const auto v = in.find("sim_params")) lab.sim_params = sim_params_from(*v, path);
+  if (const auto v = in.find("planner")) lab.planner = planner_from_json(*v);
+  if (const auto v = in.find("executor")) lab.executor = executor_from_json(*v);
+  if (const auto v = in.find("supervision")) lab.supervision = supervision_from_json(*v);
+  lab.sim_params.max_angular_speed = lab.executor.max_angular_speed;
+  if (lab.coils && lab.executor.field_magnitude > lab.coils->controller.command.max_magnitude) {
+    const auto executor = in.find("executor");
+    const JsonReader where = executor && executor->has("field_magnitude") ? executor->at("field_magnitude") : in;
+    where.fail("the field magnitude " + std::to_string(lab.executor.field_magnitude) + " T is above the max_field of " +
+               lab.coils_file->string());
+  }
+
+  const JsonReader table = in.at("table");
+  const std::string kind = table.at("kind").string();
+  if (kind == "sim") {
+    lab.sim = sim_table_from_json(table, lab);
+    if (lab.sim->min_field >= lab.executor.field_magnitude) {
+      table.fail("\"min_field\" must be below the executor's field_magnitude, or the cubes never move");
+    }
+  } else if (kind == "real") {
+    table.expect_keys({"kind"});
+    if (lab.time_scale != 1.0) in.at("time_scale").fail("a real table runs in real time: time_scale must be 1");
+  } else {
+    table.at("kind").fail("unknown table \"" + kind + "\" (expected \"sim\" or \"real\")");
+  }
+  return lab;
+}
+
+Configuration initial_configuration(const LabConfig& lab, std::optional<std::uint64_t> seed) {
+  if (!lab.sim) throw UserError(lab.file.string() + ": a real table has no simulated start");
+  if (const auto* start = std::get_if<Configuration>(&lab.sim->initial)) {
+    if (seed) throw UserError(lab.file.string() + ": /table/initial: a seed needs a random start (\"random_seed\")");
+    return *start;
+  }
+  const RandomStart& random = std::get<RandomStart>(lab.sim->initial);
+  // A column of the lab's cubes: its cells keep the tag-table order, and so do the cubes.
+  std::vector<Cell> cells;
+  const std::vector<CubeType> types = lab.cube_types();
+  for (std::size_t i = 0; i < types.size(); ++i) cells.push_back({{0, static_cast<int>(i)}, types[i]});
+  planner::RandomConfigurationOptions options;
+  options.workspace = lab.workspace();
+  options.cube_radius = lab.cube_radius();
+  options.allow_contacts = random.allow_contacts;
+  return planner::random_configuration(Polyomino(std::move(cells)), options, seed.value_or(random.seed));
+}
+
+}  // namespace mmc::lab

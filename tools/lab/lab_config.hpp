@@ -1,0 +1,151 @@
+#pragma once
+// The lab configuration: one JSON file that says what the lab is made of, read by `mmcd` and
+// by `mmc sim-node` (an example is tools/examples/lab/sim_lab.json). File paths are relative to
+// the file's folder; lengths in metres, angles in radians, rates in Hz of wall-clock time.
+//
+//   {
+//     "lcm_url": "udpm://239.255.76.67:7667?ttl=0",   every node of the lab uses it
+//     "vision": "vision.json",      the vision node's configuration (vision/vision_config.hpp):
+//                                   its tag table is the lab's cubes (row i is cube i), its
+//                                   calibration, workspace and cube radius are the lab's
+//     "coils": "coils.json",        the coil driver's configuration, with its backend — sim,
+//                                   emulator or serial (coil_driver/coil_config.hpp); optional:
+//                                   without it no coil driver runs, and a simulated table
+//                                   must take MMC_FIELD_CMD directly
+//     "time_scale": 8,              lab seconds per wall second (optional, 1): a simulated
+//                                   table runs faster than real time; a real one needs 1
+//     "table": {"kind": "real"}     the camera of vision.json watches real cubes
+//            | {"kind": "sim", ...} the simulator stands in for table, camera and cubes (below)
+//     "sim_params": {...} | "sim.json"   the physics model (sim/sim_params.hpp), for the
+//                                   simulated table and the planner alike (optional)
+//     "planner": {"strategy": "min-dist", "timeout": 60, "jobs": 2, "local": {...}}
+//                                   global planner options; "local" as local_planner_options.hpp
+//                                   (all optional)
+//     "executor": {...}             how plans are run (ExecutorSettings; all optional)
+//     "supervision": {"max_restarts": 2, "stop_timeout": 10}   (optional)
+//   }
+//
+// A simulated table ({"kind": "sim"}):
+//   "input": "coil_cmd" | "field_cmd"   what moves the field: the coil set-points on
+//                                   MMC_COIL_CMD through the coils' field model, or the field
+//                                   commands on MMC_FIELD_CMD (optional, "coil_cmd")
+//   "initial": {"configuration": "start.json"}
+//            | {"random_seed": 3, "allow_contacts": false}   where the cubes start
+//   "truth_rate": 20,               MMC_SIM_TRUTH messages per second (optional, 20)
+//   "min_field": 1e-4,              T: a weaker field (coils off) leaves the cubes as they are
+//                                   (optional, 1e-4)
+//   "camera": {"width": 960, "height": 768, "focal_px": 4800, "height_m": 0.3, "aim": [x, y],
+//              "tilt": 0.03, "yaw": 0.02,           the overhead camera (sim/camera_model.hpp)
+//              "fps": 10, "jpeg_quality": 80,      frames per wall second, JPEG quality
+//              "effects": {"blur_sigma_px", "noise_sigma", "illumination_drop",
+//                          "illumination_direction", "supersampling"}}   (optional)
+//   "disturbance": {"separate_first_join": 0.008}  a test hook: when the first connection of
+//                                   the run forms, its higher-index cube is moved this far
+//                                   away from its partner — the world departs from the plan
+//
+// Errors name the file and JSON path, or both files when two disagree (a camera size that is
+// not the calibration's, a start whose cubes are not the tag table's).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "coil_driver/coil_config.hpp"
+#include "core/configuration.hpp"
+#include "planner/connection_options.hpp"
+#include "planner/local_planner_options.hpp"
+#include "sim/camera_frame.hpp"
+#include "sim/camera_model.hpp"
+#include "sim/sim_params.hpp"
+#include "vision/vision_config.hpp"
+
+namespace mmc::lab {
+
+/// What moves the simulated field.
+enum class SimInput { kCoilCommands, kFieldCommands };
+
+struct SimCamera {
+  sim::OverheadCameraSpec spec;
+  double fps = 10.0;  // frames per wall-clock second
+  int jpeg_quality = 80;
+  sim::ImagingEffects effects;
+};
+
+/// A random start of the lab's cubes (planner/instance_generators.hpp).
+struct RandomStart {
+  std::uint64_t seed = 0;
+  bool allow_contacts = false;
+};
+using InitialCubes = std::variant<Configuration, RandomStart>;
+
+struct SimTable {
+  SimInput input = SimInput::kCoilCommands;
+  InitialCubes initial;
+  double truth_rate = 20.0;
+  double min_field = 1e-4;
+  SimCamera camera;
+  std::optional<double> separate_first_join;  // m
+};
+
+struct PlannerSettings {
+  planner::Strategy strategy = planner::Strategy::kMinDist;
+  double timeout_s = 60.0;  // wall clock, per plan
+  int jobs = 2;
+  planner::LocalPlannerOptions local;
+};
+
+struct ExecutorSettings {
+  /// Field commands per wall second, while moving and while holding (the coil driver's
+  /// watchdog needs them).
+  double command_rate = 100.0;
+  /// Field magnitude of every command, T.
+  double field_magnitude = 0.003;
+  /// Fastest field rotation, rad per lab second; the planner's model uses it too.
+  double max_angular_speed = kPi / 8.0;
+  /// Replans after departures before the goal fails.
+  int max_replans = 5;
+  /// A state is stable after this many consecutive MMC_STATE messages that track every cube,
+  /// show the same structures and move no cube further than `stable_distance` (r_C).
+  int stable_states = 3;
+  double stable_distance = 0.1;
+  /// Longest wait for a stable state, wall seconds.
+  double state_timeout = 30.0;
+};
+
+struct Supervision {
+  /// A node that dies is restarted this many times (the simulated table never: its world
+  /// would be lost).
+  int max_restarts = 2;
+  /// How long a stopping node may take before it is killed, wall seconds.
+  double stop_timeout = 10.0;
+};
+
+struct LabConfig {
+  std::filesystem::path file;
+  std::string lcm_url;
+  std::filesystem::path vision_file;
+  vision::VisionConfig vision;
+  std::optional<std::filesystem::path> coils_file;
+  std::optional<coil::CoilDriverConfig> coils;
+  double time_scale = 1.0;
+  std::optional<SimTable> sim;  // empty: a real table
+  sim::SimParams sim_params;    // max_angular_speed is the executor's
+  PlannerSettings planner;
+  ExecutorSettings executor;
+  Supervision supervision;
+
+  /// The lab's cubes: the tag table's types, in cube order.
+  std::vector<CubeType> cube_types() const;
+  const Workspace& workspace() const { return vision.pipeline.workspace; }
+  double cube_radius() const { return vision.pipeline.cube_radius; }
+};
+
+/// Reads and checks a lab configuration and the files it names.
+LabConfig read_lab_config(const std::filesystem::path& path);
+
+/// Where a simulated table's cubes start: the configured start, or a random one (with `seed`
+/// instead of the configured seed, when given).
+Configuration initial_configuration(const LabConfig& lab, std::optional<std::uint64_t> seed = std::nullopt);
+
+}  // namespace mmc::lab

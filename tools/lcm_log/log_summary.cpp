@@ -1,0 +1,164 @@
+#include "tools/lcm_log/log_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <mmc/coil_status_t.hpp>
+#include <mmc/heartbeat_t.hpp>
+#include <mmc/plan_t.hpp>
+#include <mmc/workspace_state_t.hpp>
+
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_log/event_log.hpp"
+
+namespace mmc::lcm_log {
+namespace {
+
+template <class Message>
+std::optional<Message> decode(const LogEvent& event) {
+  Message m;
+  if (m.decode(event.data.data(), 0, static_cast<int>(event.data.size())) < 0) return std::nullopt;
+  return m;
+}
+
+const char* status_name(int status) {
+  if (status == heartbeat_t::STATUS_OK) return "ok";
+  if (status == heartbeat_t::STATUS_WARN) return "warn";
+  return "error";
+}
+
+class Summarizer {
+ public:
+  void add(const LogEvent& e) {
+    if (summary_.events++ == 0) summary_.first_utime = e.timestamp;
+    summary_.last_utime = e.timestamp;
+    ChannelStats& c = channels_[e.channel];
+    if (c.messages++ == 0) {
+      c.channel = e.channel;
+      c.first_utime = e.timestamp;
+    }
+    c.last_utime = e.timestamp;
+    c.bytes += static_cast<std::int64_t>(e.data.size());
+    if (e.channel == "MMC_PLAN") on_plan(e);
+    if (e.channel == "MMC_STATE") on_state(e);
+    if (e.channel == "MMC_HEARTBEAT") on_heartbeat(e);
+    if (e.channel == "MMC_COIL_STATUS") on_coil_status(e);
+  }
+
+  LogSummary finish() {
+    for (auto& [name, stats] : channels_) summary_.channels.push_back(stats);
+    return std::move(summary_);
+  }
+
+ private:
+  void count_undecodable() { ++summary_.undecodable; }
+  double since_start(const LogEvent& e) const { return 1e-6 * static_cast<double>(e.timestamp - summary_.first_utime); }
+
+  void on_plan(const LogEvent& e) {
+    const auto m = decode<plan_t>(e);
+    if (!m) return count_undecodable();
+    summary_.plans.push_back({since_start(e), m->seq, m->goal_seq, m->state_seq, m->success != 0, m->failure, m->cost,
+                              m->planning_time_s, m->n_local, m->num_motions});
+  }
+
+  void on_state(const LogEvent& e) {
+    const auto m = decode<workspace_state_t>(e);
+    if (!m) return count_undecodable();
+    ++summary_.states;
+    PolyominoMultiset shapes;
+    try {
+      shapes = lcm_bridge::shapes_from_lcm(*m);
+    } catch (const std::invalid_argument&) {
+      return count_undecodable();
+    }
+    std::vector<StateChange>& changes = summary_.state_changes;
+    if (!changes.empty() && changes.back().cubes == m->num_cubes && changes.back().shapes == shapes) return;
+    changes.push_back({since_start(e), m->seq, m->num_cubes, std::move(shapes)});
+  }
+
+  void on_heartbeat(const LogEvent& e) {
+    const auto m = decode<heartbeat_t>(e);
+    if (!m) return count_undecodable();
+    HeartbeatRecord& node = summary_.nodes[m->node];
+    node.status = m->status;
+    node.message = m->message;
+    ++node.beats;
+  }
+
+  void on_coil_status(const LogEvent& e) {
+    const auto m = decode<coil_status_t>(e);
+    if (!m) return count_undecodable();
+    summary_.last_coil_currents = std::vector<double>{m->current[0], m->current[1], m->current[2]};
+  }
+
+  LogSummary summary_;
+  std::map<std::string, ChannelStats> channels_;
+};
+
+void print_change(std::ostream& out, const StateChange& c) {
+  char line[96];
+  std::snprintf(line, sizeof line, "  %8.2f s  state %-6lld %2d cubes  ", c.at_s, static_cast<long long>(c.seq), c.cubes);
+  out << line << c.shapes.to_string() << "\n";
+}
+
+}  // namespace
+
+double ChannelStats::rate_hz() const {
+  if (messages < 2 || last_utime == first_utime) return 0.0;
+  return static_cast<double>(messages - 1) / (1e-6 * static_cast<double>(last_utime - first_utime));
+}
+
+LogSummary summarize_log(const std::filesystem::path& path) {
+  EventLogReader log(path);
+  Summarizer summarizer;
+  while (const std::optional<LogEvent> event = log.next()) summarizer.add(*event);
+  return summarizer.finish();
+}
+
+void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_changes) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%lld messages over %.1f s\n", static_cast<long long>(s.events), s.duration_s());
+  out << line;
+  out << "\nchannel                  messages      rate       bytes\n";
+  for (const ChannelStats& c : s.channels) {
+    std::snprintf(line, sizeof line, "%-22s %10lld %7.1f Hz %11lld\n", c.channel.c_str(),
+                  static_cast<long long>(c.messages), c.rate_hz(), static_cast<long long>(c.bytes));
+    out << line;
+  }
+  out << "\nplans (MMC_PLAN): " << s.plans.size() << "\n";
+  for (const PlanRecord& p : s.plans) {
+    std::snprintf(line, sizeof line,
+                  "  %8.2f s  plan %lld for goal %lld from state %lld: %s, cost %.1f rad, %d motions, "
+                  "planned in %.2f s (n_local %d)\n",
+                  p.at_s, static_cast<long long>(p.seq), static_cast<long long>(p.goal_seq),
+                  static_cast<long long>(p.state_seq), p.success ? "success" : ("failure: " + p.failure).c_str(),
+                  p.cost, p.motions, p.planning_time_s, p.n_local);
+    out << line;
+  }
+  out << "\ntracked workspace (MMC_STATE): " << s.states << " states, " << s.state_changes.size()
+      << " distinct in a row (cubes tracked, structures)\n";
+  const std::size_t n = s.state_changes.size();
+  const std::size_t head = n <= max_changes ? n : max_changes / 2;
+  for (std::size_t k = 0; k < head; ++k) print_change(out, s.state_changes[k]);
+  if (n > max_changes) {
+    out << "  ... " << n - max_changes << " more ...\n";
+    for (std::size_t k = n - (max_changes - head); k < n; ++k) print_change(out, s.state_changes[k]);
+  }
+  if (!s.nodes.empty()) {
+    out << "\nnodes (last MMC_HEARTBEAT)\n";
+    for (const auto& [name, node] : s.nodes) {
+      std::snprintf(line, sizeof line, "  %-12s %5lld beats  %-5s ", name.c_str(), static_cast<long long>(node.beats),
+                    status_name(node.status));
+      out << line << node.message << "\n";
+    }
+  }
+  if (s.last_coil_currents) {
+    const std::vector<double>& i = *s.last_coil_currents;
+    std::snprintf(line, sizeof line, "\nlast measured coil currents (MMC_COIL_STATUS): %.4f %.4f %.4f A\n", i[0], i[1],
+                  i[2]);
+    out << line;
+  }
+  if (s.undecodable > 0) out << "\n" << s.undecodable << " messages did not decode as their channel's type\n";
+}
+
+}  // namespace mmc::lcm_log

@@ -1,0 +1,54 @@
+// mmc record --out log.lcm: record LCM traffic into an LCM event log.
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "core/error.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/lcm_log/recorder.hpp"
+#include "tools/mmc/commands.hpp"
+#include "tools/node/node_loop.hpp"
+
+namespace mmc::tools {
+
+int run_record(const Args& args) {
+  cli::ArgParser p("mmc record", "Record every LCM message (or those of the chosen channels) into a log file in "
+                                 "LCM's event log format, until SIGINT/SIGTERM or the duration.");
+  p.add_option("--out", "LOG.lcm", "the log file to write (replaced if it exists)");
+  p.add_option("--channels", "REGEX", "record only channels matching this regular expression (whole name)");
+  p.add_option("--duration", "S", "stop after S seconds");
+  p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
+  p.set_epilog("The file is read by mmc replay, mmc log-summary, lcm-logplayer and lcm-spy.");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+  if (!p.has("--out")) throw cli::UsageError("mmc record: --out LOG.lcm is required");
+  const lcm_log::ChannelFilter channels =
+      p.has("--channels") ? lcm_log::ChannelFilter(p.get("--channels"), "--channels") : lcm_log::ChannelFilter();
+  std::optional<double> duration;
+  if (p.has("--duration")) {
+    duration = p.get_double("--duration");
+    if (!(*duration > 0.0)) throw cli::UsageError("mmc record: --duration must be positive");
+  }
+
+  node::StopSignal stop;  // before LCM starts its threads
+  lcm::LCM lcm(p.get("--lcm-url"));
+  if (!lcm.good()) throw UserError("mmc record: cannot open LCM at \"" + p.get("--lcm-url") + "\"");
+  lcm_log::LogRecorder recorder(lcm, p.get("--out"), channels);
+  node::NodeLoop loop(lcm, stop, "record");
+  const auto began = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
+  loop.every(1.0, [&] { recorder.flush(); });
+  loop.every(0.02, [&] {
+    if (recorder.error() || (duration && elapsed() >= *duration)) loop.request_stop();
+  });
+  loop.run();
+  recorder.flush();
+  if (recorder.error()) throw UserError("mmc record: " + *recorder.error());
+  std::fprintf(stderr, "mmc record: %lld messages on %zu channels in %.1f s -> %s\n",
+               static_cast<long long>(recorder.events()), recorder.channels(), elapsed(), p.get("--out").c_str());
+  return cli::kExitOk;
+}
+
+}  // namespace mmc::tools

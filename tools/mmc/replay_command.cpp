@@ -1,0 +1,49 @@
+// mmc replay log.lcm: publish a recorded LCM log again, as it was received.
+
+#include <poll.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "core/error.hpp"
+#include "tools/cli/arg_parser.hpp"
+#include "tools/lcm_log/replayer.hpp"
+#include "tools/mmc/commands.hpp"
+#include "tools/node/stop_signal.hpp"
+
+namespace mmc::tools {
+
+int run_replay(const Args& args) {
+  cli::ArgParser p("mmc replay", "Publish the messages of an LCM event log again, in order and spaced as they "
+                                 "were received (divided by --speed).");
+  p.add_positional("log", "the log file (mmc record, lcm-logger)");
+  p.add_option("--speed", "X", "replay X times faster than recorded", "1");
+  p.add_option("--channels", "REGEX", "replay only channels matching this regular expression (whole name)");
+  p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+  lcm_log::ReplayOptions options;
+  options.speed = p.get_double("--speed");
+  if (!(options.speed > 0.0)) throw cli::UsageError("mmc replay: --speed must be positive");
+  if (p.has("--channels")) options.channels = lcm_log::ChannelFilter(p.get("--channels"), "--channels");
+  lcm_log::EventLogReader log(p.positional("log"));
+
+  node::StopSignal stop;  // before LCM starts its threads
+  lcm::LCM lcm(p.get("--lcm-url"));
+  if (!lcm.good()) throw UserError("mmc replay: cannot open LCM at \"" + p.get("--lcm-url") + "\"");
+  // Waits on the stop signal, so SIGINT/SIGTERM ends a replay at once.
+  const auto wait = [&](double seconds) {
+    pollfd fd{stop.fd(), POLLIN, 0};
+    poll(&fd, 1, static_cast<int>(std::ceil(seconds * 1000.0)));
+    return stop.poll() == 0;
+  };
+  const lcm_log::ReplayStats stats = lcm_log::replay_log(log, lcm, options, wait);
+  std::fprintf(stderr, "mmc replay: %lld messages published, %lld on other channels skipped%s\n",
+               static_cast<long long>(stats.published), static_cast<long long>(stats.skipped),
+               stats.stopped ? " (stopped)" : "");
+  return cli::kExitOk;
+}
+
+}  // namespace mmc::tools

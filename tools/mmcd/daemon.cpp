@@ -1,0 +1,198 @@
+#include "tools/mmcd/daemon.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include <lcm/lcm-cpp.hpp>
+#include <mmc/field_cmd_t.hpp>
+#include <mmc/goal_t.hpp>
+#include <mmc/heartbeat_t.hpp>
+#include <mmc/workspace_state_t.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/json_reader.hpp"
+#include "tools/lab/lab_clock.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/mmcd/node_supervisor.hpp"
+#include "tools/mmcd/plan_executor.hpp"
+#include "tools/mmcd/plan_message.hpp"
+#include "tools/node/node_loop.hpp"
+
+namespace mmc::mmcd {
+namespace {
+
+// The nodes of the lab, in start order (they stop in reverse).
+std::vector<NodeSpec> lab_nodes(const lab::LabConfig& lab, const DaemonOptions& options) {
+  const std::string mmc = options.mmc_binary.string();
+  std::vector<NodeSpec> nodes;
+  if (options.record_dir) {
+    nodes.push_back({"record", {mmc, "record", "--out", (*options.record_dir / "lab.lcm").string(), "--lcm-url", lab.lcm_url}});
+  }
+  if (lab.sim) {
+    NodeSpec sim{"sim-node", {mmc, "sim-node", "--config", lab.file.string()}, false};
+    if (options.seed) sim.argv.insert(sim.argv.end(), {"--seed", std::to_string(*options.seed)});
+    if (options.record_dir) sim.argv.insert(sim.argv.end(), {"--video", (*options.record_dir / "truth.mp4").string()});
+    nodes.push_back(std::move(sim));
+  }
+  if (lab.coils_file) {
+    nodes.push_back({"coil-driver", {mmc, "coil-driver", "--config", lab.coils_file->string(), "--lcm-url", lab.lcm_url}});
+  }
+  nodes.push_back({"vision", {mmc, "vision", "--config", lab.vision_file.string(), "--lcm-url", lab.lcm_url}});
+  return nodes;
+}
+
+field_cmd_t field_command(const FieldState& field, double magnitude, lcm_bridge::Stamp stamp) {
+  field_cmd_t m{};
+  m.utime = stamp.utime;
+  m.seq = stamp.seq;
+  m.azimuth = field.azimuth;
+  m.elevation = lcm_bridge::to_lcm(field.elevation);
+  m.elevation_angle = 0.0;
+  m.magnitude = magnitude;
+  return m;
+}
+
+// Why the daemon stopped.
+struct Ending {
+  int signal = 0;
+  bool timed_out = false;
+  std::string node_failure;
+};
+
+void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending, double wall_s, double time_scale,
+                   const std::optional<std::filesystem::path>& record_dir, bool sim) {
+  char line[256];
+  out << "mmcd: goal \"" << r.goal << "\": ";
+  if (r.goal.empty() && !r.finished) {
+    out << "none was given\n";
+  } else if (r.finished) {
+    out << (r.assembled ? "assembled" : "not assembled: " + r.failure) << "\n";
+  } else if (!ending.node_failure.empty()) {
+    out << "stopped: a node failed: " << ending.node_failure << "\n";
+  } else {
+    out << (ending.timed_out ? "stopped at the time limit" : "stopped by signal " + std::to_string(ending.signal))
+        << " before the end\n";
+  }
+  std::snprintf(line, sizeof line, "  plans %d (replans after departures: %d), executed plan cost %.1f rad\n", r.plans,
+                r.replans, r.executed_cost);
+  out << line;
+  if (r.finished) {
+    std::snprintf(line, sizeof line, "  goal time %.1f s wall, %.1f s lab time (time scale %g)\n", r.wall_time_s,
+                  r.lab_time_s, time_scale);
+    out << line;
+    out << "  tracked structures at the end: " << r.final_shapes.to_string() << "\n";
+  }
+  std::snprintf(line, sizeof line, "  mmcd ran %.1f s wall\n", wall_s);
+  out << line;
+  if (record_dir) {
+    out << "  files: " << (*record_dir / "lab.lcm").string() << " (LCM log), "
+        << (sim ? (*record_dir / "truth.mp4").string() + " (video of the true table), " : "")
+        << (*record_dir / "result.json").string() << ", logs in " << (*record_dir / "logs").string() << "/\n";
+  }
+  out << std::flush;
+}
+
+nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wall_s) {
+  return {{"goal", r.goal},
+          {"finished", r.finished},
+          {"assembled", r.assembled},
+          {"failure", r.finished && !r.assembled ? nlohmann::json(r.failure) : nlohmann::json(nullptr)},
+          {"plans", r.plans},
+          {"replans", r.replans},
+          {"executed_cost", r.executed_cost},
+          {"goal_wall_time_s", r.wall_time_s},
+          {"goal_lab_time_s", r.lab_time_s},
+          {"final_structures", r.final_shapes.to_string()},
+          {"mmcd_wall_time_s", wall_s},
+          {"stopped_by_signal", ending.signal},
+          {"timed_out", ending.timed_out},
+          {"node_failure", ending.node_failure}};
+}
+
+}  // namespace
+
+int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ostream& out, std::ostream& log) {
+  if (options.goal) {
+    if (const auto why = goal_problem(options.goal->target.shape, lab.cube_types())) {
+      throw UserError("mmcd: goal \"" + options.goal->target.name + "\": " + *why + " (" + lab.vision_file.string() + ")");
+    }
+  }
+  if (lab.sim) lab::initial_configuration(lab, options.seed);  // a bad seed or start fails here, not in a node
+  const double started = lab::LabClock::wall_seconds();
+  std::optional<std::filesystem::path> log_dir;
+  if (options.record_dir) {
+    log_dir = *options.record_dir / "logs";
+    std::error_code error;
+    std::filesystem::create_directories(*log_dir, error);
+    if (error) throw UserError("mmcd: cannot make " + log_dir->string() + ": " + error.message());
+  }
+  node::StopSignal stop;  // before LCM starts its threads
+  lcm::LCM lcm(lab.lcm_url);
+  if (!lcm.good()) throw UserError("mmcd: cannot open LCM at \"" + lab.lcm_url + "\"");
+  NodeSupervisor nodes(log_dir, lab.supervision.max_restarts, lab.supervision.stop_timeout, log);
+  for (NodeSpec& spec : lab_nodes(lab, options)) nodes.start(std::move(spec));
+
+  node::NodeLoop loop(lcm, stop, "mmcd");
+  PlanExecutor executor(lab, log);
+  if (options.goal) executor.set_goal(*options.goal);
+  lcm_bridge::Subscription<workspace_state_t> states(lcm, "MMC_STATE",
+                                                     [&](const workspace_state_t& m) { executor.on_state(m); });
+  lcm_bridge::Subscription<goal_t> goals(lcm, "MMC_GOAL", [&](const goal_t& m) {
+    try {
+      executor.set_goal(goal_from_lcm(m, lab.planner));
+    } catch (const UserError& e) {
+      log << "mmcd: " << e.what() << std::endl;
+    }
+  });
+
+  Ending ending;
+  node::Sequence field_seq;
+  node::Sequence plan_seq;
+  loop.every(1.0 / lab.executor.command_rate, [&] {
+    if (const std::optional<FieldState> field = executor.tick()) {
+      const field_cmd_t m = field_command(*field, lab.executor.field_magnitude, {node::now_utime(), field_seq.next()});
+      lcm.publish("MMC_FIELD_CMD", &m);
+    }
+    for (const PlanReport& report : executor.take_plans()) {
+      const plan_t m = to_lcm(report, {node::now_utime(), plan_seq.next()});
+      lcm.publish("MMC_PLAN", &m);
+    }
+    if (options.exit_when_done && executor.result().finished) loop.request_stop();
+  });
+  loop.every(0.2, [&] {
+    if (const std::optional<std::string> why = nodes.check()) {
+      ending.node_failure = *why;
+      log << "mmcd: " << *why << ": stopping the lab" << std::endl;
+      loop.request_stop();
+    }
+  });
+  if (options.timeout_s) {
+    loop.every(0.5, [&] {
+      if (lab::LabClock::wall_seconds() - started < *options.timeout_s) return;
+      ending.timed_out = true;
+      log << "mmcd: time limit of " << *options.timeout_s << " s reached" << std::endl;
+      loop.request_stop();
+    });
+  }
+  loop.every(1.0, [&] {
+    const GoalResult& r = executor.result();
+    loop.set_status(r.finished && !r.assembled ? heartbeat_t::STATUS_ERROR : heartbeat_t::STATUS_OK, executor.status());
+  });
+
+  ending.signal = loop.run();
+  log << "mmcd: stopping: " << executor.status() << std::endl;
+  // No more field commands from here; the coil driver ramps down on its SIGTERM.
+  const bool clean = nodes.stop_all();
+  const double wall_s = lab::LabClock::wall_seconds() - started;
+  const GoalResult& result = executor.result();
+  print_summary(out, result, ending, wall_s, lab.time_scale, options.record_dir, lab.sim.has_value());
+  if (options.record_dir) write_json_file(*options.record_dir / "result.json", result_json(result, ending, wall_s));
+
+  if (!ending.node_failure.empty() || ending.timed_out || !clean) return 1;
+  if (result.finished && !result.assembled) return 1;
+  if (ending.signal != 0) return 0;
+  return result.assembled ? 0 : 1;
+}
+
+}  // namespace mmc::mmcd

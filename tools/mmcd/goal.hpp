@@ -1,0 +1,33 @@
+#pragma once
+// A goal of the daemon: a target polyomino to assemble from the lab's cubes, with how to plan
+// it. Goals come from `mmcd --goal target.json` or as goal_t messages on MMC_GOAL.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <mmc/goal_t.hpp>
+
+#include "core/cube.hpp"
+#include "core/json_io.hpp"
+#include "tools/lab/lab_config.hpp"
+
+namespace mmc::mmcd {
+
+struct Goal {
+  Target target;
+  std::int64_t seq = -1;  // of its goal_t message; −1 for a goal given on the command line
+  lab::PlannerSettings planner;
+};
+
+/// The goal of a goal_t message: the lab's planner settings, with the message's strategy and
+/// time limit where it gives them. Throws UserError for an unknown strategy or a target that
+/// is not a connected set of distinct cells.
+Goal goal_from_lcm(const goal_t& message, const lab::PlannerSettings& lab_planner);
+
+/// Why the lab's cubes (their types) cannot make `target`, or nullopt: the global planner
+/// assembles a target from exactly its cubes.
+std::optional<std::string> goal_problem(const Polyomino& target, const std::vector<CubeType>& cubes);
+
+}  // namespace mmc::mmcd

@@ -1,0 +1,157 @@
+#include "tools/sim_node/sim_node.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <lcm/lcm-cpp.hpp>
+#include <mmc/coil_cmd_t.hpp>
+#include <mmc/field_cmd_t.hpp>
+#include <mmc/heartbeat_t.hpp>
+#include <mmc/sim_truth_t.hpp>
+
+#include "core/error.hpp"
+#include "sim/picture.hpp"
+#include "sim/video.hpp"
+#include "tools/lab/lab_clock.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/node/node_loop.hpp"
+#include "tools/sim_node/camera_feed.hpp"
+#include "tools/sim_node/simulated_table.hpp"
+#include "tools/sim_node/table_field.hpp"
+
+namespace mmc::sim_node {
+namespace {
+
+// How far (wall seconds) the simulator may fall behind the lab clock before the clock slips.
+constexpr double kMaxLagWall = 0.1;
+
+std::optional<coil::FieldCommandSettings> command_settings(const lab::LabConfig& lab) {
+  if (!lab.coils) return std::nullopt;
+  return lab.coils->controller.command;
+}
+
+const lab::SimTable& sim_table(const lab::LabConfig& lab) {
+  if (!lab.sim) throw UserError(lab.file.string() + ": the table is real (\"kind\": \"real\"): there is nothing to simulate");
+  return *lab.sim;
+}
+
+TableCamera table_camera(const lab::LabConfig& lab) {
+  return TableCamera(sim_table(lab).camera, lab.vision.pipeline.tags, lab.vision.pipeline.calibration.references);
+}
+
+// Turns what the lab sends into the table's field; counts what it ignored.
+class FieldFollower {
+ public:
+  FieldFollower(const lab::LabConfig& lab, SimulatedTable& table) : lab_(lab), table_(table) {}
+
+  void on_currents(const coil_cmd_t& m) {
+    apply(field_from_currents(lab_.coils->model, lab_.coils->controller.command,
+                              coil::Vec3(m.current[0], m.current[1], m.current[2]), lab_.sim->min_field));
+  }
+  void on_command(const field_cmd_t& m) { apply(field_from_command(m, command_settings(lab_), lab_.sim->min_field)); }
+
+  std::int64_t applied() const { return applied_; }
+  std::int64_t ignored() const { return ignored_; }
+
+ private:
+  void apply(const std::optional<FieldState>& field) {
+    if (!field) {
+      ++ignored_;
+      return;
+    }
+    table_.set_field(*field);
+    ++applied_;
+  }
+
+  const lab::LabConfig& lab_;
+  SimulatedTable& table_;
+  std::int64_t applied_ = 0;
+  std::int64_t ignored_ = 0;
+};
+
+}  // namespace
+
+int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::ostream& log) {
+  const lab::SimTable& config = sim_table(lab);
+  const Configuration start = lab::initial_configuration(lab, options.seed);
+  node::StopSignal stop;  // before LCM starts its threads
+  lcm::LCM lcm(lab.lcm_url);
+  if (!lcm.good()) throw UserError("sim-node: cannot open LCM at \"" + lab.lcm_url + "\"");
+  node::NodeLoop loop(lcm, stop, "sim");
+  SimulatedTable table(start, lab.sim_params, {config.separate_first_join}, log);
+  const std::string& camera_channel = std::get<vision::LcmFrameSpec>(lab.vision.source).channel;
+  CameraFeed camera(table_camera(lab), lab.lcm_url, camera_channel, config.camera.jpeg_quality);
+  std::optional<sim::ConfigurationVideo> video;
+  sim::PictureText video_text;
+  video_text.title = "simulated table";
+  if (options.video) {
+    sim::VideoOptions o;
+    o.speedup = options.video_speedup;
+    video.emplace(*options.video, start.workspace, o);
+    video->record(0.0, start, video_text);
+  }
+
+  FieldFollower follower(lab, table);
+  std::optional<lcm_bridge::Subscription<coil_cmd_t>> currents;
+  std::optional<lcm_bridge::Subscription<field_cmd_t>> commands;
+  if (config.input == lab::SimInput::kCoilCommands) {
+    currents.emplace(lcm, "MMC_COIL_CMD", [&](const coil_cmd_t& m) { follower.on_currents(m); });
+  } else {
+    commands.emplace(lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { follower.on_command(m); });
+  }
+
+  const std::int64_t start_utime = node::now_utime();
+  const auto lab_utime = [&] { return start_utime + std::llround(table.time() * 1e6); };
+  lab::LabClock clock(lab.time_scale);
+  bool slipped = false;
+  const auto on_step = [&] {
+    if (video) video->record(table.time(), table.snapshot(), video_text);
+  };
+  loop.every(table.time_step() / lab.time_scale, [&] {
+    const double behind = clock.now() - table.time();
+    if (behind > kMaxLagWall * lab.time_scale) {
+      clock.reset_to(table.time() + kMaxLagWall * lab.time_scale);
+      if (!slipped) log << "sim-node: the simulator cannot keep up with time_scale " << lab.time_scale
+                        << ": the lab clock slips" << std::endl;
+      slipped = true;
+    }
+    table.advance_to(clock.now(), on_step);
+  });
+  node::Sequence truth_seq;
+  loop.every(1.0 / config.truth_rate, [&] {
+    const Configuration now = table.snapshot();
+    sim_truth_t truth;
+    truth.utime = node::now_utime();
+    truth.seq = truth_seq.next();
+    truth.sim_time = table.time();
+    truth.state = lcm_bridge::to_lcm(now, table.structures(), {truth.utime, truth.seq});
+    lcm.publish("MMC_SIM_TRUTH", &truth);
+  });
+  loop.every(1.0 / config.camera.fps, [&] { camera.submit(table.snapshot(), lab_utime()); });
+  loop.every(1.0, [&] {
+    char status[96];
+    std::snprintf(status, sizeof status, "t = %.1f s lab time, x%.1f", table.time(), lab.time_scale);
+    loop.set_status(slipped ? heartbeat_t::STATUS_WARN : heartbeat_t::STATUS_OK, status);
+  });
+
+  loop.run();
+  if (video) video->hold(1.0);
+  char summary[256];
+  std::snprintf(summary, sizeof summary,
+                "sim-node: %.1f s simulated (%lld steps), %lld field updates applied, %lld ignored (too weak), "
+                "%lld camera frames (%lld states skipped), %s\n",
+                table.time(), static_cast<long long>(table.steps()), static_cast<long long>(follower.applied()),
+                static_cast<long long>(follower.ignored()), static_cast<long long>(camera.frames_published()),
+                static_cast<long long>(camera.states_skipped()), shapes_of(table.structures()).to_string().c_str());
+  log << summary << std::flush;
+  return 0;
+}
+
+void write_reference_frame(const lab::LabConfig& lab, std::optional<std::uint64_t> seed,
+                           const std::filesystem::path& png) {
+  sim::write_png(png, table_camera(lab).render(lab::initial_configuration(lab, seed), 1));
+}
+
+}  // namespace mmc::sim_node

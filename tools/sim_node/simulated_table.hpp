@@ -1,0 +1,62 @@
+#pragma once
+// The simulated table of a sim lab: a Simulator stepped at its fixed time step up to the lab
+// time the caller asks for, under the field the lab last sent, with an optional disturbance
+// that makes the world depart from any plan (a test hook).
+//
+// Stepping is deterministic — the same start and the same field at the same step give the same
+// states — only how far to step is decided by the wall clock (tools/sim_node/sim_node.hpp).
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "core/configuration.hpp"
+#include "core/structures.hpp"
+#include "sim/sim_params.hpp"
+#include "sim/simulator.hpp"
+
+namespace mmc::sim_node {
+
+struct Disturbance {
+  /// When the first connection of the run forms, move its higher-index cube this far (m)
+  /// further away from its partner (kept inside the walls), and the bond is gone.
+  std::optional<double> separate_first_join;
+};
+
+class SimulatedTable {
+ public:
+  SimulatedTable(const Configuration& start, const sim::SimParams& params, Disturbance disturbance,
+                 std::ostream& log);
+
+  /// The field from the next step on.
+  void set_field(const FieldState& field);
+  /// Steps until the table's time reaches `time` (lab seconds since the start); returns the
+  /// number of steps taken. `on_step` (if any) is called after every step.
+  std::int64_t advance_to(double time, const std::function<void()>& on_step = {});
+
+  /// Lab seconds simulated since the start (across reloads).
+  double time() const { return time_offset_ + sim_.time(); }
+  std::int64_t steps() const { return steps_; }
+  double time_step() const { return sim_.params().time_step; }
+  const FieldState& field() const { return sim_.field(); }
+  Configuration snapshot() const { return sim_.snapshot(); }
+  std::vector<Structure> structures() const { return sim_.structures(); }
+  /// Whether the disturbance has happened.
+  bool disturbed() const { return disturbed_; }
+
+ private:
+  void step();
+  void separate(const Connection& joined, double distance);
+
+  sim::SimParams params_;
+  sim::Simulator sim_;
+  Disturbance disturbance_;
+  std::ostream& log_;
+  double time_offset_ = 0.0;  // simulated time of the worlds before the last reload
+  std::int64_t steps_ = 0;
+  bool disturbed_ = false;
+};
+
+}  // namespace mmc::sim_node
