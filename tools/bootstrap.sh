@@ -48,8 +48,19 @@ run_tests() {  # run_tests DIR
 main_job() {
   local mmc="$root/build/tools/mmc"
   local out="$root/build/main_job"
+  rm -rf "$out/lab"
   mkdir -p "$out"
-  echo "== main job: plan the assembly of example targets from random scatters (50 x 50 r_C)"
+  echo "== main job 1/2: the full lab loop on the simulated table (tools/examples/lab/sim_lab.json)"
+  echo "   mmcd runs the sim node, coil driver and vision node in a private network and assembles"
+  echo "   an L tetromino from what the camera sees, replanning when the table departs from the plan"
+  "$root/build/tools/mmcd" --config "$root/tools/examples/lab/sim_lab.json" \
+    --goal "$root/tools/examples/targets/l_tetromino.json" --exit-when-done --timeout 600 \
+    --private-network --record "$out/lab" 2> "$out/lab.log" \
+    || { echo "mmcd did not assemble the goal; its log: $out/lab.log" >&2; tail -20 "$out/lab.log" >&2; return 1; }
+  echo
+  "$mmc" log-summary "$out/lab/lab.lcm" --changes 10
+  echo
+  echo "== main job 2/2: plan the assembly of example targets from random scatters (50 x 50 r_C)"
   for name in l_tetromino square plus; do
     local target="$root/tools/examples/targets/$name.json"
     echo

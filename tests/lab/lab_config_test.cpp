@@ -88,6 +88,7 @@ TEST(LabConfig, ErrorsNameTheFileAndTheKey) {
             std::string::npos);
 
   // A start whose cubes are not the tag table's: the start file and the vision file are named.
+  write(path, good);
   Configuration start = lab::initial_configuration(lab::read_lab_config(path));
   start.cubes[0].type = CubeType::kBlue;
   write(dir.path() / "start.json", to_json(start));

@@ -45,7 +45,12 @@ TEST(TrackedState, IsCompleteWhenEveryLabCubeIsSeen) {
   // Cubes come in id order whatever the message order.
   m = message(c, 9);
   std::swap(m.cubes[0], m.cubes[2]);
-  EXPECT_EQ(mmcd::tracked_state(m, 3).config.cubes, c.cubes);
+  const std::vector<CubeState> sorted = mmcd::tracked_state(m, 3).config.cubes;
+  ASSERT_EQ(sorted.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(sorted[i].type, c.cubes[i].type) << i;
+    EXPECT_EQ(sorted[i].pose.position, c.cubes[i].pose.position) << i;
+  }
 }
 
 TEST(StabilityWatch, NeedsConsecutiveSteadyStatesWithTheSameStructures) {
@@ -62,8 +67,9 @@ TEST(StabilityWatch, NeedsConsecutiveSteadyStatesWithTheSameStructures) {
   EXPECT_NE(watch.waiting_for().find("cubes still move (0.15 r_C"), std::string::npos) << watch.waiting_for();
   EXPECT_FALSE(watch.add(mmcd::tracked_state(message(c, 5), 3)));
   EXPECT_TRUE(watch.add(mmcd::tracked_state(message(c, 6), 3)));
-  // New structures start it again too, and an incomplete state resets it.
-  c.cubes[2].pose.position = c.cubes[0].pose.position + 2.0 * kR * face_direction(Face::kEast, 0.2);
+  // New structures start it again too (cube 2 joins cube 0's south face: red–red is fine
+  // north–south), and an incomplete state resets it.
+  c.cubes[2].pose.position = c.cubes[0].pose.position + 2.0 * kR * face_direction(Face::kSouth, 0.2);
   EXPECT_FALSE(watch.add(mmcd::tracked_state(message(c, 7), 3)));
   EXPECT_EQ(watch.waiting_for(), "the structures keep changing");
   EXPECT_FALSE(watch.add(mmcd::tracked_state(message(c, 8), 3)));

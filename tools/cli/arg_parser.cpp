@@ -142,7 +142,7 @@ std::string ArgParser::help() const {
     s << "  " << o.name;
     if (!o.metavar.empty()) s << ' ' << o.metavar;
     s << "\n      " << o.help;
-    if (o.default_value) s << " (default: " << *o.default_value << ")";
+    if (o.default_value && !o.default_value->empty()) s << " (default: " << *o.default_value << ")";
     s << "\n";
   }
   if (!epilog_.empty()) s << "\n" << epilog_ << "\n";

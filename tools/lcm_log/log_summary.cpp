@@ -1,5 +1,6 @@
 #include "tools/lcm_log/log_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -31,13 +32,14 @@ class Summarizer {
  public:
   void add(const LogEvent& e) {
     if (summary_.events++ == 0) summary_.first_utime = e.timestamp;
-    summary_.last_utime = e.timestamp;
+    // Receipt order need not be time order: the latest timestamp ends the log.
+    summary_.last_utime = std::max(summary_.last_utime, e.timestamp);
     ChannelStats& c = channels_[e.channel];
     if (c.messages++ == 0) {
       c.channel = e.channel;
       c.first_utime = e.timestamp;
     }
-    c.last_utime = e.timestamp;
+    c.last_utime = std::max(c.last_utime, e.timestamp);
     c.bytes += static_cast<std::int64_t>(e.data.size());
     if (e.channel == "MMC_PLAN") on_plan(e);
     if (e.channel == "MMC_STATE") on_state(e);
