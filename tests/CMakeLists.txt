@@ -68,6 +68,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/shape_library_test.cpp
     planner/start_perturbation_test.cpp
     planner/tcsa_graph_test.cpp
+    planner/thread_cpu_clock_test.cpp
     planner/two_cuts_test.cpp
   LIBS mmc_planner nlohmann_json::nlohmann_json)
 
@@ -78,6 +79,7 @@ mmc_add_test_suite(mmc_tools_tests
     tools/experiment_command_test.cpp
     tools/plan_commands_test.cpp
     tools/planner_commands_test.cpp
+    tools/progress_line_test.cpp
     tools/report_test.cpp
     tools/simulate_test.cpp
   LIBS mmc_cli mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})

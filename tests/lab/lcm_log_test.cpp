@@ -1,5 +1,7 @@
 // LCM event logs: recording, replaying and summarising, in process over memq:// and as the
-// mmc record / mmc replay commands over UDP multicast in a private network namespace.
+// mmc record / mmc replay commands over UDP multicast in a private network namespace
+// (tools/mmc/record_command.cpp, replay_command.cpp), and mmc log-summary
+// (tools/mmc/log_summary_command.cpp) on a written log.
 
 #include <unistd.h>
 
@@ -172,6 +174,33 @@ bool wait_for_node(lcm::LCM& lcm, lcm_bridge::Inbox<heartbeat_t>& beats, const s
     }
   }
   return false;
+}
+
+TEST(LcmLog, LogSummaryCommandPrintsTheSummaryAndRejectsBadInput) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "beats.lcm";
+  {
+    lcm_log::EventLogWriter log(path);
+    for (int k = 0; k < 5; ++k) {
+      const heartbeat_t h = beat(k, "vision");
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(h.getEncodedSize()));
+      h.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      log.write(2000000 + k * 500000, "MMC_HEARTBEAT", bytes.data(), bytes.size());
+    }
+  }
+  const testing::ProcessResult ok = testing::run_process({MMC_BINARY, "log-summary", path.string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("5 messages over 2.0 s"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("MMC_HEARTBEAT                   5     2.0 Hz"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("vision"), std::string::npos) << ok.out;
+
+  const testing::ProcessResult few = testing::run_process({MMC_BINARY, "log-summary", path.string(), "--changes", "1"});
+  EXPECT_EQ(few.exit_code, 2);
+  EXPECT_NE(few.err.find("--changes must be at least 2"), std::string::npos) << few.err;
+  const std::string missing = (dir.path() / "none.lcm").string();
+  const testing::ProcessResult none = testing::run_process({MMC_BINARY, "log-summary", missing});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find(missing), std::string::npos) << none.err;
 }
 
 TEST(LcmLog, RecordThenReplayThroughTheCommandsPreservesMessagesAndOrder) {

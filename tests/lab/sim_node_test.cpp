@@ -1,5 +1,5 @@
-// The simulated table as a node: field commands or coil currents in, cubes that turn and walk
-// in MMC_SIM_TRUTH, and camera frames that decode.
+// The simulated table as a node (mmc sim-node, tools/mmc/sim_node_command.cpp): field commands
+// or coil currents in, cubes that turn and walk in MMC_SIM_TRUTH, and camera frames that decode.
 
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
-// `mmc experiment` end to end: a small run and its rerun, shards from flags and from SLURM's
-// variables, silence when piped, and bad arguments.
+// `mmc experiment` (tools/mmc/experiment_command.cpp) end to end: a small run and its rerun,
+// shards from flags and from SLURM's variables, silence when piped, and bad arguments.
 
 #include <filesystem>
 #include <fstream>

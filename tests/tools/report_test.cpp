@@ -1,5 +1,5 @@
-// `mmc report`: statistics from hand-made results, the tables built from them, the charts,
-// and bad input.
+// `mmc report` (tools/report/, tools/mmc/report_command.cpp): statistics from hand-made
+// results, the tables built from them, the charts, and bad input.
 
 #include <filesystem>
 #include <fstream>
