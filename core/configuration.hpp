@@ -5,6 +5,7 @@
 // the configuration it read. Connections are derived from poses (core/structures.hpp), never
 // stored.
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -40,11 +41,23 @@ struct CubeState {
   bool operator==(const CubeState&) const = default;
 };
 
+/// Two cubes whose bond broke a moment ago: they may bond again only after `steps` more
+/// simulator steps (sim/sim_params.hpp, BondParams::rebond_delay). Part of a simulator snapshot,
+/// because it decides what the next steps do.
+struct BondCooldown {
+  int a = 0;  // cube indices, a < b
+  int b = 0;
+  std::int64_t steps = 0;
+  bool operator==(const BondCooldown&) const = default;
+};
+
 struct Configuration {
   Workspace workspace;
   double cube_radius = 0.0;  // half the cube edge, metres
   FieldState field;
   std::vector<CubeState> cubes;
+  /// Present in simulator snapshots only, sorted by cube pair.
+  std::vector<BondCooldown> bond_cooldowns;
   bool operator==(const Configuration&) const = default;
 };
 

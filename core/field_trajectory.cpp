@@ -19,7 +19,7 @@ class Builder {
 
   void elevation(Elevation e) {
     field_.elevation = e;
-    samples_.push_back({time_, field_, motion_});
+    samples_.push_back({time_at(tick_), field_, motion_});
   }
 
   void turn(double angle) {
@@ -32,28 +32,41 @@ class Builder {
   std::vector<FieldSample> take() && { return std::move(samples_); }
 
  private:
-  // Advances `seconds` in equal steps no longer than one sample period, turning by `angle`.
+  // Advances the whole periods that cover `seconds`, one sample each, turning by `angle`.
   void hold_while(double seconds, double angle) {
-    if (seconds <= 0.0) return;
-    const auto steps = static_cast<int>(std::max(1.0, std::ceil(seconds * options_.sample_rate - 1e-9)));
-    const double t0 = time_;
+    const std::int64_t periods = whole_periods(seconds, options_.sample_rate);
     const double a0 = field_.azimuth;
-    for (int k = 1; k <= steps; ++k) {
-      const double f = static_cast<double>(k) / steps;
-      field_.azimuth = a0 + angle * f;
-      samples_.push_back({t0 + seconds * f, field_, motion_});
+    for (std::int64_t k = 1; k <= periods; ++k) {
+      field_.azimuth = a0 + angle * (static_cast<double>(k) / static_cast<double>(periods));
+      samples_.push_back({time_at(tick_ + k), field_, motion_});
     }
-    time_ = t0 + seconds;
+    tick_ += periods;
   }
+
+  double time_at(std::int64_t tick) const { return static_cast<double>(tick) / options_.sample_rate; }
 
   FieldState field_;
   TrajectoryOptions options_;
-  double time_ = 0.0;
+  std::int64_t tick_ = 0;  // periods since the start
   std::size_t motion_ = 0;
   std::vector<FieldSample> samples_;
 };
 
 }  // namespace
+
+std::int64_t whole_periods(double seconds, double rate) {
+  if (!(seconds > 0.0)) return 0;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(seconds * rate - 1e-6)));
+}
+
+std::int64_t FieldTrajectory::periods() const { return std::llround(duration() * sample_rate_); }
+
+FieldState FieldTrajectory::during_period(std::int64_t k) const {
+  const double rate = sample_rate_;
+  FieldState field = at(static_cast<double>(k + 1) / rate);
+  field.elevation = at((static_cast<double>(k) + 0.5) / rate).elevation;
+  return field;
+}
 
 FieldState FieldTrajectory::at(double t) const {
   if (samples_.empty()) return {};
@@ -95,7 +108,7 @@ FieldTrajectory expand(const std::vector<Motion>& motions, FieldState start,
                },
                motions[i]);
   }
-  return FieldTrajectory(std::move(b).take());
+  return FieldTrajectory(std::move(b).take(), options.sample_rate);
 }
 
 FieldState final_field(const std::vector<Motion>& motions, FieldState start) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -63,11 +64,17 @@ nlohmann::json to_json(const Configuration& config) {
     }
     cubes.push_back(std::move(cube));
   }
-  return {{"workspace", {{"width", config.workspace.width}, {"height", config.workspace.height}}},
-          {"cube_radius", config.cube_radius},
-          {"field",
-           {{"azimuth", config.field.azimuth}, {"elevation", to_string(config.field.elevation)}}},
-          {"cubes", cubes}};
+  nlohmann::json j = {{"workspace", {{"width", config.workspace.width}, {"height", config.workspace.height}}},
+                      {"cube_radius", config.cube_radius},
+                      {"field",
+                       {{"azimuth", config.field.azimuth}, {"elevation", to_string(config.field.elevation)}}},
+                      {"cubes", cubes}};
+  if (!config.bond_cooldowns.empty()) {
+    nlohmann::json cooldowns = nlohmann::json::array();
+    for (const BondCooldown& c : config.bond_cooldowns) cooldowns.push_back({{"a", c.a}, {"b", c.b}, {"steps", c.steps}});
+    j["bond_cooldowns"] = cooldowns;
+  }
+  return j;
 }
 
 nlohmann::json to_json(const Motion& motion) {
@@ -117,7 +124,7 @@ Target target_from_json(const JsonReader& in) {
 }
 
 Configuration configuration_from_json(const JsonReader& in) {
-  in.expect_keys({"workspace", "cube_radius", "field", "cubes"});
+  in.expect_keys({"workspace", "cube_radius", "field", "cubes"}, {"bond_cooldowns"});
   Configuration config;
   const JsonReader ws = in.at("workspace");
   ws.expect_keys({"width", "height"});
@@ -167,6 +174,22 @@ Configuration configuration_from_json(const JsonReader& in) {
         cubes[j].fail("cube overlaps cube " + std::to_string(i) + " (centres " + std::to_string(d / r) +
                       " r_C apart)");
       }
+    }
+  }
+  if (const auto cooldowns = in.find("bond_cooldowns")) {
+    const auto n = static_cast<int>(config.cubes.size());
+    for (const JsonReader& c : cooldowns->elements()) {
+      c.expect_keys({"a", "b", "steps"});
+      const BondCooldown cooldown{c.at("a").int32(), c.at("b").int32(), c.at("steps").int32()};
+      if (cooldown.a < 0 || cooldown.a >= cooldown.b || cooldown.b >= n) {
+        c.fail("expected cube indices a < b below the cube count " + std::to_string(n));
+      }
+      if (cooldown.steps < 1) c.at("steps").fail("expected at least 1 step");
+      if (!config.bond_cooldowns.empty() && std::tie(config.bond_cooldowns.back().a, config.bond_cooldowns.back().b) >=
+                                                std::tie(cooldown.a, cooldown.b)) {
+        c.fail("cooldowns must be sorted by cube pair, each pair once");
+      }
+      config.bond_cooldowns.push_back(cooldown);
     }
   }
   return config;

@@ -166,6 +166,23 @@ void read_optional_int(const JsonReader& in, std::string_view key, int& value, i
   value = read;
 }
 
+void read_optional_range(const JsonReader& in, std::string_view key, double& value, double min, double max,
+                         std::string_view unit) {
+  const auto v = in.find(key);
+  if (!v) return;
+  const double read = v->number();
+  if (read < min || read > max) {
+    const auto text = [](double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
+    const std::string u = unit.empty() ? "" : " " + std::string(unit);
+    v->fail("expected a number from " + text(min) + " to " + text(max) + u + ", found " + text(read));
+  }
+  value = read;
+}
+
 void read_optional_bool(const JsonReader& in, std::string_view key, bool& value) {
   if (const auto v = in.find(key)) value = v->boolean();
 }

@@ -64,6 +64,9 @@ class JsonReader {
 void read_optional_positive(const JsonReader& in, std::string_view key, double& value);
 void read_optional_non_negative(const JsonReader& in, std::string_view key, double& value);
 void read_optional_int(const JsonReader& in, std::string_view key, int& value, int min, int max);
+/// A number within [min, max]; the error names the range and, when given, its unit.
+void read_optional_range(const JsonReader& in, std::string_view key, double& value, double min, double max,
+                         std::string_view unit = "");
 void read_optional_bool(const JsonReader& in, std::string_view key, bool& value);
 
 /// Parses a JSON file; a missing file or a syntax error is a UserError naming the file.

@@ -1,40 +1,46 @@
 #include "sim/motion_executor.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace mmc::sim {
 
 bool play(Simulator& sim, const FieldTrajectory& trajectory, const StepObserver& observer) {
-  const double h = sim.params().time_step;
-  const double end = trajectory.duration();
-  // The azimuth is the trajectory's at the end of each step; the elevation that at mid-step,
-  // so that an elevation change lands in the step whose middle it passes.
-  for (double t = 0.0; t < end - 1e-9; t += h) {
-    FieldState field = trajectory.at(t + h);
-    field.elevation = trajectory.at(t + 0.5 * h).elevation;
-    sim.set_field(field);
+  if (trajectory.empty()) return true;
+  if (std::abs(trajectory.sample_rate() * sim.params().time_step - 1.0) > 1e-9) {
+    throw std::invalid_argument("play: the trajectory must have one sample per simulator step");
+  }
+  const std::int64_t periods = trajectory.periods();
+  for (std::int64_t k = 0; k < periods; ++k) {
+    sim.set_field(trajectory.during_period(k));
     sim.step();
     if (observer && !observer(sim)) return false;
   }
-  if (!trajectory.empty()) sim.set_field(trajectory.samples().back().field);
+  sim.set_field(trajectory.samples().back().field);
   return true;
 }
 
+bool replay(Simulator& sim, const std::vector<Motion>& motions, const StepObserver& observer) {
+  return play(sim, expand(motions, sim.field(), sim.params().trajectory_options()), observer);
+}
+
 double settle(Simulator& sim, const StepObserver& observer) {
-  const double start = sim.time();
-  const double limit = start + sim.params().settle.max_time;
-  while (!sim.is_aligned() && sim.time() < limit) {
+  const auto limit = whole_periods(sim.params().settle.max_time, 1.0 / sim.params().time_step);
+  std::int64_t waited = 0;
+  while (!sim.is_aligned() && waited < limit) {
     sim.step();
+    ++waited;
     if (observer && !observer(sim)) return -1.0;
   }
-  return sim.time() - start;
+  return static_cast<double>(waited) * sim.params().time_step;
 }
 
 Execution execute(Simulator& sim, const std::vector<Motion>& motions, const StepObserver& observer) {
   Execution run;
   const double start = sim.time();
-  const TrajectoryOptions options = sim.params().trajectory_options();
   for (const Motion& motion : motions) {
     run.executed.push_back(motion);
-    if (!play(sim, expand({motion}, sim.field(), options), observer)) {
+    if (!replay(sim, {motion}, observer)) {
       run.stopped = true;
       break;
     }

@@ -1,12 +1,17 @@
 #pragma once
-// Running field motions on a Simulator (ARCHITECTURE §5, "Motion execution").
+// Running field motions on a Simulator (docs/architecture.md, "Motion execution").
 //
-// Each motion is expanded into a field trajectory (core/field_trajectory.hpp) at the
-// simulator's speed limit, one sample per step, and played step by step. After a rotation the
-// executor waits until every structure has aligned with the field (larger structures align
-// slower), up to SettleParams::max_time. The motions as the hardware must replay them — with
-// those waits made explicit — are returned, so a plan found in simulation can be run on the
-// coils unchanged.
+// Motions are expanded into a field trajectory (core/field_trajectory.hpp) at the simulator's
+// speed limit with one sample per step, and played step by step: the field during step k is
+// the trajectory's during period k, exactly as the coils get it.
+//
+// Two ways to run motions:
+//   replay   plays the motions exactly, nothing added: what the coils do with a plan. Replaying
+//            a plan's motions from its start in one simulator gives its final state bit for bit.
+//   execute  plans with motions: after each rotation it waits until every structure has aligned
+//            with the field (larger structures align slower), up to SettleParams::max_time, and
+//            returns the motions with those waits made explicit, so that replaying what it
+//            returns does exactly what it did.
 
 #include <functional>
 #include <vector>
@@ -20,11 +25,16 @@ namespace mmc::sim {
 /// Called after every step; returning false stops the execution after that step.
 using StepObserver = std::function<bool(const Simulator&)>;
 
-/// Plays `trajectory` from its start; returns false when the observer stopped it.
+/// Plays `trajectory` from its start, one period per step; returns false when the observer
+/// stopped it. Throws std::invalid_argument when its sample rate is not one sample per step.
 bool play(Simulator& sim, const FieldTrajectory& trajectory, const StepObserver& observer = {});
 
+/// Plays `motions` exactly from the simulator's current field; returns false when the observer
+/// stopped it.
+bool replay(Simulator& sim, const std::vector<Motion>& motions, const StepObserver& observer = {});
+
 /// Holds the field until the simulator is aligned or the settle time is up. Returns the time
-/// waited (s), or a negative value when the observer stopped it.
+/// waited (s, a whole number of steps), or a negative value when the observer stopped it.
 double settle(Simulator& sim, const StepObserver& observer = {});
 
 struct Execution {
@@ -36,7 +46,7 @@ struct Execution {
   double duration = 0.0;  // simulated seconds
 };
 
-/// Executes `motions` from the simulator's current field.
+/// Executes `motions` from the simulator's current field, settling after every rotation.
 Execution execute(Simulator& sim, const std::vector<Motion>& motions, const StepObserver& observer = {});
 
 }  // namespace mmc::sim

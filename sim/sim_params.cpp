@@ -17,7 +17,8 @@ SimParams sim_params_from_json(const JsonReader& in) {
     m->expect_keys({}, {"strength", "offset", "critical_distance", "nearest_pairs", "min_separation"});
     read_optional_non_negative(*m, "strength", p.magnet.strength);
     read_optional_positive(*m, "offset", p.magnet.offset);
-    read_optional_positive(*m, "critical_distance", p.magnet.critical_distance);
+    // Cubes that can touch within a step must be among the interacting pairs.
+    read_optional_range(*m, "critical_distance", p.magnet.critical_distance, 4.0, 50.0, "r_C");
     read_optional_int(*m, "nearest_pairs", p.magnet.nearest_pairs, 1, 16);
     read_optional_positive(*m, "min_separation", p.magnet.min_separation);
     if (p.magnet.offset >= 1.0) m->at("offset").fail("magnets must sit inside the cube (offset < 1)");

@@ -23,7 +23,8 @@ struct MagnetParams {
   double strength = 2.0;
   /// Distance of each magnet from the cube centre, r_M/r_C (0.75 in the reference thesis).
   double offset = 0.75;
-  /// Cube pairs with centres farther apart than this (r_C) do not interact.
+  /// Cube pairs with centres farther apart than this (r_C, 4 to 50) do not interact. At least
+  /// 4, so that every pair of cubes that could touch within a step is among them.
   double critical_distance = 5.0;
   /// Per interacting cube pair, only the this many closest of the 16 magnet pairs act.
   int nearest_pairs = 4;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <tuple>
 
 #include <box2d/box2d.h>
 
@@ -37,17 +39,32 @@ bool before(const Connection& a, const Connection& b) {
   return std::tie(a.a, a.b, a.face_a) < std::tie(b.a, b.b, b.face_a);
 }
 
-// A connection held rigidly by a weld joint.
+// A connection held rigidly: a weld joint in every step's Box2D world, with what it carried
+// in the last one.
 struct Bond {
   Connection connection;
-  b2Joint* joint = nullptr;  // owned by the world
+  double force = 0.0;   // reaction of the last step
+  double torque = 0.0;
 };
 
-struct Rebond {
+// A cube's pose and velocity as a Box2D body holds them.
+struct BodyState {
+  b2Vec2 position{0.0f, 0.0f};
+  float angle = 0.0f;
+  b2Vec2 velocity{0.0f, 0.0f};
+  float angular_velocity = 0.0f;
+};
+
+struct Cooldown {
   int a = 0;
   int b = 0;
-  double after = 0.0;  // simulated time from which the pair may bond again
+  std::int64_t until = 0;  // step count from which the pair may bond again
 };
+
+// Half the diagonal of a cube (r_C = 1): no point of a cube is farther from its centre.
+const double kHalfDiagonal = std::sqrt(2.0);
+// Extra room when deciding which cubes could touch something within one step.
+constexpr double kContactMargin = 0.05;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -66,30 +83,103 @@ struct Simulator::Impl {
       : params(p),
         cube_radius(snapshot.cube_radius),
         workspace(snapshot.workspace),
+        width(snapshot.workspace.width / snapshot.cube_radius),
+        height(snapshot.workspace.height / snapshot.cube_radius),
         field(snapshot.field),
-        friction_listener(p.friction.cube_cube, p.friction.cube_wall),
-        world(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))),
-        grid(snapshot.workspace.width / snapshot.cube_radius, snapshot.workspace.height / snapshot.cube_radius,
-             p.magnet.critical_distance) {
-    world->SetAllowSleeping(false);
-    // Cubes never move far in one step (friction caps their speed), so the costly
-    // time-of-impact pass against the walls buys nothing.
-    world->SetContinuousPhysics(false);
-    world->SetContactListener(&friction_listener);
-    add_walls();
-    for (const CubeState& c : snapshot.cubes) add_cube(c);
+        rebond_steps(std::max<std::int64_t>(1, whole_periods(p.bonds.rebond_delay, 1.0 / p.time_step))),
+        grid(width, height, p.magnet.critical_distance),
+        friction_listener(p.friction.cube_cube, p.friction.cube_wall) {
+    for (const CubeState& c : snapshot.cubes) load_cube(c);
+    for (const BondCooldown& c : snapshot.bond_cooldowns) cooldowns.push_back({c.a, c.b, c.steps});
     read_state();
     update_connections();
     update_bonds();
     events.clear();  // connections present at load were not made by the simulation
   }
 
+  // The state is kept in floats, as a Box2D body holds it, so that a snapshot (doubles) reloads
+  // exactly; the doubles the force model works with are read from it after every step.
+  void load_cube(const CubeState& c) {
+    BodyState b;
+    b.position.Set(static_cast<float>(c.pose.position.x() / cube_radius), static_cast<float>(c.pose.position.y() / cube_radius));
+    b.angle = static_cast<float>(c.pose.theta);
+    if (c.velocity) {
+      b.velocity.Set(static_cast<float>(c.velocity->linear.x() / cube_radius),
+                     static_cast<float>(c.velocity->linear.y() / cube_radius));
+      b.angular_velocity = static_cast<float>(c.velocity->angular);
+    }
+    state.push_back(b);
+    types.push_back(c.type);
+  }
+
+  // The Box2D part of a step, in a world made for this step alone: the cubes that could touch
+  // a wall or another cube, or are bonded, with their new velocities; walls when needed; a
+  // weld per bond. Box2D keeps caches across steps (contact order, warm starts, its tree), so
+  // a world that lives on would make the future depend on the past beyond the state; a fresh
+  // one makes every step a function of the state alone, and a snapshot the whole state. The
+  // other cubes move freely, integrated as Box2D integrates a body without contacts.
+  void move_cubes() {
+    const std::size_t n = state.size();
+    const float h = static_cast<float>(params.time_step);
+    in_world.assign(n, false);
+    bool near_wall = false;
+    for (const Bond& b : bonds) {
+      in_world[static_cast<std::size_t>(b.connection.a)] = true;
+      in_world[static_cast<std::size_t>(b.connection.b)] = true;
+    }
+    const auto reach = [&](std::size_t i) { return kHalfDiagonal + kContactMargin + new_velocities[i].linear.norm() * h; };
+    for (const auto& [i, j] : pairs) {
+      const auto si = static_cast<std::size_t>(i);
+      const auto sj = static_cast<std::size_t>(j);
+      if ((positions[sj] - positions[si]).norm() < reach(si) + reach(sj)) in_world[si] = in_world[sj] = true;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = reach(i);
+      const Vec2& p = positions[i];
+      if (p.x() < r || p.y() < r || p.x() > width - r || p.y() > height - r) in_world[i] = near_wall = true;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in_world[i]) continue;
+      // As b2Island::Solve moves a body on its own: c += h·v, a += h·ω, in floats.
+      BodyState& b = state[i];
+      b.velocity.Set(static_cast<float>(new_velocities[i].linear.x()), static_cast<float>(new_velocities[i].linear.y()));
+      b.angular_velocity = static_cast<float>(new_velocities[i].angular);
+      b.position += h * b.velocity;
+      b.angle += h * b.angular_velocity;
+    }
+    if (std::none_of(in_world.begin(), in_world.end(), [](bool b) { return b; })) return;
+    world.emplace(b2Vec2(0.0f, 0.0f));
+    world->SetAllowSleeping(false);
+    // Cubes never move far in one step (friction caps their speed), so the costly
+    // time-of-impact pass against the walls buys nothing.
+    world->SetContinuousPhysics(false);
+    world->SetContactListener(&friction_listener);
+    if (near_wall) add_walls();
+    bodies.assign(n, nullptr);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in_world[i]) bodies[i] = add_body(i);
+    }
+    joints.clear();
+    for (const Bond& b : bonds) joints.push_back(weld(b.connection));
+    world->Step(h, params.velocity_iterations, params.position_iterations);
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Body* b = bodies[i];
+      if (b) state[i] = {b->GetPosition(), b->GetAngle(), b->GetLinearVelocity(), b->GetAngularVelocity()};
+    }
+    const auto inv_h = static_cast<float>(1.0 / params.time_step);
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      bonds[k].force = joints[k]->GetReactionForce(inv_h).Length();
+      bonds[k].torque = std::abs(joints[k]->GetReactionTorque(inv_h));
+    }
+    world.reset();
+  }
+
   void add_walls() {
     b2BodyDef def;
     def.type = b2_staticBody;
     b2Body* walls = world->CreateBody(&def);
-    const auto w = static_cast<float>(workspace.width / cube_radius);
-    const auto h = static_cast<float>(workspace.height / cube_radius);
+    const auto w = static_cast<float>(width);
+    const auto h = static_cast<float>(height);
     const auto t = static_cast<float>(kWallThickness);
     const std::array<std::array<float, 4>, 4> boxes = {{
         {w / 2, -t / 2, w / 2 + t, t / 2},     // south: centre x, y, half width, half height
@@ -104,17 +194,14 @@ struct Simulator::Impl {
     }
   }
 
-  void add_cube(const CubeState& c) {
+  b2Body* add_body(std::size_t i) {
     b2BodyDef def;
     def.type = b2_dynamicBody;
-    def.position.Set(static_cast<float>(c.pose.position.x() / cube_radius),
-                     static_cast<float>(c.pose.position.y() / cube_radius));
-    def.angle = static_cast<float>(c.pose.theta);
-    if (c.velocity) {
-      def.linearVelocity.Set(static_cast<float>(c.velocity->linear.x() / cube_radius),
-                             static_cast<float>(c.velocity->linear.y() / cube_radius));
-      def.angularVelocity = static_cast<float>(c.velocity->angular);
-    }
+    def.position = state[i].position;
+    def.angle = state[i].angle;
+    def.linearVelocity.Set(static_cast<float>(new_velocities[i].linear.x()),
+                           static_cast<float>(new_velocities[i].linear.y()));
+    def.angularVelocity = static_cast<float>(new_velocities[i].angular);
     b2Body* body = world->CreateBody(&def);
     // Shrink the box by Box2D's skin so that the collision surface is exactly r_C out.
     b2PolygonShape shape;
@@ -130,22 +217,21 @@ struct Simulator::Impl {
     mass.center.SetZero();
     mass.I = static_cast<float>(kCubeInertia);
     body->SetMassData(&mass);
-    bodies.push_back(body);
-    types.push_back(c.type);
+    return body;
   }
 
   void read_state() {
-    const std::size_t n = bodies.size();
+    const std::size_t n = state.size();
     positions.resize(n);
     angles.resize(n);
-    norths.resize(n);
     velocities.resize(n);
+    norths.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const b2Body* b = bodies[i];
-      positions[i] = {b->GetPosition().x, b->GetPosition().y};
-      angles[i] = b->GetAngle();
+      const BodyState& b = state[i];
+      positions[i] = {b.position.x, b.position.y};
+      angles[i] = b.angle;
+      velocities[i] = {{b.velocity.x, b.velocity.y}, b.angular_velocity};
       norths[i] = face_direction(Face::kNorth, angles[i]);
-      velocities[i] = {{b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity()};
     }
     grid.find_pairs(positions, pairs);
   }
@@ -174,23 +260,16 @@ struct Simulator::Impl {
   void update_bonds() {
     const double max_force = bond_force_limit();
     const double max_torque = bond_torque_limit();
-    const double inv_h = 1.0 / params.time_step;
-    std::erase_if(rebond_wait, [&](const Rebond& r) { return r.after <= time; });
+    std::erase_if(cooldowns, [&](const Cooldown& c) { return c.until <= steps; });
     std::vector<Bond> kept;
     kept.reserve(bonds.size());
     for (const Bond& b : bonds) {
       const bool touching = std::binary_search(connections.begin(), connections.end(), b.connection, before);
-      const double force = b.joint->GetReactionForce(static_cast<float>(inv_h)).Length();
-      const double torque = std::abs(b.joint->GetReactionTorque(static_cast<float>(inv_h)));
-      if (touching && force <= max_force && torque <= max_torque) {
+      if (touching && b.force <= max_force && b.torque <= max_torque) {
         kept.push_back(b);
         continue;
       }
-      world->DestroyJoint(b.joint);
-      if (touching) {
-        ++bonds_broken;
-        rebond_wait.push_back({b.connection.a, b.connection.b, time + params.bonds.rebond_delay});
-      }
+      if (touching) break_bond(b.connection);
     }
     bonds.swap(kept);
     // New bonds, kept in connection order.
@@ -203,9 +282,9 @@ struct Simulator::Impl {
         merged.push_back(bonds[k++]);
         continue;
       }
-      const bool waiting = std::any_of(rebond_wait.begin(), rebond_wait.end(),
-                                       [&](const Rebond& r) { return r.a == c.a && r.b == c.b; });
-      if (!waiting) merged.push_back({c, weld(c)});
+      const bool waiting = std::any_of(cooldowns.begin(), cooldowns.end(),
+                                       [&](const Cooldown& r) { return r.a == c.a && r.b == c.b; });
+      if (!waiting) merged.push_back({c});
     }
     while (k < bonds.size()) merged.push_back(bonds[k++]);
     bonds.swap(merged);
@@ -230,7 +309,7 @@ struct Simulator::Impl {
   }
 
   void group_bonded() {
-    const auto n = static_cast<int>(bodies.size());
+    const auto n = static_cast<int>(positions.size());
     bond_group.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) bond_group[static_cast<std::size_t>(i)] = i;
     for (const Bond& b : bonds) {
@@ -251,14 +330,17 @@ struct Simulator::Impl {
     }
   }
 
+  double time() const { return static_cast<double>(steps) * params.time_step; }
+
   void record_events() {
+    const double t = time();
     std::size_t p = 0;
     std::size_t c = 0;
     while (p < previous.size() || c < connections.size()) {
       if (c == connections.size() || (p < previous.size() && before(previous[p], connections[c]))) {
-        events.push_back({time, previous[p++], false});
+        events.push_back({t, previous[p++], false});
       } else if (p == previous.size() || before(connections[c], previous[p])) {
-        events.push_back({time, connections[c++], true});
+        events.push_back({t, connections[c++], true});
       } else {
         ++p;
         ++c;
@@ -269,7 +351,7 @@ struct Simulator::Impl {
   // Breadth first over the connections: structure index and grid row (y in the structure's
   // own frame) of every cube, and per structure its size and top and bottom rows.
   void label_rows() {
-    const std::size_t n = bodies.size();
+    const std::size_t n = positions.size();
     adjacency_start.assign(n + 1, 0);
     for (const Connection& c : connections) {
       ++adjacency_start[static_cast<std::size_t>(c.a) + 1];
@@ -346,8 +428,7 @@ struct Simulator::Impl {
   }
 
   void step() {
-    const std::size_t n = bodies.size();
-    const double h = params.time_step;
+    const std::size_t n = positions.size();
     field_north = face_direction(Face::kNorth, field.azimuth);
     // Magnets only matter for cubes near another one.
     magnets.resize(n);
@@ -371,13 +452,7 @@ struct Simulator::Impl {
       for (int cube : overloaded) release(cube);
       group_bonded();
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      const Twist2& v = new_velocities[i];
-      bodies[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v.linear.x()), static_cast<float>(v.linear.y())));
-      bodies[i]->SetAngularVelocity(static_cast<float>(v.angular));
-    }
-    world->Step(static_cast<float>(h), params.velocity_iterations, params.position_iterations);
-    time += h;
+    move_cubes();
     ++steps;
     read_state();
     update_connections();
@@ -387,14 +462,14 @@ struct Simulator::Impl {
   // Magnet forces between rigid groups (within one, the bonds carry them) and the alignment
   // torque of every cube.
   void accumulate_wrenches() {
-    wrenches.assign(bodies.size(), Wrench{});
+    wrenches.assign(positions.size(), Wrench{});
     for (const auto& [i, j] : pairs) {
       const auto si = static_cast<std::size_t>(i);
       const auto sj = static_cast<std::size_t>(j);
       if (bond_group[si] == bond_group[sj]) continue;
       add_magnet_forces(magnets[si], positions[si], magnets[sj], positions[sj], params.magnet, wrenches[si], wrenches[sj]);
     }
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
+    for (std::size_t i = 0; i < positions.size(); ++i) {
       wrenches[i].torque += params.alignment.stiffness * sin_to_field(i);
     }
   }
@@ -411,15 +486,18 @@ struct Simulator::Impl {
   double bond_force_limit() const { return params.bonds.break_force * touching_pull(params.magnet); }
   double bond_torque_limit() const { return params.bonds.break_torque * touching_pull(params.magnet); }
 
-  // Destroys every bond of `cube`; it may bond again after the rebond delay.
+  // Breaks every bond of `cube`; it may bond again after the rebond delay.
   void release(int cube) {
     std::erase_if(bonds, [&](const Bond& b) {
       if (b.connection.a != cube && b.connection.b != cube) return false;
-      world->DestroyJoint(b.joint);
-      ++bonds_broken;
-      rebond_wait.push_back({b.connection.a, b.connection.b, time + params.bonds.rebond_delay});
+      break_bond(b.connection);
       return true;
     });
+  }
+
+  void break_bond(const Connection& c) {
+    ++bonds_broken;
+    cooldowns.push_back({c.a, c.b, steps + rebond_steps});
   }
 
   // One implicit friction step for the rigid group whose root cube is `root`: the cubes'
@@ -494,27 +572,28 @@ struct Simulator::Impl {
   SimParams params;
   double cube_radius;
   Workspace workspace;
+  double width;   // r_C
+  double height;  // r_C
   FieldState field;
-  double time = 0.0;
+  std::int64_t rebond_steps;
   std::int64_t steps = 0;
-  ContactFriction friction_listener;  // outlives the world that points to it
-  std::unique_ptr<b2World> world;
-  std::vector<b2Body*> bodies;  // owned by the world
   std::vector<CubeType> types;
   NeighborGrid grid;
 
-  // State read back after each step, in internal units.
+  // The state, in internal units.
+  std::vector<BodyState> state;
+  std::vector<Bond> bonds;                 // sorted by connection
+  std::vector<Cooldown> cooldowns;         // pairs whose bond broke recently
+
+  // Derived from the state after each step.
   std::vector<Vec2> positions;
   std::vector<double> angles;
+  std::vector<Twist2> velocities;
   std::vector<Vec2> norths;  // unit direction of each cube's north face
   Vec2 field_north{0.0, 1.0};  // where the field points this step
-  std::vector<Twist2> velocities;
   std::vector<std::pair<int, int>> pairs;  // cubes within the critical distance
-
   std::vector<Connection> connections;
   std::vector<Connection> previous;
-  std::vector<Bond> bonds;                 // sorted by connection
-  std::vector<Rebond> rebond_wait;         // pairs whose bond broke recently
   std::vector<int> bond_group;             // per cube: rigid group (cubes joined by bonds)
   std::vector<int> group_start;            // group members by root cube, see group_bonded
   std::vector<std::size_t> group_members;
@@ -523,6 +602,13 @@ struct Simulator::Impl {
   std::vector<int> structure;  // per cube
   std::vector<int> row;        // per cube, grid y within its structure
   std::vector<int> structure_size, structure_top, structure_bottom, top_count, bottom_count;
+
+  // The Box2D world of the current step (see move_cubes), and what is in it.
+  ContactFriction friction_listener;  // outlives the world that points to it
+  std::optional<b2World> world;
+  std::vector<b2Body*> bodies;  // per cube, null when not in the world; owned by the world
+  std::vector<b2Joint*> joints;  // per bond
+  std::vector<bool> in_world;
 
   // Scratch buffers kept to avoid allocating every step.
   std::vector<std::array<Magnet, 4>> magnets;
@@ -549,19 +635,21 @@ void Simulator::set_field(const FieldState& field) { impl_->field = field; }
 void Simulator::step() { impl_->step(); }
 
 void Simulator::advance(double seconds) {
-  const double end = impl_->time + seconds - 1e-12;
-  while (impl_->time < end) impl_->step();
+  for (std::int64_t k = whole_periods(seconds, 1.0 / impl_->params.time_step); k > 0; --k) impl_->step();
 }
 
-double Simulator::time() const { return impl_->time; }
+double Simulator::time() const { return impl_->time(); }
 std::int64_t Simulator::step_count() const { return impl_->steps; }
-std::size_t Simulator::cube_count() const { return impl_->bodies.size(); }
+std::size_t Simulator::cube_count() const { return impl_->positions.size(); }
 CubeState Simulator::cube(std::size_t i) const { return impl_->cube(i); }
 
 Configuration Simulator::snapshot() const {
-  Configuration c{impl_->workspace, impl_->cube_radius, impl_->field, {}};
+  Configuration c{impl_->workspace, impl_->cube_radius, impl_->field, {}, {}};
   c.cubes.reserve(cube_count());
   for (std::size_t i = 0; i < cube_count(); ++i) c.cubes.push_back(impl_->cube(i));
+  for (const Cooldown& k : impl_->cooldowns) c.bond_cooldowns.push_back({k.a, k.b, k.until - impl_->steps});
+  std::sort(c.bond_cooldowns.begin(), c.bond_cooldowns.end(),
+            [](const BondCooldown& x, const BondCooldown& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
   return c;
 }
 

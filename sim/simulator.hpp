@@ -6,10 +6,12 @@
 // the field-alignment torque and the elevation-dependent table friction, advances Box2D, and
 // then finds the connections of the new state.
 //
-// Determinism: the same snapshot, parameters and field sequence give the same states bit for
-// bit. Box2D's warm-starting caches are not part of a snapshot, so a world that has been
-// running and a fresh world loaded from its snapshot diverge slightly: branch from snapshots.
-// Simulators share no state; many may run on different threads.
+// The state is exactly what a snapshot holds (poses and velocities as Box2D's floats, the field,
+// the bonds' cooldowns): every step is a function of that state alone, so a world that has been
+// running and a fresh world loaded from its snapshot go on bit for bit alike, and planning
+// from snapshots is planning in one continuing world. The same snapshot, parameters and field
+// sequence give the same states bit for bit; simulators share no state, so many may run on
+// different threads.
 
 #include <cstdint>
 #include <memory>

@@ -54,8 +54,10 @@ TEST(FieldTrajectory, PivotWalkCycleHasTheSixPhasesOfTheDefinition) {
   EXPECT_NEAR(phases[1].turn, alpha, 1e-12);
   EXPECT_EQ(phases[2].elevation, Elevation::kSouthUp);
   EXPECT_NEAR(phases[2].turn, -alpha / 2, 1e-12);
-  EXPECT_NEAR(phases[1].duration, alpha / options.max_angular_speed, 1e-12);
-  EXPECT_NEAR(t.duration(), 2 * alpha / options.max_angular_speed, 1e-12);
+  // Each turn lasts the whole sample periods that cover it at the speed limit.
+  const auto periods = [&](double turn) { return std::ceil(turn / options.max_angular_speed * options.sample_rate); };
+  EXPECT_NEAR(phases[1].duration, periods(alpha) / options.sample_rate, 1e-12);
+  EXPECT_NEAR(t.duration(), (2 * periods(alpha / 2) + periods(alpha)) / options.sample_rate, 1e-12);
   // Back to neutral at the start azimuth.
   EXPECT_EQ(t.samples().back().field.elevation, Elevation::kNeutral);
   EXPECT_NEAR(t.samples().back().field.azimuth, 0.25, 1e-12);
@@ -82,14 +84,55 @@ TEST(FieldTrajectory, RespectsSpeedLimitAndSampleRate) {
     EXPECT_LE(da, options.max_angular_speed * dt * (1 + 1e-9) + 1e-15);
     EXPECT_LE(s[i].motion, s[i + 1].motion);
   }
-  const double expected = 1.3 / 0.5 + 3 * 2 * 0.4 / 0.5 + 0.37 + 2.0 / 0.5;
+  // Every sample on the grid of the sample period; each turn or hold rounded up to it (the
+  // wait of 0.37 s takes 19 periods of 20 ms, the rest are whole already).
+  for (const FieldSample& sample : s) {
+    const double periods = std::round(sample.time * options.sample_rate);
+    EXPECT_EQ(sample.time, periods / options.sample_rate);
+  }
+  const double expected = 1.3 / 0.5 + 3 * 2 * 0.4 / 0.5 + 0.38 + 2.0 / 0.5;
   EXPECT_NEAR(t.duration(), expected, 1e-9);
+  EXPECT_EQ(t.periods(), 589);
   EXPECT_NEAR(s.back().field.azimuth, 1.3 - 2.0, 1e-12);
   EXPECT_EQ(s.back().field.elevation, Elevation::kNorthUp);
   EXPECT_EQ(s.back().motion, 4u);
   const FieldState end = final_field(motions, {});
   EXPECT_NEAR(end.azimuth, s.back().field.azimuth, 1e-12);
   EXPECT_EQ(end.elevation, Elevation::kNorthUp);
+}
+
+TEST(FieldTrajectory, MotionsExpandedOneByOneGiveTheSamePeriodsAsTogether) {
+  // What makes a plan replay exactly however its motions are grouped or merged.
+  const TrajectoryOptions options{kPi / 8, 60.0};
+  const std::vector<Motion> motions = {Rotate{0.77}, PivotWalk{0.31, 1}, PivotWalk{0.31, 1}, Wait{0.123},
+                                       Wait{0.4}, Rotate{-1.9}, PivotWalk{-0.6, 2}};
+  const FieldTrajectory together = expand(motions, {0.2, Elevation::kNeutral}, options);
+  std::vector<FieldState> one_by_one;
+  FieldState field{0.2, Elevation::kNeutral};
+  for (const Motion& m : motions) {
+    const FieldTrajectory part = expand({m}, field, options);
+    for (std::int64_t k = 0; k < part.periods(); ++k) one_by_one.push_back(part.during_period(k));
+    field = part.samples().back().field;
+  }
+  ASSERT_EQ(static_cast<std::int64_t>(one_by_one.size()), together.periods());
+  for (std::size_t k = 0; k < one_by_one.size(); ++k) {
+    ASSERT_EQ(together.during_period(static_cast<std::int64_t>(k)), one_by_one[k]) << "period " << k;
+  }
+  EXPECT_EQ(together.samples().back().field, field);
+  // Two one-cycle walks are the same periods as one two-cycle walk.
+  const FieldTrajectory merged = expand({PivotWalk{0.31, 2}}, {0.2, Elevation::kNeutral}, options);
+  const FieldTrajectory split = expand({PivotWalk{0.31, 1}, PivotWalk{0.31, 1}}, {0.2, Elevation::kNeutral}, options);
+  ASSERT_EQ(merged.periods(), split.periods());
+  for (std::int64_t k = 0; k < merged.periods(); ++k) EXPECT_EQ(merged.during_period(k), split.during_period(k));
+}
+
+TEST(FieldTrajectory, WholePeriodsCoverTheTimeAndForgiveRounding) {
+  EXPECT_EQ(whole_periods(0.0, 60.0), 0);
+  EXPECT_EQ(whole_periods(-1.0, 60.0), 0);
+  EXPECT_EQ(whole_periods(1e-9, 60.0), 1);
+  EXPECT_EQ(whole_periods(0.5, 60.0), 30);
+  EXPECT_EQ(whole_periods(0.51, 60.0), 31);
+  EXPECT_EQ(whole_periods(17 * (1.0 / 60.0), 60.0), 17);  // a settling wait of 17 steps
 }
 
 TEST(FieldTrajectory, InterpolatesBetweenSamples) {
