@@ -10,8 +10,15 @@
 // options are all used is popped. Success when the target is in the workspace; failure when
 // nothing is left to try, or at the time limit.
 //
+// The contract of a plan: its `motions`, played from `start` in one simulated world exactly as
+// the coils play them (sim::replay, nothing added), end bit for bit in `final_state`, and every
+// segment — the settling wait, then each step — ends in the state the plan gives for it
+// (`settled_state`, each step's `plan.final_state`). It holds by construction: each local plan
+// is simulated from the snapshot the previous one ended in, and a snapshot is the simulator's
+// whole state (sim/simulator.hpp). planner/plan_replay.hpp checks it.
+//
 // Deterministic: the search is sequential and every local plan is deterministic, so the same
-// inputs give the same plan (up to where a time limit falls).
+// inputs give the same plan (up to where a time limit falls), whatever the number of threads.
 
 #include <functional>
 #include <map>

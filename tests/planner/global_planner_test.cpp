@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "planner/instance_generators.hpp"
+#include "planner/plan_replay.hpp"
 #include "planner/tcsa_graph.hpp"
+#include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 #include "tests/support/shapes.hpp"
 
@@ -39,15 +41,56 @@ TEST(GlobalPlanner, AssemblesSmallTargetsAndTheSimulatorAgrees) {
     EXPECT_NEAR(plan.cost, total_cost(plan.motions), 1e-9);
     EXPECT_GE(plan.n_local, static_cast<int>(plan.steps.size()));
     EXPECT_GE(plan.n_config, static_cast<int>(plan.steps.size()) + 1);
-    // The plan's motions, replayed join by join from their own start states, end where the
-    // plan says (each join was planned from the snapshot before it).
-    Configuration state = plan.settled_state;
     for (const PlanStep& step : plan.steps) {
       EXPECT_TRUE(step.plan.success() || step.plan.outcome != LocalOutcome::kRejected);
-      state = step.plan.final_state;
     }
-    EXPECT_EQ(state, plan.final_state);
   }
+}
+
+// The contract of a plan: its motions, replayed from its start in one simulated world with
+// nothing added, end every segment exactly where the plan says, and the end holds the target.
+// Over seeded random instances, planned with options on threads and variants on threads; and
+// threads never change the plan.
+TEST(GlobalPlanner, APlanIsWhatItsMotionsDoFromItsStartInOneWorld) {
+  int plans = 0;
+  for (const auto& [cubes, seed] : std::vector<std::pair<int, std::uint64_t>>{
+           {3, 1}, {4, 2}, {4, 3}, {5, 4}, {5, 6}, {6, 7}}) {
+    const Polyomino target = random_target(cubes, cubes / 2, seed);
+    const Configuration start = scattered(target, seed);
+    GlobalPlannerOptions ahead;  // two options planned at once
+    ahead.jobs = 2;
+    GlobalPlannerOptions variants;  // one option at a time, its variants on threads
+    variants.jobs = 1;
+    variants.local.parallel = true;
+    GlobalPlannerOptions serial;
+    serial.jobs = 1;
+    serial.local.parallel = false;
+    const GlobalPlan plan = plan_global(start, target, ahead);
+    for (const GlobalPlannerOptions* o : {&variants, &serial}) {
+      const GlobalPlan other = plan_global(start, target, *o);
+      ASSERT_EQ(other.motions, plan.motions) << target.to_ascii();
+      ASSERT_EQ(other.final_state, plan.final_state);
+    }
+    if (!plan.success) continue;
+    ++plans;
+    const std::vector<PlanSegment> segments = plan_segments(plan);
+    ASSERT_EQ(segments.size(), plan.steps.size() + (plan.settle.empty() ? 0 : 1));
+    // The segments' motions are the plan's motions, in order.
+    std::vector<Motion> joined;
+    for (const PlanSegment& s : segments) joined.insert(joined.end(), s.motions.begin(), s.motions.end());
+    EXPECT_EQ(joined, plan.motions);
+    const PlanReplay replay = replay_segments(start, segments);
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      EXPECT_TRUE(replay.segments[k].exact) << segments[k].label << " of\n" << target.to_ascii();
+    }
+    EXPECT_EQ(replay.final_state, plan.final_state);
+    EXPECT_TRUE(sim::Simulator(replay.final_state).shapes().contains(target)) << target.to_ascii();
+    // And one replay of all the motions at once ends there too.
+    sim::Simulator once(start);
+    sim::replay(once, plan.motions);
+    EXPECT_EQ(once.snapshot(), plan.final_state);
+  }
+  EXPECT_GE(plans, 5);
 }
 
 TEST(GlobalPlanner, FailsAtOnceWhenTheStartIsNotInTheAssemblyGraph) {

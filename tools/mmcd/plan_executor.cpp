@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/structures.hpp"
+#include "planner/plan_replay.hpp"
 
 namespace mmc::mmcd {
 namespace {
@@ -13,13 +14,6 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
   char text[160];
   std::snprintf(text, sizeof text, pattern, a, b, c);
   return text;
-}
-
-std::string step_label(const planner::PlanStep& step, std::size_t k, std::size_t n) {
-  const planner::LocalRequest& r = step.option.request;
-  return "step " + std::to_string(k + 1) + "/" + std::to_string(n) + " (cube " + std::to_string(r.cube_a) + ":" +
-         std::string(to_string(r.face_a)) + " to cube " + std::to_string(r.cube_b) + ":" +
-         std::string(to_string(r.face_b)) + ")";
 }
 
 }  // namespace
@@ -148,13 +142,8 @@ void PlanExecutor::take_plan(planner::GlobalPlan plan) {
   segments_.clear();
   if (success) {
     const ConnectionTolerance& tolerance = lab_.sim_params.connection;
-    if (!plan.settle.empty()) {
-      segments_.push_back({"settling", plan.settle, shapes_of(find_structures(plan.settled_state, tolerance)), 0.0});
-    }
-    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
-      const planner::PlanStep& step = plan.steps[k];
-      segments_.push_back({step_label(step, k, plan.steps.size()), step.plan.motions,
-                           shapes_of(find_structures(step.plan.final_state, tolerance)), step.plan.cost});
+    for (const planner::PlanSegment& s : planner::plan_segments(plan)) {
+      segments_.push_back({s.label, s.motions, shapes_of(find_structures(*s.expected, tolerance)), total_cost(s.motions)});
     }
   }
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
