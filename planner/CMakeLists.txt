@@ -11,6 +11,7 @@ add_library(mmc_planner
   join_checks.cpp
   local_planner.cpp
   local_planner_options.cpp
+  plan_json.cpp
   plan_replay.cpp
   portable_random.cpp
   results_file.cpp

@@ -12,8 +12,7 @@ bool PlanReplay::exact() const {
   return std::all_of(segments.begin(), segments.end(), [](const SegmentReplay& s) { return s.exact; });
 }
 
-std::string step_label(const PlanStep& step, std::size_t index, std::size_t count) {
-  const LocalRequest& r = step.option.request;
+std::string step_label(const LocalRequest& r, std::size_t index, std::size_t count) {
   return "step " + std::to_string(index + 1) + "/" + std::to_string(count) + " (cube " + std::to_string(r.cube_a) +
          ":" + std::string(to_string(r.face_a)) + " to cube " + std::to_string(r.cube_b) + ":" +
          std::string(to_string(r.face_b)) + ")";
@@ -24,7 +23,7 @@ std::vector<PlanSegment> plan_segments(const GlobalPlan& plan) {
   if (!plan.settle.empty()) segments.push_back({"settling", plan.settle, plan.settled_state});
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& step = plan.steps[k];
-    segments.push_back({step_label(step, k, plan.steps.size()), step.plan.motions, step.plan.final_state});
+    segments.push_back({step_label(step.option.request, k, plan.steps.size()), step.plan.motions, step.plan.final_state});
   }
   return segments;
 }

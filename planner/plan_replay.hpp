@@ -44,8 +44,8 @@ struct PlanReplay {
 /// The segments of `plan`: its settling wait (when it has one), then one per join.
 std::vector<PlanSegment> plan_segments(const GlobalPlan& plan);
 
-/// "step 2/5 (cube 3:N to cube 7:S)".
-std::string step_label(const PlanStep& step, std::size_t index, std::size_t count);
+/// "step 2/5 (cube 3:N to cube 7:S)" for step `index` (from 0) of `count`.
+std::string step_label(const LocalRequest& request, std::size_t index, std::size_t count);
 
 /// Plays the segments one after another from `start` in one simulator (sim::replay: nothing
 /// added) and compares each end with what it expected.

@@ -63,5 +63,62 @@ TEST(MmcSimulate, BadMotionsAndParamsAreUsageErrors) {
   EXPECT_EQ(mmc({"simulate", "--motions", motions.string()}).exit_code, 2);  // --config missing
 }
 
+// A plan file replays as the coils play it: from the plan's start, every step exact, the
+// final state the plan's own.
+TEST(MmcSimulate, ReplaysAPlanFileStepByStepAndSaysWhereItDeparts) {
+  testing::TempDir dir;
+  const auto plan_file = dir.path() / "plan.json";
+  const auto made = mmc({"plan", "--target", (kExamples / "targets/l_tetromino.json").string(), "--random-config", "2",
+                         "--workspace", "30x30", "--out", plan_file.string(), "--quiet"});
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto out = dir.path() / "final.json";
+  const auto r = mmc({"simulate", "--motions", plan_file.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_THAT(r.out, HasSubstr("step 3/3"));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("departed")));
+  EXPECT_THAT(r.out, ::testing::Not(HasSubstr("not bit for bit")));
+  nlohmann::json plan = read_json_file(plan_file);
+  EXPECT_EQ(read_configuration_file(out), configuration_from_json(JsonReader(plan["final"], "plan")));
+  // The same plan from its start given as --config: the same replay.
+  const auto start = dir.path() / "start.json";
+  write_json_file(start, plan["start"]);
+  EXPECT_EQ(mmc({"simulate", "--config", start.string(), "--motions", plan_file.string()}).out, r.out);
+  // A plan whose last step claims another end departs there, and the exit code says so.
+  nlohmann::json lying = plan;
+  nlohmann::json& last = lying["local_plans"].back();
+  last["final"] = lying["local_plans"][lying["local_plans"].size() - 2]["final"];
+  const auto lying_file = dir.path() / "lying.json";
+  write_json_file(lying_file, lying);
+  const auto l = mmc({"simulate", "--motions", lying_file.string()});
+  EXPECT_EQ(l.exit_code, 1);
+  EXPECT_THAT(l.out, HasSubstr("step 3/3 (cube"));
+  EXPECT_THAT(l.out, HasSubstr("departed: expected"));
+  // Motions that are not the local plans' in order are refused, and so is --settle on a plan.
+  nlohmann::json shuffled = plan;
+  shuffled["motions"].erase(shuffled["motions"].begin());
+  write_json_file(lying_file, shuffled);
+  const auto s = mmc({"simulate", "--motions", lying_file.string()});
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_THAT(s.err, HasSubstr("not its settling wait and local plans in order"));
+  EXPECT_EQ(mmc({"simulate", "--motions", plan_file.string(), "--settle"}).exit_code, 2);
+}
+
+TEST(MmcSimulate, PlaysMotionsExactlyUnlessAskedToSettle) {
+  // Without --settle nothing is added: the executed motions are the file's. With it, a wait
+  // follows every rotation, as the planner runs motions.
+  const auto config = (kExamples / "configurations/two_cubes.json").string();
+  const auto motions = (kExamples / "motions/walk_and_turn.json").string();
+  const auto exact = mmc({"simulate", "--config", config, "--motions", motions, "--json"});
+  const auto settled = mmc({"simulate", "--config", config, "--motions", motions, "--json", "--settle"});
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  ASSERT_EQ(settled.exit_code, 0) << settled.err;
+  const nlohmann::json file = read_json_file(motions);
+  const nlohmann::json a = nlohmann::json::parse(exact.out);
+  const nlohmann::json b = nlohmann::json::parse(settled.out);
+  EXPECT_EQ(a["executed"], file["motions"]);
+  EXPECT_GT(b["executed"].size(), a["executed"].size());
+  EXPECT_GT(b["simulated_s"].get<double>(), a["simulated_s"].get<double>());
+}
+
 }  // namespace
 }  // namespace mmc

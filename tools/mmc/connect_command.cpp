@@ -7,6 +7,7 @@
 
 #include "core/json_io.hpp"
 #include "planner/local_planner.hpp"
+#include "planner/plan_json.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/mmc/commands.hpp"
 #include "tools/mmc/recording.hpp"
@@ -36,21 +37,6 @@ std::pair<int, Face> parse_cube_face(const std::string& text, const std::string&
 
 }  // namespace
 
-nlohmann::json to_json(const planner::LocalPlan& plan) {
-  return {{"success", plan.success()},
-          {"failure", plan.success() ? nlohmann::json(nullptr) : nlohmann::json(plan.failure_reason())},
-          {"cost", plan.cost},
-          {"planning_time_s", plan.stats.wall_time_s},
-          {"sim_steps", plan.stats.sim_steps},
-          {"sim_steps_total", plan.stats.sim_steps_total},
-          {"variants", plan.stats.variants},
-          {"distance_walked", plan.stats.distance_walked},
-          {"slide_in", planner::to_string(plan.slide_in)},
-          {"toward", plan.toward},
-          {"motions", mmc::to_json(plan.motions)["motions"]},
-          {"final", mmc::to_json(plan.final_state)}};
-}
-
 int run_connect(const Args& args) {
   cli::ArgParser p("mmc connect", "Join face FACE of cube I to face FACE of cube J with the local planner "
                                   "(Align-Walk-Realign), and print the outcome, cost and planning time.");
@@ -59,7 +45,7 @@ int run_connect(const Args& args) {
   p.add_option("--b", "J:FACE", "cube index and face of structure B");
   p.add_option("--options", "LOCAL.json", "local planner options (planner/local_planner_options.hpp)");
   p.add_option("--params", "SIM.json", "simulator parameters");
-  p.add_option("--out", "PLAN.json", "write the plan: success, failure, cost, planning_time_s, motions, final");
+  p.add_option("--out", "PLAN.json", "write the plan: success, failure, cost, planning_time_s, start, motions, final");
   add_media_options(p, "video of the plan, with the paths of cubes I and J", "4");
   p.add_flag("--serial", "run the variants one after another (same result, slower)");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
@@ -74,12 +60,12 @@ int run_connect(const Args& args) {
 
   const MediaRequest media = media_request(p);
   const planner::LocalPlan plan = planner::plan_local(start, {cube_a, face_a, cube_b, face_b}, options, params);
-  if (p.has("--out")) write_json_file(p.get("--out"), to_json(plan));
+  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start));
   const std::string title = "join " + p.get("--a") + " to " + p.get("--b");
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
   if (media.video) {
-    RunRecorder recorder(media, start.workspace, title);
-    recorder.replay(start, plan.motions, params, {cube_a, cube_b});
+    RunRecorder recorder(*media.video, media.speedup, start, params, title);
+    recorder.play(plan.motions, {cube_a, cube_b});
     recorder.finish();
   }
   std::printf("%s  cost %.3f rad  planning %.1f ms  %zu motions  %lld sim steps (%lld over %d variants)\n",

@@ -10,6 +10,7 @@
 
 #include "core/json_io.hpp"
 #include "planner/global_planner.hpp"
+#include "planner/plan_json.hpp"
 #include "planner/instance_generators.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/cli/progress_line.hpp"
@@ -17,42 +18,6 @@
 #include "tools/mmc/recording.hpp"
 
 namespace mmc::tools {
-
-nlohmann::json to_json(const planner::LocalPlan& plan);  // connect_command.cpp
-
-namespace {
-
-nlohmann::json plan_json(const planner::GlobalPlan& plan, planner::Strategy strategy) {
-  nlohmann::json steps = nlohmann::json::array();
-  for (const planner::PlanStep& s : plan.steps) {
-    const planner::LocalRequest& r = s.option.request;
-    steps.push_back({{"connection",
-                      {{"a", {{"cube", r.cube_a}, {"face", to_string(r.face_a)}}},
-                       {"b", {{"cube", r.cube_b}, {"face", to_string(r.face_b)}}}}},
-                     {"outcome", s.plan.success() ? "success" : s.plan.failure_reason()},
-                     {"motions", mmc::to_json(s.plan.motions)["motions"]},
-                     {"cost", s.plan.cost},
-                     {"planning_time_s", s.plan.stats.wall_time_s}});
-  }
-  nlohmann::json outcomes = nlohmann::json::object();
-  for (const auto& [reason, count] : plan.local_outcomes) outcomes[reason] = count;
-  return {{"success", plan.success},
-          {"failure", plan.success ? nlohmann::json(nullptr) : nlohmann::json(plan.failure)},
-          {"strategy", planner::to_string(strategy)},
-          {"planning_time_s", plan.planning_time_s},
-          {"planning_cpu_s", plan.planning_cpu_s},
-          {"cost", plan.cost},
-          {"n_local", plan.n_local},
-          {"n_config", plan.n_config},
-          {"n_plan_stack", plan.steps.size()},
-          {"tcsa", {{"nodes", plan.tcsa_nodes}, {"edges", plan.tcsa_edges}}},
-          {"local_outcomes", outcomes},
-          {"motions", mmc::to_json(plan.motions)["motions"]},
-          {"local_plans", steps},
-          {"final", mmc::to_json(plan.final_state)}};
-}
-
-}  // namespace
 
 int run_plan(const Args& args) {
   cli::ArgParser p("mmc plan", "Plan the field motions that assemble a target polyomino from a configuration "
@@ -121,18 +86,14 @@ int run_plan(const Args& args) {
 
   const planner::GlobalPlan plan = planner::plan_global(start, target.shape, options, params);
   progress.reset();
-  if (p.has("--out")) write_json_file(p.get("--out"), plan_json(plan, options.strategy));
+  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start, options.strategy));
   const std::string title = target.name.empty() ? p.get("--target") : target.name;
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
   if (media.video) {
-    // Each join replays from the snapshot it was planned from, so the video is the plan.
-    RunRecorder recorder(media, start.workspace, title);
-    recorder.replay(start, plan.settle, params);
-    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
-      const planner::PlanStep& s = plan.steps[k];
-      const Configuration& from = k == 0 ? plan.settled_state : plan.steps[k - 1].plan.final_state;
-      recorder.replay(from, s.plan.motions, params, {s.option.request.cube_a, s.option.request.cube_b});
-    }
+    // The plan replayed in one world: the video is what its motions do.
+    RunRecorder recorder(*media.video, media.speedup, start, params, title);
+    recorder.play(plan.settle);
+    for (const planner::PlanStep& s : plan.steps) recorder.play(s.plan.motions, {s.option.request.cube_a, s.option.request.cube_b});
     recorder.finish();
   }
   if (!quiet) {

@@ -20,40 +20,35 @@ MediaRequest media_request(const cli::ArgParser& p) {
   return m;
 }
 
-RunRecorder::RunRecorder(const MediaRequest& media, const Workspace& workspace, std::string title)
-    : title_(std::move(title)) {
-  if (!media.video) return;
+namespace {
+
+sim::VideoOptions video_options(double speedup) {
   sim::VideoOptions options;
-  options.speedup = media.speedup;
-  video_.emplace(*media.video, workspace, options);
+  options.speedup = speedup;
+  return options;
 }
 
-Configuration RunRecorder::replay(const Configuration& start, const std::vector<Motion>& motions,
-                                  const sim::SimParams& params, std::vector<int> highlight) {
-  sim::Simulator simulator(start, params);
-  if (!video_) {
-    sim::execute(simulator, motions);
-    return simulator.snapshot();
-  }
-  video_->set_highlighted_cubes(std::move(highlight));
-  const double offset = time_;
+}  // namespace
+
+RunRecorder::RunRecorder(const std::filesystem::path& video, double speedup, const Configuration& start,
+                         const sim::SimParams& params, std::string title)
+    : video_(video, start.workspace, video_options(speedup)), simulator_(start, params), title_(std::move(title)) {}
+
+void RunRecorder::play(const std::vector<Motion>& motions, std::vector<int> highlight) {
+  video_.set_highlighted_cubes(std::move(highlight));
   for (const Motion& m : motions) {
     const sim::PictureText text{title_, std::nullopt, describe(m), cost_};
-    video_->record(offset + simulator.time(), simulator.snapshot(), text);
-    sim::execute(simulator, {m}, [&](const sim::Simulator& s) {
-      video_->record(offset + s.time(), s.snapshot(), text);
+    video_.record(simulator_.time(), simulator_.snapshot(), text);
+    sim::replay(simulator_, {m}, [&](const sim::Simulator& s) {
+      video_.record(s.time(), s.snapshot(), text);
       return true;
     });
     cost_ += cost(m);
   }
-  time_ = offset + simulator.time();
-  video_->record(time_, simulator.snapshot(), {title_, std::nullopt, "", cost_});
-  return simulator.snapshot();
+  video_.record(simulator_.time(), simulator_.snapshot(), {title_, std::nullopt, "", cost_});
 }
 
-void RunRecorder::finish() {
-  if (video_) video_->hold(1.0);
-}
+void RunRecorder::finish() { video_.hold(1.0); }
 
 void write_picture(const std::filesystem::path& png, const Configuration& config, const std::string& title,
                    std::optional<double> cost) {

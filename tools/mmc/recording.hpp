@@ -9,6 +9,7 @@
 #include "core/configuration.hpp"
 #include "core/motion.hpp"
 #include "sim/sim_params.hpp"
+#include "sim/simulator.hpp"
 #include "sim/video.hpp"
 #include "tools/cli/arg_parser.hpp"
 
@@ -26,22 +27,23 @@ void add_media_options(cli::ArgParser& p, const std::string& video_help, const s
 /// Reads them back; a non-positive speedup is a usage error.
 MediaRequest media_request(const cli::ArgParser& p);
 
-/// Records runs into one video, if a path is given; a no-op otherwise.
+/// Records a run into a video: motions replayed exactly (sim::replay) one after another in one
+/// simulator from `start`, every step a frame.
 class RunRecorder {
  public:
-  RunRecorder(const MediaRequest& media, const Workspace& workspace, std::string title);
+  RunRecorder(const std::filesystem::path& video, double speedup, const Configuration& start,
+              const sim::SimParams& params, std::string title);
 
-  /// Runs `motions` from `start` in a fresh simulator, recording every step, and returns the
-  /// end state. `highlight` marks cubes (for example the two a local plan joins).
-  Configuration replay(const Configuration& start, const std::vector<Motion>& motions, const sim::SimParams& params,
-                       std::vector<int> highlight = {});
+  /// Replays `motions` from where the run is; `highlight` marks cubes (for example the two a
+  /// local plan joins).
+  void play(const std::vector<Motion>& motions, std::vector<int> highlight = {});
   /// Holds the last frame for a moment so the end can be seen.
   void finish();
 
  private:
-  std::optional<sim::ConfigurationVideo> video_;
+  sim::ConfigurationVideo video_;
+  sim::Simulator simulator_;
   std::string title_;
-  double time_ = 0.0;  // simulated time of the whole recording
   double cost_ = 0.0;
 };
 
