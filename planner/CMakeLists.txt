@@ -6,6 +6,7 @@ add_library(mmc_planner
   experiment_record.cpp
   experiment_runner.cpp
   experiment_suites.cpp
+  fork_join.cpp
   global_planner.cpp
   instance_generators.cpp
   join_checks.cpp
@@ -13,6 +14,7 @@ add_library(mmc_planner
   local_planner_options.cpp
   plan_json.cpp
   plan_replay.cpp
+  plan_robustness.cpp
   portable_random.cpp
   results_file.cpp
   shape_library.cpp

@@ -1,17 +1,15 @@
 #include "planner/experiment_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
 #include <chrono>
-#include <exception>
 #include <map>
 #include <mutex>
-#include <thread>
 
 #include "core/error.hpp"
 #include "core/structures.hpp"
 #include "planner/global_planner.hpp"
+#include "planner/fork_join.hpp"
 #include "planner/results_file.hpp"
 #include "planner/tcsa_graph.hpp"
 
@@ -136,39 +134,20 @@ RunSummary run_experiment(const std::vector<Instance>& instances, const std::fil
   settings.local.parallel = settings.local.parallel && options.jobs == 1;
   if (options.jobs > 1) settings.lookahead_jobs = 1;
   const auto began = Clock::now();
-  std::mutex mutex;  // guards writer, summary, failure and the progress callback
-  std::exception_ptr failure;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
+  std::mutex mutex;  // guards writer, summary and the progress callback
   const auto report = [&] {
     summary.progress.elapsed_s = std::chrono::duration<double>(Clock::now() - began).count();
     if (options.on_progress) options.on_progress(summary.progress);
   };
   report();
-  const auto work = [&] {
-    while (!stop) {
-      const std::size_t i = next++;
-      if (i >= todo.size()) return;
-      try {
-        const ExperimentRecord record = plan_instance(*todo[i], settings);
-        const std::lock_guard lock(mutex);
-        writer.append(record);
-        ++summary.progress.planned;
-        summary.progress.successes += record.success;
-        report();
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> workers;
-    const auto threads = std::min<std::size_t>(static_cast<std::size_t>(options.jobs), todo.size());
-    for (std::size_t t = 0; t < threads; ++t) workers.emplace_back(work);
-  }
-  if (failure) std::rethrow_exception(failure);
+  fork_join(todo.size(), options.jobs, [&](std::size_t i) {
+    const ExperimentRecord record = plan_instance(*todo[i], settings);
+    const std::lock_guard lock(mutex);
+    writer.append(record);
+    ++summary.progress.planned;
+    summary.progress.successes += record.success;
+    report();
+  });
   return summary;
 }
 

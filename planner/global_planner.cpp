@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 
 #include "core/structures.hpp"
+#include "planner/start_perturbation.hpp"
+#include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
+#include "planner/fork_join.hpp"
 #include "planner/tcsa_graph.hpp"
 #include "planner/thread_cpu_clock.hpp"
 
@@ -14,13 +16,23 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A local plan of an option, with what the search needs to decide on it.
+struct Candidate {
+  LocalPlan plan;
+  std::optional<TcsaNodeId> reached;  // the graph node it ends in, if any
+  bool keep = false;                  // worth keeping, and survives perturbation
+  bool fragile = false;               // worth keeping, but does not survive perturbation
+};
+
 struct Frame {
+  int id = 0;  // configurations pushed before it: names the frame whatever the threads
   Configuration config;
+  TcsaNodeId node;
   std::vector<ConnectionOption> options;
   std::size_t next = 0;
   int rejections_in_a_row = 0;
-  std::optional<PlanStep> arrival;     // the local plan that led here (none for the start)
-  std::map<std::size_t, LocalPlan> ready;  // plans of options after `next`, computed ahead
+  std::optional<PlanStep> arrival;         // the local plan that led here (none for the start)
+  std::map<std::size_t, Candidate> ready;  // options after `next`, planned ahead
 };
 
 // Where the plan stands after a local plan: success, or a clean failure that still moved the
@@ -37,142 +49,201 @@ bool worth_keeping(const LocalPlan& plan, const TcsaGraph& graph, TcsaNodeId fro
   }
 }
 
+// The structures as sets of cubes with their shapes: what the next joins' requests rely on.
+std::vector<std::pair<std::vector<int>, Polyomino>> partition(const Configuration& config, const ConnectionTolerance& t) {
+  std::vector<std::pair<std::vector<int>, Polyomino>> parts;
+  for (Structure& s : find_structures(config, t)) {
+    std::sort(s.cubes.begin(), s.cubes.end());
+    parts.emplace_back(std::move(s.cubes), std::move(s.shape));
+  }
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return parts;
+}
+
+// Replays `plan` from perturbed copies of `from` (seeded by `seed`): does each end with the
+// structures the plan ends with?
+bool survives_perturbation(const Configuration& from, const LocalPlan& plan, const RobustnessOptions& robustness,
+                           std::uint64_t seed, const sim::SimParams& sim_params) {
+  const auto expected = partition(plan.final_state, sim_params.connection);
+  const double r = from.cube_radius;
+  for (int k = 0; k < robustness.replays; ++k) {
+    const Configuration moved = perturb_start(from, robustness.perturbation_rc * r, 0.5 * r,
+                                              seed * 7919 + static_cast<std::uint64_t>(k), sim_params.connection);
+    sim::Simulator sim(moved, sim_params);
+    sim::replay(sim, plan.motions);
+    if (partition(sim.snapshot(), sim_params.connection) != expected) return false;
+  }
+  return true;
+}
+
 std::string count_text(std::size_t red, std::size_t blue) {
   return std::to_string(red) + " red and " + std::to_string(blue) + " blue";
 }
+
+// The depth-first search of one plan_global call.
+class GlobalSearch {
+ public:
+  GlobalSearch(const Polyomino& target, const GlobalPlannerOptions& options, const sim::SimParams& sim_params)
+      : options_(options),
+        sim_params_(sim_params),
+        began_(Clock::now()),
+        deadline_(began_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s))),
+        cpu_start_(thread_cpu_seconds()),
+        graph_(target),
+        in_graph_([this](const PolyominoMultiset& m) { return graph_.contains(m); }),
+        jobs_(static_cast<std::size_t>(std::max(1, options.jobs))),
+        local_(options.local) {
+    if (jobs_ > 1) local_.parallel = false;  // the cores are busy with options already
+    result_.tcsa_nodes = graph_.node_count();
+    result_.tcsa_edges = graph_.edge_count();
+  }
+
+  GlobalPlan run(const Configuration& start) {
+    result_.final_state = start;
+    if (!node_of(start)) return done("the initial structures are not a node of the assembly graph");
+    // Let the joins the magnets make anyway happen first.
+    Configuration settled = start;
+    if (options_.settle_s > 0.0) {
+      sim::Simulator sim(start, sim_params_);
+      sim.advance(options_.settle_s);
+      if (sim.shapes() != shapes_of(find_structures(start, sim_params_.connection))) {
+        settled = sim.snapshot();
+        result_.settle.push_back(Wait{sim.time()});
+      }
+    }
+    result_.settled_state = settled;
+    const auto start_node = node_of(settled);
+    if (!start_node) {
+      return done("cubes within magnet reach join into structures outside the assembly graph before any motion");
+    }
+    push(settled, *start_node, std::nullopt);
+    while (!stack_.empty()) {
+      Frame& top = stack_.back();
+      if (top.node == graph_.target_node()) return finish_plan();
+      if (Clock::now() > deadline_) return done("time limit");
+      const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
+                            top.rejections_in_a_row >= options_.dead_end_rejections;
+      if (top.next >= top.options.size() || dead_end) {
+        stack_.pop_back();
+        continue;
+      }
+      if (!top.ready.contains(top.next)) plan_ahead(top);
+      const ConnectionOption option = top.options[top.next];
+      Candidate c = std::move(top.ready.at(top.next));
+      top.ready.erase(top.next++);
+      if (c.plan.stats.sim_steps_total > 0) ++result_.n_local;
+      ++result_.local_outcomes[c.fragile ? "fragile" : c.plan.success() ? "success" : c.plan.failure_reason()];
+      if (c.plan.outcome == LocalOutcome::kTimeout) return done("time limit");
+      const bool left_graph =
+          c.plan.outcome == LocalOutcome::kRejected || c.plan.outcome == LocalOutcome::kInvalidPolyomino;
+      top.rejections_in_a_row = left_graph ? top.rejections_in_a_row + 1 : 0;
+      if (options_.on_local_plan) {
+        options_.on_local_plan({stack_.size() - 1, top.next - 1, top.options.size(), &option, &c.plan, c.keep});
+      }
+      if (!c.keep) continue;
+      Configuration next = c.plan.final_state;
+      push(std::move(next), *c.reached, PlanStep{option, std::move(c.plan)});
+    }
+    return done("no connection option left to try");
+  }
+
+ private:
+  std::optional<TcsaNodeId> node_of(const Configuration& c) const {
+    return graph_.find(shapes_of(find_structures(c, sim_params_.connection)));
+  }
+
+  void push(Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
+    const auto structures = find_structures(config, sim_params_.connection);
+    std::vector<ConnectionOption> choices = connection_options(graph_, node, config, structures, options_.strategy);
+    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}});
+    ++result_.n_config;
+  }
+
+  // Plans the next `jobs` options of a frame at once, one per thread. Their results are used in
+  // option order, exactly as one after another, so threads change the speed, never the plan.
+  void plan_ahead(Frame& f) {
+    const std::size_t end = std::min(f.options.size(), f.next + jobs_);
+    std::vector<std::size_t> todo;
+    for (std::size_t k = f.next; k < end; ++k) {
+      if (!f.ready.contains(k)) todo.push_back(k);
+    }
+    std::vector<Candidate> candidates(todo.size());
+    other_threads_cpu_ += fork_join(todo.size(), static_cast<int>(jobs_), [&](std::size_t i) {
+      candidates[i] = evaluate(f, todo[i]);
+    });
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      if (candidates[i].plan.stats.sim_steps_total > 0) ++simulated_;
+      other_threads_cpu_ += candidates[i].plan.stats.helper_cpu_s;
+      f.ready.emplace(todo[i], std::move(candidates[i]));
+    }
+  }
+
+  // Plans option k of `f` and decides whether the search may build on it. Runs on any thread:
+  // reads the frame and the graph only.
+  Candidate evaluate(const Frame& f, std::size_t k) const {
+    Candidate c;
+    c.plan = plan_local(f.config, f.options[k].request, local_, sim_params_, in_graph_, deadline_);
+    c.reached = node_of(c.plan.final_state);
+    if (!worth_keeping(c.plan, graph_, f.node, c.reached)) return c;
+    // Seeded by the frame and the option, so the check is the same whatever the threads.
+    const std::uint64_t seed = (static_cast<std::uint64_t>(f.id) << 16) ^ k;
+    c.keep = options_.robustness.replays <= 0 ||
+             survives_perturbation(f.config, c.plan, options_.robustness, seed, sim_params_);
+    c.fragile = !c.keep;
+    return c;
+  }
+
+  GlobalPlan finish_plan() {
+    result_.motions = result_.settle;
+    for (const Frame& f : stack_) {
+      if (!f.arrival) continue;
+      result_.steps.push_back(*f.arrival);
+      result_.motions.insert(result_.motions.end(), f.arrival->plan.motions.begin(), f.arrival->plan.motions.end());
+    }
+    result_.cost = total_cost(result_.motions);
+    result_.final_state = stack_.back().config;
+    return done("");
+  }
+
+  GlobalPlan done(std::string failure) {
+    result_.n_local_ahead = simulated_ - result_.n_local;
+    result_.planning_cpu_s = thread_cpu_seconds() - cpu_start_ + other_threads_cpu_;
+    result_.success = failure.empty();
+    result_.failure = std::move(failure);
+    result_.planning_time_s = std::chrono::duration<double>(Clock::now() - began_).count();
+    return std::move(result_);
+  }
+
+  const GlobalPlannerOptions& options_;
+  const sim::SimParams& sim_params_;
+  const Clock::time_point began_;
+  const Clock::time_point deadline_;
+  const double cpu_start_;
+  const TcsaGraph graph_;
+  const MultisetFilter in_graph_;
+  const std::size_t jobs_;
+  LocalPlannerOptions local_;
+  GlobalPlan result_;
+  std::vector<Frame> stack_;
+  int simulated_ = 0;              // local plans run, including those planned ahead and never used
+  double other_threads_cpu_ = 0.0;  // look-ahead threads, and variants on threads of their own
+};
 
 }  // namespace
 
 GlobalPlan plan_global(const Configuration& start, const Polyomino& target, const GlobalPlannerOptions& options,
                        const sim::SimParams& sim_params) {
-  const auto began = Clock::now();
-  const auto deadline = began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
-  GlobalPlan result;
-  result.final_state = start;
-  int simulated = 0;  // local plans run, including those planned ahead and never used
-  const double cpu_start = thread_cpu_seconds();
-  double other_threads_cpu = 0.0;  // look-ahead threads, and variants on threads of their own
-  const auto done = [&](std::string failure) {
-    result.n_local_ahead = simulated - result.n_local;
-    result.planning_cpu_s = thread_cpu_seconds() - cpu_start + other_threads_cpu;
-    result.success = failure.empty();
-    result.failure = std::move(failure);
-    result.planning_time_s = std::chrono::duration<double>(Clock::now() - began).count();
-    return result;
-  };
-
   std::size_t red = 0;
   for (const CubeState& c : start.cubes) red += c.type == CubeType::kRed;
   const std::size_t blue = start.cubes.size() - red;
   if (red != target.count(CubeType::kRed) || blue != target.count(CubeType::kBlue)) {
-    return done("the workspace holds " + count_text(red, blue) + " cubes, the target needs " +
-                count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue)));
+    GlobalPlan refused;
+    refused.final_state = start;
+    refused.failure = "the workspace holds " + count_text(red, blue) + " cubes, the target needs " +
+                      count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue));
+    return refused;
   }
-  const TcsaGraph graph(target);
-  result.tcsa_nodes = graph.node_count();
-  result.tcsa_edges = graph.edge_count();
-  const auto node_of = [&](const Configuration& c) {
-    return graph.find(shapes_of(find_structures(c, sim_params.connection)));
-  };
-  if (!node_of(start)) return done("the initial structures are not a node of the assembly graph");
-  // Let the joins the magnets make anyway happen first.
-  Configuration settled = start;
-  if (options.settle_s > 0.0) {
-    sim::Simulator sim(start, sim_params);
-    sim.advance(options.settle_s);
-    if (sim.shapes() != shapes_of(find_structures(start, sim_params.connection))) {
-      settled = sim.snapshot();
-      result.settle.push_back(Wait{sim.time()});
-    }
-  }
-  result.settled_state = settled;
-  const auto start_node = node_of(settled);
-  if (!start_node) {
-    return done("cubes within magnet reach join into structures outside the assembly graph before any motion");
-  }
-  const MultisetFilter in_graph = [&](const PolyominoMultiset& m) { return graph.contains(m); };
-
-  // Plans the next `jobs` options of a frame at once, one per thread. Their results are used in
-  // option order, exactly as one after another, so threads change the speed, never the plan.
-  const std::size_t jobs = std::max(1, options.jobs);
-  LocalPlannerOptions local = options.local;
-  if (jobs > 1) local.parallel = false;  // the cores are busy with options already
-  const auto plan_ahead = [&](Frame& f) {
-    const std::size_t end = std::min(f.options.size(), f.next + jobs);
-    std::vector<std::size_t> todo;
-    for (std::size_t k = f.next; k < end; ++k) {
-      if (!f.ready.contains(k)) todo.push_back(k);
-    }
-    std::vector<LocalPlan> plans(todo.size());
-    std::vector<double> thread_cpu(todo.size(), 0.0);
-    const auto run = [&](std::size_t i) {
-      plans[i] = plan_local(f.config, f.options[todo[i]].request, local, sim_params, in_graph, deadline);
-    };
-    std::vector<std::thread> threads;
-    for (std::size_t i = 1; i < todo.size(); ++i) {
-      threads.emplace_back([&, i] {
-        const double cpu = thread_cpu_seconds();
-        run(i);
-        thread_cpu[i] = thread_cpu_seconds() - cpu;
-      });
-    }
-    if (!todo.empty()) run(0);
-    for (std::thread& t : threads) t.join();
-    for (std::size_t i = 0; i < todo.size(); ++i) {
-      if (plans[i].stats.sim_steps_total > 0) ++simulated;
-      other_threads_cpu += thread_cpu[i] + plans[i].stats.helper_cpu_s;
-      f.ready.emplace(todo[i], std::move(plans[i]));
-    }
-  };
-
-  std::vector<Frame> stack;
-  const auto push = [&](Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
-    const auto structures = find_structures(config, sim_params.connection);
-    std::vector<ConnectionOption> choices = connection_options(graph, node, config, structures, options.strategy);
-    stack.push_back({std::move(config), std::move(choices), 0, 0, std::move(arrival), {}});
-    ++result.n_config;
-  };
-  push(settled, *start_node, std::nullopt);
-  while (!stack.empty()) {
-    Frame& top = stack.back();
-    const TcsaNodeId node = *node_of(top.config);
-    if (node == graph.target_node()) {
-      result.motions = result.settle;
-      for (const Frame& f : stack) {
-        if (!f.arrival) continue;
-        result.steps.push_back(*f.arrival);
-        result.motions.insert(result.motions.end(), f.arrival->plan.motions.begin(), f.arrival->plan.motions.end());
-      }
-      result.cost = total_cost(result.motions);
-      result.final_state = top.config;
-      return done("");
-    }
-    if (Clock::now() > deadline) return done("time limit");
-    const bool dead_end = options.dead_end_rejections > 0 && stack.size() > 1 &&
-                          top.rejections_in_a_row >= options.dead_end_rejections;
-    if (top.next >= top.options.size() || dead_end) {
-      stack.pop_back();
-      continue;
-    }
-    if (!top.ready.contains(top.next)) plan_ahead(top);
-    const ConnectionOption option = top.options[top.next];
-    LocalPlan plan = std::move(top.ready.at(top.next));
-    top.ready.erase(top.next++);
-    if (plan.stats.sim_steps_total > 0) ++result.n_local;
-    ++result.local_outcomes[plan.success() ? "success" : plan.failure_reason()];
-    if (plan.outcome == LocalOutcome::kTimeout) return done("time limit");
-    const auto reached = node_of(plan.final_state);
-    const bool keep = worth_keeping(plan, graph, node, reached);
-    const bool left_graph = plan.outcome == LocalOutcome::kRejected || plan.outcome == LocalOutcome::kInvalidPolyomino;
-    top.rejections_in_a_row = left_graph ? top.rejections_in_a_row + 1 : 0;
-    if (options.on_local_plan) {
-      options.on_local_plan({stack.size() - 1, top.next - 1, top.options.size(), &option, &plan, keep});
-    }
-    if (!keep) continue;
-    Configuration next = plan.final_state;
-    push(std::move(next), *reached, PlanStep{option, std::move(plan)});
-  }
-  return done("no connection option left to try");
+  return GlobalSearch(target, options, sim_params).run(start);
 }
 
 }  // namespace mmc::planner

@@ -45,6 +45,16 @@ struct SearchEvent {
   bool kept = false;          // pushed on the stack
 };
 
+/// Open-loop plans must survive a table that is not exactly the model. A local plan is kept only
+/// when its motions, replayed from `replays` copies of its start with every structure moved by
+/// at most `perturbation_rc` (planner/start_perturbation.hpp), end with the same structures
+/// (the same cubes in the same shapes) as the plan itself; otherwise it counts as "fragile"
+/// and the next option is tried.
+struct RobustnessOptions {
+  int replays = 4;               // 0: keep plans without checking
+  double perturbation_rc = 0.1;  // r_C
+};
+
 struct GlobalPlannerOptions {
   Strategy strategy = Strategy::kMinDist;
   double timeout_s = 600.0;  // wall clock
@@ -59,6 +69,7 @@ struct GlobalPlannerOptions {
   /// 12-cube instances it cut the mean planning CPU from 5.2 s to 4.6 s, all still solved.
   int dead_end_rejections = 8;
   LocalPlannerOptions local;
+  RobustnessOptions robustness;
   /// Options planned at once on threads; the plan does not depend on it. With more than one,
   /// each local plan runs its variants one after another.
   int jobs = 2;

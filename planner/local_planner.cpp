@@ -7,11 +7,10 @@
 #include <cmath>
 #include <deque>
 #include <optional>
-#include <thread>
 
 #include "core/structures.hpp"
 #include "planner/alignment.hpp"
-#include "planner/thread_cpu_clock.hpp"
+#include "planner/fork_join.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 
@@ -119,7 +118,13 @@ class VariantRun {
       if (!entry.shape.is_valid()) return finish(LocalOutcome::kInvalidPolyomino);
     }
     if (accept_ && !accept_(shapes)) return finish(LocalOutcome::kRejected);
-    if (desired_connection(sim_.connections(), request_)) return finish(LocalOutcome::kSuccess);
+    if (desired_connection(sim_.connections(), request_)) {
+      if (held_ || options_.join_hold <= 0.0) return finish(LocalOutcome::kSuccess);
+      // Hold the join, then judge the workspace again: it may change while the magnets pull.
+      held_ = true;
+      run_motion(Wait{options_.join_hold});
+      return verdict();
+    }
     const Parties p = parties_of(structures, request_);
     if (p.a == p.b) return finish(LocalOutcome::kConnectedElsewhere);
     const JoinCheck check = check_join(p.a->shape, p.face_a, p.b->shape, p.face_b);
@@ -234,6 +239,7 @@ class VariantRun {
   double r_;
   double budget_;
   double walked_ = 0.0;
+  bool held_ = false;  // the join has been held for join_hold
   std::vector<Motion> motions_;
   std::deque<std::pair<Vec2, Vec2>> history_;  // connection cubes after each walk
 };
@@ -307,21 +313,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
       }
     }
   };
-  std::vector<double> helper_cpu(variants.size(), 0.0);
-  if (options.parallel && variants.size() > 1) {
-    std::vector<std::thread> threads;
-    for (std::size_t k = 1; k < variants.size(); ++k) {
-      threads.emplace_back([&, k] {
-        const double cpu = thread_cpu_seconds();
-        run_one(k);
-        helper_cpu[k] = thread_cpu_seconds() - cpu;
-      });
-    }
-    run_one(0);
-    for (std::thread& t : threads) t.join();
-  } else {
-    for (std::size_t k = 0; k < variants.size(); ++k) run_one(k);
-  }
+  const double helper_cpu = fork_join(variants.size(), options.parallel ? static_cast<int>(variants.size()) : 1, run_one);
   // Cheapest success, else the most useful failure; ties go to the earlier variant.
   std::size_t best = 0;
   for (std::size_t k = 1; k < plans.size(); ++k) {
@@ -333,7 +325,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   LocalPlan chosen = plans[best];
   chosen.stats.variants = static_cast<int>(plans.size());
   for (const LocalPlan& plan : plans) chosen.stats.sim_steps_total += plan.stats.sim_steps;
-  for (const double cpu : helper_cpu) chosen.stats.helper_cpu_s += cpu;
+  chosen.stats.helper_cpu_s = helper_cpu;
   return with_time(chosen);
 }
 

@@ -23,6 +23,10 @@ struct LocalPlannerOptions {
   double alpha_near = 15.0 * kPi / 180.0;
   /// Wait after each walk near the aim (s).
   double wait_near = 0.5;
+  /// Once the faces join, hold the field this long (s) before the plan ends: on a table a
+  /// little behind the model the magnets still close the last gap, so the open-loop plan
+  /// holds there too (a start moved by 0.1 r_C lags the model by up to ~0.4 r_C here).
+  double join_hold = 1.0;
   /// Each walk covers this fraction of the estimated cycles to the aim before realigning...
   double walk_fraction = 0.5;
   /// ...and at most this many cycles.

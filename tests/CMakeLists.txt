@@ -59,10 +59,12 @@ mmc_add_test_suite(mmc_planner_tests
   SOURCES
     planner/experiment_runner_test.cpp
     planner/experiment_suites_test.cpp
+    planner/fork_join_test.cpp
     planner/global_planner_test.cpp
     planner/instance_generators_test.cpp
     planner/join_checks_test.cpp
     planner/local_planner_test.cpp
+    planner/plan_robustness_test.cpp
     planner/portable_random_test.cpp
     planner/results_file_test.cpp
     planner/shape_library_test.cpp
