@@ -67,11 +67,16 @@ bool survives_perturbation(const Configuration& from, const LocalPlan& plan, con
   const auto expected = partition(plan.final_state, sim_params.connection);
   const double r = from.cube_radius;
   for (int k = 0; k < robustness.replays; ++k) {
-    const Configuration moved = perturb_start(from, robustness.perturbation_rc * r, 0.5 * r,
-                                              seed * 7919 + static_cast<std::uint64_t>(k), sim_params.connection);
+    const Configuration moved =
+        perturb_state(from, robustness.perturbation_rc * r, seed * 7919 + static_cast<std::uint64_t>(k), sim_params.connection);
     sim::Simulator sim(moved, sim_params);
     sim::replay(sim, plan.motions);
-    if (partition(sim.snapshot(), sim_params.connection) != expected) return false;
+    const Configuration end = sim.snapshot();
+    if (partition(end, sim_params.connection) != expected) return false;
+    for (std::size_t i = 0; i < end.cubes.size(); ++i) {
+      const double deviation = (end.cubes[i].pose.position - plan.final_state.cubes[i].pose.position).norm();
+      if (deviation > robustness.max_deviation_rc * r) return false;
+    }
   }
   return true;
 }

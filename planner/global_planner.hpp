@@ -48,11 +48,14 @@ struct SearchEvent {
 /// Open-loop plans must survive a table that is not exactly the model. A local plan is kept only
 /// when its motions, replayed from `replays` copies of its start with every structure moved by
 /// at most `perturbation_rc` (planner/start_perturbation.hpp), end with the same structures
-/// (the same cubes in the same shapes) as the plan itself; otherwise it counts as "fragile"
-/// and the next option is tried.
+/// (the same cubes in the same shapes) as the plan itself and with no cube farther than
+/// `max_deviation_rc` from its place in the plan — a plan that turns a small error into a large
+/// one leaves the next joins to chance; otherwise it counts as "fragile" and the next option is
+/// tried.
 struct RobustnessOptions {
-  int replays = 4;               // 0: keep plans without checking
-  double perturbation_rc = 0.1;  // r_C
+  int replays = 4;                // 0: keep plans without checking
+  double perturbation_rc = 0.1;   // r_C
+  double max_deviation_rc = 0.5;  // r_C
 };
 
 struct GlobalPlannerOptions {

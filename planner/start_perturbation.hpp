@@ -24,4 +24,12 @@ namespace mmc::planner {
 Configuration perturb_start(const Configuration& start, double max_displacement, double wall_clearance,
                             std::uint64_t seed, const ConnectionTolerance& tolerance = {});
 
+/// A state in the middle of a plan as a real table might hold it instead: every structure moved
+/// rigidly by a displacement drawn as above, wherever it is — also up against another structure
+/// (no overlap), and along a wall it rests on: the part of a move that would go into a wall is
+/// dropped. Structures about to join and structures resting on walls are the ones whose errors
+/// matter most, so none is held still (the planner's robustness check).
+Configuration perturb_state(const Configuration& state, double max_displacement, std::uint64_t seed,
+                            const ConnectionTolerance& tolerance = {});
+
 }  // namespace mmc::planner

@@ -87,5 +87,36 @@ TEST(PerturbStart, SameSeedSameResult) {
   EXPECT_NE(perturb_start(start, 0.2 * kR, kR, 5), perturb_start(start, 0.2 * kR, kR, 6));
 }
 
+// Mid-plan states: a cube resting on the south wall and a domino 0.4 r_C from a single cube
+// (about to join). perturb_start would hold both still; perturb_state moves them, the cube
+// along its wall only, and never makes cubes overlap.
+TEST(PerturbState, MovesStructuresAlongWallsAndUpToEachOther) {
+  Configuration c;
+  c.workspace = {30 * kR, 30 * kR};
+  c.cube_radius = kR;
+  c.cubes = {{CubeType::kRed, {{10 * kR, 1.0 * kR}, 0.0}, std::nullopt},      // on the south wall
+             {CubeType::kRed, {{20 * kR, 15 * kR}, 0.0}, std::nullopt},      // a domino...
+             {CubeType::kBlue, {{20 * kR, 17 * kR}, 0.0}, std::nullopt},
+             {CubeType::kBlue, {{20 * kR, 19.4 * kR}, 0.0}, std::nullopt}};  // ...0.4 r_C from a cube
+  ASSERT_EQ(find_structures(c).size(), 3u);
+  int moved_along = 0;
+  int closer = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    EXPECT_EQ(perturb_start(c, 0.2 * kR, kR, seed).cubes[0], c.cubes[0]);  // held still by the wall
+    const Configuration moved = perturb_state(c, 0.2 * kR, seed);
+    EXPECT_TRUE(no_overlap(moved));
+    const Vec2 wall_cube = moved.cubes[0].pose.position - c.cubes[0].pose.position;
+    EXPECT_GE(moved.cubes[0].pose.position.y(), kR * (1 - 1e-12));  // never into the wall
+    EXPECT_LE(wall_cube.norm(), 0.2 * kR * (1 + 1e-12));
+    moved_along += std::abs(wall_cube.x()) > 1e-3 * kR;
+    const double gap = (moved.cubes[3].pose.position - moved.cubes[2].pose.position).y() - 2 * kR;
+    EXPECT_GE(gap, -1e-9 * kR);
+    closer += gap < 0.3 * kR;
+  }
+  EXPECT_GT(moved_along, 10);
+  EXPECT_GT(closer, 3);
+  EXPECT_EQ(perturb_state(c, 0.2 * kR, 4), perturb_state(c, 0.2 * kR, 4));
+}
+
 }  // namespace
 }  // namespace mmc::planner
