@@ -17,12 +17,11 @@ nlohmann::ordered_json parameters_json(const InstanceParameters& p) {
           {"workspace_width_rc", p.workspace_width},
           {"workspace_height_rc", p.workspace_height},
           {"shape", text_or_null(p.shape)},
-          {"colouring", text_or_null(p.colouring)},
-          {"perturbation_rc", p.perturbation}};
+          {"colouring", text_or_null(p.colouring)}};
 }
 
 InstanceParameters parameters_from_json(const JsonReader& in) {
-  in.expect_keys({"n", "n_red", "workspace_width_rc", "workspace_height_rc", "shape", "colouring", "perturbation_rc"});
+  in.expect_keys({"n", "n_red", "workspace_width_rc", "workspace_height_rc", "shape", "colouring"});
   InstanceParameters p;
   p.cubes = in.at("n").int32();
   p.red = in.at("n_red").int32();
@@ -30,7 +29,6 @@ InstanceParameters parameters_from_json(const JsonReader& in) {
   p.workspace_height = in.at("workspace_height_rc").positive_number();
   p.shape = text_or_empty(in.at("shape"));
   p.colouring = text_or_empty(in.at("colouring"));
-  p.perturbation = in.at("perturbation_rc").non_negative_number();
   return p;
 }
 
@@ -80,6 +78,10 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, int sta
 }
 
 nlohmann::ordered_json to_json(const ExperimentRecord& r) {
+  nlohmann::ordered_json open_loop = nlohmann::ordered_json::array();
+  for (const OpenLoopReplays& o : r.open_loop) {
+    open_loop.push_back({{"perturbation_rc", o.perturbation_rc}, {"replays", o.replays}, {"assembled", o.assembled}});
+  }
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : r.local_outcomes) outcomes[reason] = count;
   const Instance& i = r.instance;
@@ -110,6 +112,9 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"tcsa_nodes", r.tcsa_nodes},
           {"tcsa_edges", r.tcsa_edges},
           {"local_outcomes", outcomes},
+          {"replay", r.replay ? nlohmann::ordered_json{{"exact", r.replay->exact}, {"assembled", r.replay->assembled}}
+                              : nlohmann::ordered_json(nullptr)},
+          {"open_loop", open_loop},
           {"target", to_json(i.target)},
           {"start", to_json(i.start)}};
 }
@@ -118,7 +123,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "suite", "point", "point_index", "parameters", "sample", "base_seed", "seed", "config_seed",
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
-                  "tcsa_nodes", "tcsa_edges", "local_outcomes", "target", "start"});
+                  "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"});
   ExperimentRecord r;
   Instance& i = r.instance;
   const std::string suite = in.at("suite").string();
@@ -162,6 +167,20 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   const JsonReader outcomes = in.at("local_outcomes");
   if (!outcomes.json().is_object()) outcomes.fail("expected an object of counts");
   for (const auto& [reason, count] : outcomes.json().items()) r.local_outcomes[reason] = count_from_json(outcomes.at(reason));
+  const JsonReader replay = in.at("replay");
+  if (!replay.json().is_null()) {
+    replay.expect_keys({"exact", "assembled"});
+    r.replay = PlanTruth{replay.at("exact").boolean(), replay.at("assembled").boolean()};
+  }
+  if (r.replay.has_value() != r.success) replay.fail(r.success ? "a success needs its replay" : "a failure has no replay");
+  for (const JsonReader& o : in.at("open_loop").elements()) {
+    o.expect_keys({"perturbation_rc", "replays", "assembled"});
+    OpenLoopReplays replays{o.at("perturbation_rc").non_negative_number(), count_from_json(o.at("replays")),
+                            count_from_json(o.at("assembled"))};
+    if (replays.assembled > replays.replays) o.at("assembled").fail("more assembled than replayed");
+    r.open_loop.push_back(replays);
+  }
+  if (!r.success && !r.open_loop.empty()) in.at("open_loop").fail("a failure has no open-loop replays");
   return r;
 }
 

@@ -7,22 +7,29 @@
 //
 //   {"key": "size/n=8/3/seed=1/min-dist", "suite": "size", "point": "n=8", "point_index": 3,
 //    "parameters": {"n": 8, "n_red": 4, "workspace_width_rc": 50, "workspace_height_rc": 50,
-//                   "shape": null, "colouring": null, "perturbation_rc": 0},
+//                   "shape": null, "colouring": null},
 //    "sample": 3, "base_seed": 1, "seed": ..., "config_seed": ..., "perturbation_seed": ...,
 //    "allow_contacts": false, "strategy": "min-dist", "timeout_s": 600,
 //    "start_structures": 8, "start_in_graph": true,
 //    "success": true, "failure": null, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
 //    "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
-//    "local_outcomes": {"success": 7, "stuck": 5}, "target": {...}, "start": {...}}
+//    "local_outcomes": {"success": 7, "stuck": 5},
+//    "replay": {"exact": true, "assembled": true},
+//    "open_loop": [{"perturbation_rc": 0.05, "replays": 10, "assembled": 9}, ...],
+//    "target": {...}, "start": {...}}
 //
 // `timeout` is true when the plan failed at the time limit (its planning time reached
-// timeout_s). Reading is strict: unknown or missing keys are errors naming the line, and so is
+// timeout_s). `replay` (null for a failed plan) is the plan replayed from its start in one
+// world: it must end exactly where the plan says, holding the target (planner/plan_replay.hpp).
+// `open_loop` holds the replays from moved starts the run asked for (planner/plan_robustness.hpp). Reading is strict: unknown or missing keys are errors naming the line, and so is
 // a key that is not the one its instance fields make.
 
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +38,21 @@
 #include "planner/global_planner.hpp"
 
 namespace mmc::planner {
+
+/// A successful plan replayed from its start, as the coils would play it.
+struct PlanTruth {
+  bool exact = false;      // every segment ended bit for bit where the plan says
+  bool assembled = false;  // the end holds the target
+  bool operator==(const PlanTruth&) const = default;
+};
+
+/// Open-loop replays from starts moved by at most perturbation_rc.
+struct OpenLoopReplays {
+  double perturbation_rc = 0.0;
+  int replays = 0;
+  int assembled = 0;
+  bool operator==(const OpenLoopReplays&) const = default;
+};
 
 struct ExperimentRecord {
   Instance instance;  // its key() is the line's "key"
@@ -50,6 +72,8 @@ struct ExperimentRecord {
   std::size_t tcsa_nodes = 0;
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;
+  std::optional<PlanTruth> replay;        // successful plans only
+  std::vector<OpenLoopReplays> open_loop;  // successful plans only, when asked for
 
   bool operator==(const ExperimentRecord&) const = default;
 };

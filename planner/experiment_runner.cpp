@@ -9,6 +9,8 @@
 #include "core/error.hpp"
 #include "core/structures.hpp"
 #include "planner/global_planner.hpp"
+#include "planner/plan_replay.hpp"
+#include "planner/plan_robustness.hpp"
 #include "planner/fork_join.hpp"
 #include "planner/results_file.hpp"
 #include "planner/tcsa_graph.hpp"
@@ -39,13 +41,24 @@ std::map<std::string, const ResultsLine*> by_key(const ResultsContents& contents
   return keys;
 }
 
-void check_consistent(const ResultsLine& line, const Instance& instance, double timeout_s,
+void check_consistent(const ResultsLine& line, const Instance& instance, const PlanningSettings& settings,
                       const std::filesystem::path& output) {
   const std::string where = output.string() + ":" + std::to_string(line.line) + ": " + instance.key();
-  if (line.record.timeout_s != timeout_s) {
+  if (line.record.timeout_s != settings.timeout_s) {
     throw UserError(where + " was planned with a time limit of " + std::to_string(line.record.timeout_s) +
-                    " s, this run uses " + std::to_string(timeout_s) +
+                    " s, this run uses " + std::to_string(settings.timeout_s) +
                     " s; use the same --timeout to resume, or another output file");
+  }
+  if (line.record.success) {
+    bool same = line.record.open_loop.size() == (settings.open_loop_replays > 0 ? settings.open_loop_perturbations_rc.size() : 0);
+    for (std::size_t k = 0; same && k < line.record.open_loop.size(); ++k) {
+      same = line.record.open_loop[k].perturbation_rc == settings.open_loop_perturbations_rc[k] &&
+             line.record.open_loop[k].replays == settings.open_loop_replays;
+    }
+    if (!same) {
+      throw UserError(where + " was replayed open-loop with other --replays or --open-loop settings; use the same to "
+                      "resume, or another output file");
+    }
   }
   if (line.record.instance != instance) {
     throw UserError(where + " holds another instance under this key (written by another version of the "
@@ -103,9 +116,22 @@ ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings&
   options.strategy = instance.strategy;
   options.timeout_s = settings.timeout_s;
   options.local = settings.local;
+  options.robustness = settings.robustness;
   options.jobs = settings.lookahead_jobs;
   const GlobalPlan plan = plan_global(instance.start, instance.target.shape, options, settings.sim);
-  return make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), in_graph, plan);
+  ExperimentRecord record = make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), in_graph, plan);
+  if (!plan.success) return record;
+  const Polyomino& target = instance.target.shape;
+  const PlanReplay truth = replay_segments(instance.start, plan_segments(plan), settings.sim);
+  record.replay = PlanTruth{truth.exact(), shapes_of(find_structures(truth.final_state, settings.sim.connection)).contains(target)};
+  for (std::size_t k = 0; k < settings.open_loop_perturbations_rc.size(); ++k) {
+    const double rc = settings.open_loop_perturbations_rc[k];
+    const RobustnessCheck check =
+        check_robustness(instance.start, plan.motions, target, rc * instance.start.cube_radius, settings.open_loop_replays,
+                         instance.perturbation_seed + k, settings.sim, settings.lookahead_jobs);
+    record.open_loop.push_back({rc, check.replays, check.assembled});
+  }
+  return record;
 }
 
 RunSummary run_experiment(const std::vector<Instance>& instances, const std::filesystem::path& output,
@@ -124,7 +150,7 @@ RunSummary run_experiment(const std::vector<Instance>& instances, const std::fil
       todo.push_back(&instance);
       continue;
     }
-    check_consistent(*found->second, instance, options.planning.timeout_s, output);
+    check_consistent(*found->second, instance, options.planning, output);
     ++summary.progress.already_done;
   }
 

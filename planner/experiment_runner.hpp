@@ -57,10 +57,17 @@ struct PlanningSettings {
   double timeout_s = 600.0;  // per instance, wall clock
   int lookahead_jobs = 2;    // GlobalPlannerOptions::jobs of each instance
   LocalPlannerOptions local;
+  RobustnessOptions robustness;
   sim::SimParams sim;
+  /// Every successful plan is also replayed open-loop `open_loop_replays` times from its start
+  /// moved by up to each of these displacements (r_C).
+  std::vector<double> open_loop_perturbations_rc;
+  int open_loop_replays = 0;
 };
 
-/// Plans one instance (on the calling thread, as `settings` say) and describes it as a record.
+/// Plans one instance (on the calling thread, as `settings` say) and describes it as a record;
+/// a successful plan is replayed from its start (the record's `replay`) and, as asked, from
+/// moved starts (`open_loop`).
 ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings& settings);
 
 struct RunProgress {

@@ -7,7 +7,6 @@
 
 #include "core/error.hpp"
 #include "planner/shape_library.hpp"
-#include "planner/start_perturbation.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -23,11 +22,6 @@ constexpr std::array<std::pair<Suite, std::string_view>, 5> kSuiteNames = {{
 // Workspace suite, in r_C: squares of growing size, then rectangles of about 50x50's area.
 constexpr std::array<std::pair<int, int>, 8> kWorkspaces = {{
     {30, 30}, {50, 50}, {70, 70}, {100, 100}, {70, 35}, {35, 70}, {100, 25}, {25, 100},
-}};
-
-// Reliability suite: largest displacement of each start structure, in r_C, with its label.
-constexpr std::array<std::pair<std::string_view, double>, 5> kPerturbations = {{
-    {"0", 0.0}, {"0.01", 0.01}, {"0.05", 0.05}, {"0.2", 0.2}, {"0.5", 0.5},
 }};
 
 // Seeds stay below 2^53 so that every JSON reader (also those that hold numbers as doubles)
@@ -93,11 +87,7 @@ std::vector<ParameterPoint> unnumbered_points(Suite suite) {
       for (int red = 0; red <= 10; ++red) points.push_back(random_point("n_red=" + std::to_string(red), 10, red));
       break;
     case Suite::kReliability:
-      for (const auto& [label, amplitude] : kPerturbations) {
-        ParameterPoint point = random_point("perturbation=" + std::string(label), 8, 4);
-        point.parameters.perturbation = amplitude;
-        points.push_back(std::move(point));
-      }
+      for (const int n : {8, 10}) points.push_back(random_point("n=" + std::to_string(n), n, n / 2));
       break;
   }
   return points;
@@ -141,8 +131,8 @@ std::string_view suite_description(Suite suite) {
              "50x50's area (70x35 to 25x100)";
     case Suite::kRatio: return "random targets of 10 cubes with n_red = 0..10 in a 50x50 r_C workspace";
     case Suite::kReliability:
-      return "one base instance per sample (8 cubes, 4 red, 50x50 r_C) planned from its start and from that start "
-             "with every structure moved by up to 0.01..0.5 r_C";
+      return "random targets of 8 and 10 cubes (n_red = n/2, 50x50 r_C), each plan replayed open-loop from its "
+             "start with every structure moved by up to 0.01, 0.05, 0.2 and 0.5 r_C";
   }
   assert(false && "every suite has a description");
   return "";
@@ -168,9 +158,7 @@ std::string Instance::key() const {
 std::vector<Instance> point_instances(Suite suite, const ParameterPoint& point, int sample, const SuiteOptions& options) {
   const InstanceParameters& p = point.parameters;
   const std::string suite_name(to_string(suite));
-  // The reliability suite plans one base instance per sample at every perturbation.
-  const std::string base_tag = suite_name + "/" + (suite == Suite::kReliability ? "base" : point.label) + "/" +
-                               std::to_string(sample);
+  const std::string base_tag = suite_name + "/" + point.label + "/" + std::to_string(sample);
   Instance base;
   base.suite = suite;
   base.point = point;
@@ -188,9 +176,6 @@ std::vector<Instance> point_instances(Suite suite, const ParameterPoint& point, 
   config.cube_radius = r;
   config.allow_contacts = options.allow_contacts;
   base.start = random_configuration(base.target.shape, config, base.config_seed);
-  if (p.perturbation > 0.0) {
-    base.start = perturb_start(base.start, p.perturbation * r, config.wall_clearance.value_or(r), base.perturbation_seed);
-  }
 
   std::vector<Instance> instances;
   for (const Strategy s : options.strategies) {

@@ -15,13 +15,11 @@
 //                rectangles of about the area of 50×50: 70×35, 35×70, 100×25, 25×100 (aspect
 //                ratio); points "30x30" … "25x100".
 //   ratio        n = 10 with n_red = 0…10, 50×50; points "n_red=0" … "n_red=10".
-//   reliability  n = 8, n_red = 4, 50×50: sample k is one base instance, planned from its start
-//                as generated ("perturbation=0") and from that start with every structure moved
-//                by at most 0.01, 0.05, 0.2 and 0.5 r_C (planner/start_perturbation.hpp). The
-//                planner is deterministic, so planning the same start again measures nothing;
-//                what a lab needs to know is whether a success survives the small errors of a
-//                real placement or of the camera, and the report compares every perturbed
-//                outcome with its base's.
+//   reliability  n = 8 and n = 10, n_red = n/2, 50×50; points "n=8", "n=10". Each plan is then
+//                replayed open-loop, as the coils would play it, from its start with every
+//                structure moved by at most 0.01, 0.05, 0.2 and 0.5 r_C (kReliabilityPerturbations,
+//                planner/plan_robustness.hpp): what a lab needs to know is whether a plan
+//                survives the small errors of a real placement or of the camera.
 //
 // Starts: by default every cube starts alone (allow_contacts = false), as in the literature's
 // experiments, so every start is the TCSA graph's node of single cubes and the success rate
@@ -44,6 +42,8 @@
 namespace mmc::planner {
 
 enum class Suite { kSize, kShapes, kWorkspace, kRatio, kReliability };
+/// The start displacements (r_C) the reliability suite replays its plans from.
+inline constexpr std::array<double, 4> kReliabilityPerturbations = {0.01, 0.05, 0.2, 0.5};
 inline constexpr std::array<Suite, 5> kAllSuites = {Suite::kSize, Suite::kShapes, Suite::kWorkspace, Suite::kRatio,
                                                     Suite::kReliability};
 std::string_view to_string(Suite suite);  // "size", "shapes", "workspace", "ratio", "reliability"
@@ -62,7 +62,6 @@ struct InstanceParameters {
   double workspace_height = 50.0;  // r_C
   std::string shape;              // a named shape ("3x3", "plus"), empty for a random target
   std::string colouring;          // of the named shape ("columns", "checkerboard")
-  double perturbation = 0.0;      // r_C: largest displacement of the start's structures
   bool operator==(const InstanceParameters&) const = default;
 };
 
@@ -93,8 +92,9 @@ struct Instance {
   int sample = 0;
   std::uint64_t base_seed = 0;
   /// The target is random_target(n, n_red, seed) (named shapes need no seed) and the start is
-  /// random_configuration(target, ..., config_seed), perturbed (reliability) with
-  /// perturbation_seed. Recorded so that any instance can be rebuilt by hand.
+  /// random_configuration(target, ..., config_seed); open-loop replays of the plan start from
+  /// copies of the start moved with seeds drawn from perturbation_seed. Recorded so that any
+  /// instance can be rebuilt by hand.
   std::uint64_t seed = 0;
   std::uint64_t config_seed = 0;
   std::uint64_t perturbation_seed = 0;

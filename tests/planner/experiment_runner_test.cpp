@@ -89,7 +89,7 @@ TEST(Shards, PartitionTheInstancesExactly) {
 std::vector<Instance> tiny_instances() {
   SuiteOptions options;
   options.strategies = {Strategy::kMinDist, Strategy::kGrowSmallest};
-  const ParameterPoint point{0, "n=3", {3, 1, 20.0, 20.0, "", "", 0.0}};
+  const ParameterPoint point{0, "n=3", {3, 1, 20.0, 20.0, "", ""}};
   std::vector<Instance> instances;
   for (int sample = 0; sample < 2; ++sample) {
     for (Instance& i : point_instances(Suite::kSize, point, sample, options)) instances.push_back(std::move(i));
@@ -237,7 +237,7 @@ TEST(PlanInstance, AStartOutsideTheGraphIsCountedApart) {
   // no two-cut of the target leaves.
   const double r = kDefaultCubeRadius;
   Instance instance;
-  instance.point = {0, "n=3", {3, 2, 20.0, 20.0, "", "", 0.0}};
+  instance.point = {0, "n=3", {3, 2, 20.0, 20.0, "", ""}};
   instance.target = {testing::shape_from_rows({"R", "B", "R"}), "column"};
   instance.start.workspace = {20 * r, 20 * r};
   instance.start.cube_radius = r;
@@ -251,6 +251,33 @@ TEST(PlanInstance, AStartOutsideTheGraphIsCountedApart) {
   EXPECT_FALSE(record.success);
   EXPECT_FALSE(record.timeout);
   EXPECT_FALSE(record.failure.empty());
+}
+
+// A successful plan is checked by replaying it from its start, and from moved starts as asked;
+// the replays are deterministic, so the record is the same on one thread or two.
+TEST(PlanInstance, ReplaysTheSuccessfulPlanFromItsStartAndFromMovedStarts) {
+  const Instance instance = tiny_instances().front();
+  PlanningSettings settings;
+  settings.timeout_s = 30.0;
+  settings.open_loop_perturbations_rc = {0.05, 0.5};
+  settings.open_loop_replays = 4;
+  settings.lookahead_jobs = 1;
+  const ExperimentRecord one = plan_instance(instance, settings);
+  ASSERT_TRUE(one.success) << one.failure;
+  ASSERT_TRUE(one.replay.has_value());
+  EXPECT_TRUE(one.replay->exact);
+  EXPECT_TRUE(one.replay->assembled);
+  ASSERT_EQ(one.open_loop.size(), 2u);
+  EXPECT_EQ(one.open_loop[0].perturbation_rc, 0.05);
+  EXPECT_EQ(one.open_loop[1].perturbation_rc, 0.5);
+  for (const OpenLoopReplays& o : one.open_loop) {
+    EXPECT_EQ(o.replays, 4);
+    EXPECT_LE(o.assembled, 4);
+  }
+  settings.lookahead_jobs = 2;
+  const ExperimentRecord two = plan_instance(instance, settings);
+  EXPECT_EQ(two.open_loop, one.open_loop);
+  EXPECT_EQ(two.replay, one.replay);
 }
 
 }  // namespace

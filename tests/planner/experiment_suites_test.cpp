@@ -48,10 +48,9 @@ TEST(ExperimentSuites, PointsOfEverySuite) {
     EXPECT_EQ(p.parameters.cubes, 10);
     EXPECT_EQ(p.parameters.red, red);
   }
-  EXPECT_THAT(labels(Suite::kReliability),
-              ::testing::ElementsAre("perturbation=0", "perturbation=0.01", "perturbation=0.05", "perturbation=0.2",
-                                     "perturbation=0.5"));
-  EXPECT_EQ(suite_points(Suite::kReliability)[3].parameters.perturbation, 0.2);
+  EXPECT_THAT(labels(Suite::kReliability), ::testing::ElementsAre("n=8", "n=10"));
+  EXPECT_EQ(suite_points(Suite::kReliability)[1].parameters.cubes, 10);
+  EXPECT_EQ(suite_points(Suite::kReliability)[1].parameters.red, 5);
 
   // The shapes suite is shapes_suite(), point by point, with the shape's own counts.
   const std::vector<Target> shapes = shapes_suite();
@@ -170,31 +169,22 @@ TEST(ExperimentSuites, TargetsAndStartsMatchTheirPoint) {
   }
 }
 
-TEST(ExperimentSuites, ReliabilityPerturbsOneBaseInstancePerSample) {
+TEST(ExperimentSuites, ReliabilityInstancesAreTheirOwnAndCarryASeedForTheReplays) {
   SuiteOptions options;
   options.samples = 2;
   options.strategies = {Strategy::kMinDist};
   const std::vector<Instance> instances = suite_instances(Suite::kReliability, options);
-  ASSERT_EQ(instances.size(), 10u);
-  for (int sample = 0; sample < 2; ++sample) {
-    const Instance& base = instances[static_cast<std::size_t>(sample) * 5];
-    ASSERT_EQ(base.point.parameters.perturbation, 0.0);
-    for (std::size_t k = 1; k < 5; ++k) {
-      const Instance& moved = instances[static_cast<std::size_t>(sample) * 5 + k];
-      EXPECT_EQ(moved.target, base.target);
-      EXPECT_EQ(moved.seed, base.seed);
-      EXPECT_EQ(moved.config_seed, base.config_seed);
-      ASSERT_EQ(moved.start.cubes.size(), base.start.cubes.size());
-      const double limit = moved.point.parameters.perturbation * options.cube_radius;
-      double largest = 0.0;
-      for (std::size_t c = 0; c < base.start.cubes.size(); ++c) {
-        largest = std::max(largest, (moved.start.cubes[c].pose.position - base.start.cubes[c].pose.position).norm());
-      }
-      EXPECT_LE(largest, limit * (1 + 1e-12)) << moved.key();
-      EXPECT_GT(largest, 0.0) << moved.key();
-    }
+  ASSERT_EQ(instances.size(), 4u);
+  std::set<std::uint64_t> seeds;
+  for (const Instance& i : instances) {
+    seeds.insert(i.perturbation_seed);
+    EXPECT_EQ(i.start.cubes.size(), static_cast<std::size_t>(i.point.parameters.cubes));
   }
-  EXPECT_NE(instances[0].target, instances[5].target);
+  EXPECT_EQ(seeds.size(), 4u);  // every instance replays from its own moved starts
+  // The size suite's n = 8 is another instance than the reliability suite's.
+  SuiteOptions size = options;
+  size.points = {"n=8"};
+  EXPECT_NE(suite_instances(Suite::kSize, size).front().target, instances.front().target);
 }
 
 TEST(ExperimentSuites, ContactsAreAllowedOnRequestAndKeyedApart) {

@@ -17,7 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 
 ExperimentRecord sample_record(int sample, bool success) {
-  const ParameterPoint point{0, "n=3", {3, 1, 20.0, 20.0, "", "", 0.0}};
+  const ParameterPoint point{0, "n=3", {3, 1, 20.0, 20.0, "", ""}};
   SuiteOptions options;
   options.strategies = {Strategy::kGrowLargest};
   const Instance instance = point_instances(Suite::kSize, point, sample, options).front();
@@ -31,7 +31,12 @@ ExperimentRecord sample_record(int sample, bool success) {
   plan.tcsa_nodes = 5;
   plan.tcsa_edges = 7;
   plan.local_outcomes = {{"success", 2}, {"stuck", 2}};
-  return make_record(instance, 30.0, 3, true, plan);
+  ExperimentRecord r = make_record(instance, 30.0, 3, true, plan);
+  if (success) {
+    r.replay = PlanTruth{true, true};
+    r.open_loop = {{0.05, 10, 9}, {0.2, 10, 4}};
+  }
+  return r;
 }
 
 std::string line_of(const ExperimentRecord& r) { return to_json(r).dump() + "\n"; }
@@ -46,12 +51,20 @@ TEST(ExperimentRecord, JsonRoundTripIsExact) {
     EXPECT_EQ(j["failure"].is_null(), success);
     EXPECT_EQ(j["key"], "size/n=3/2/seed=1/grow-largest");
     EXPECT_EQ(j["n_plan_stack"], 0);
+    EXPECT_EQ(j["replay"].is_null(), !success);
   }
+  // A success without its replay, or a failure with open-loop replays, is not a record.
+  nlohmann::json j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
+  j["replay"] = nullptr;
+  EXPECT_THROW(experiment_record_from_json(JsonReader(j, "line")), UserError);
+  j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
+  j["open_loop"][0]["assembled"] = 11;
+  EXPECT_THROW(experiment_record_from_json(JsonReader(j, "line")), UserError);
 }
 
 TEST(ExperimentRecord, TimeoutMeansFailingAtTheTimeLimit) {
   SuiteOptions options;
-  const Instance instance = point_instances(Suite::kSize, {0, "n=3", {3, 1, 20.0, 20.0, "", "", 0.0}}, 0, options).front();
+  const Instance instance = point_instances(Suite::kSize, {0, "n=3", {3, 1, 20.0, 20.0, "", ""}}, 0, options).front();
   GlobalPlan plan;
   plan.failure = "time limit";
   plan.planning_time_s = 30.0004;

@@ -51,7 +51,14 @@ ExperimentRecord record(planner::Suite suite, int point_index, int sample, plann
   options.strategies = {strategy};
   const planner::ParameterPoint point = planner::suite_points(suite)[static_cast<std::size_t>(point_index)];
   const planner::Instance instance = planner::point_instances(suite, point, sample, options).front();
-  return planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), start_in_graph, plan);
+  ExperimentRecord r = planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), start_in_graph, plan);
+  if (plan.success) r.replay = planner::PlanTruth{true, true};
+  return r;
+}
+
+ExperimentRecord with_open_loop(ExperimentRecord r, std::vector<planner::OpenLoopReplays> open_loop) {
+  r.open_loop = std::move(open_loop);
+  return r;
 }
 
 constexpr auto kMinDist = planner::Strategy::kMinDist;
@@ -72,18 +79,17 @@ std::vector<ExperimentRecord> size_records() {
   };
 }
 
-// Reliability: the bases (point 0) of samples 0, 1, 2 succeed, succeed, fail; their starts
-// perturbed by 0.2 r_C (point 3) succeed, fail, succeed: one outcome kept, one success lost,
-// one gained.
+// Reliability, n=8 (point 0): two successes replayed open-loop 10 times at 0.05 and 0.2 r_C
+// (9 + 10 and 5 + 3 assembled), one failure; n=10 (point 1): one success whose replay from its
+// start was not exact.
 std::vector<ExperimentRecord> reliability_records() {
+  ExperimentRecord inexact = record(kReliability, 1, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 9));
+  inexact.replay = planner::PlanTruth{false, true};
   return {
-      record(kReliability, 0, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
-      record(kReliability, 0, 1, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
+      with_open_loop(record(kReliability, 0, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)), {{0.05, 10, 9}, {0.2, 10, 5}}),
+      with_open_loop(record(kReliability, 0, 1, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)), {{0.05, 10, 10}, {0.2, 10, 3}}),
       record(kReliability, 0, 2, kMinDist, failed(1.0, 1, 1, kNoOptions)),
-      record(kReliability, 3, 0, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
-      record(kReliability, 3, 1, kMinDist, failed(1.0, 1, 1, kNoOptions)),
-      record(kReliability, 3, 2, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),
-      record(kReliability, 3, 3, kMinDist, succeeded(1.0, 5.0, 1, 1, 7)),  // no base in the results
+      inexact,
   };
 }
 
@@ -128,14 +134,28 @@ TEST(ReportStatistics, GroupsCountOutcomesApart) {
   EXPECT_DOUBLE_EQ(groups[2].percent(groups[2].start_off_graph), 100.0);
 }
 
-TEST(ReportStatistics, ReliabilityComparesEveryPerturbedStartWithItsBase) {
-  const std::vector<AgreementStatistics> agreement = reliability_agreement(reliability_records());
-  ASSERT_EQ(agreement.size(), 1u);
-  EXPECT_EQ(agreement[0].point.label, "perturbation=0.2");
-  EXPECT_EQ(agreement[0].pairs, 3u);
-  EXPECT_EQ(agreement[0].same_outcome, 1u);
-  EXPECT_EQ(agreement[0].lost, 1u);
-  EXPECT_EQ(agreement[0].gained, 1u);
+TEST(ReportStatistics, OpenLoopReplaysAndPlanReplaysAddUpPerGroup) {
+  const std::vector<GroupStatistics> groups = group_statistics(reliability_records());
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].successes, 2u);
+  EXPECT_EQ(groups[0].replayed_exact, 2u);
+  using Counts = std::pair<std::size_t, std::size_t>;
+  EXPECT_EQ(groups[0].open_loop.at(0.05), Counts(20, 19));
+  EXPECT_EQ(groups[0].open_loop.at(0.2), Counts(20, 8));
+  EXPECT_EQ(groups[1].replayed_exact, 0u);
+  EXPECT_EQ(groups[1].replayed_assembled, 1u);
+  EXPECT_TRUE(groups[1].open_loop.empty());
+}
+
+TEST(ReportStatistics, WilsonIntervalsOfProportions) {
+  // Worked out by hand from the score interval's formula.
+  const auto [low, high] = wilson_interval(19, 20);
+  EXPECT_NEAR(low, 0.763864, 1e-6);
+  EXPECT_NEAR(high, 0.991119, 1e-6);
+  EXPECT_EQ(wilson_interval(0, 10).first, 0.0);
+  EXPECT_NEAR(wilson_interval(0, 10).second, 0.277540, 1e-6);
+  EXPECT_EQ(wilson_interval(10, 10).second, 1.0);
+  EXPECT_EQ(wilson_interval(0, 0), std::make_pair(0.0, 1.0));
 }
 
 TEST(ReportCharts, BarsScaleWithTheirValues) {
@@ -195,18 +215,22 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
   const auto r = testing::run_mmc({"report", results_.string(), (dir_.path() / "reliability.jsonl").string(), "--out", out_.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = testing::file_text(out_ / "report.md");
-  EXPECT_THAT(md, HasSubstr("14 results from"));
+  EXPECT_THAT(md, HasSubstr("11 results from"));
   // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30.
-  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 1.25 | 20 | 5 | 2.5 | 4 |"));
-  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 0.5 | 7 | 4 | 2 | 4 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 1.25 | 20 | 5 | 2.5 | 4 | 3/3 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 0.5 | 7 | 4 | 2 | 4 | 1/1 |"));
   // A start outside the graph is counted in its own column; nothing succeeded, so no cost.
   EXPECT_THAT(md, HasSubstr("start not in graph %"));
-  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | 0.0005 | – | 0 | 0 | – |"));
+  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | 0.0005 | – | 0 | 0 | – | 0/0 |"));
   // Summary: 5 min-dist instances of the size suite, 3 successes, 1 timeout, median time 2 s.
   EXPECT_THAT(md, HasSubstr("| size | min-dist | 5 | 60.0 | 20.0 | 2 | n=6 (0.0) |"));
   EXPECT_THAT(md, HasSubstr("| time limit | 1 | 0 |"));
   EXPECT_THAT(md, HasSubstr(std::string("| ") + kNoOptions + " | 0 | 1 |"));
-  EXPECT_THAT(md, HasSubstr("| perturbation=0.2 | min-dist | 3 | 33.3 | 1 | 1 |"));
+  // Open-loop replays per displacement, with Wilson intervals; n=10 was not replayed open-loop.
+  EXPECT_THAT(md, HasSubstr("| point | strategy | plans | 0.05 r_C: assembled % [95 % CI] | 0.2 r_C: assembled % [95 % CI] |"));
+  EXPECT_THAT(md, HasSubstr("| n=8 | min-dist | 2 | 95.0 [76.4, 99.1] of 20 | 40.0 [21.9, 61.3] of 20 |"));
+  EXPECT_THAT(md, HasSubstr("| n=10 | min-dist | 1 | – | – |"));
+  EXPECT_THAT(md, HasSubstr("| 0/1 |"));  // n=10's plan did not replay exactly
   for (const char* chart : {"size_success.png", "size_time.png", "size_cost.png", "reliability_time.png"}) {
     EXPECT_THAT(md, HasSubstr(std::string("](") + chart + ")"));
     const cv::Mat image = cv::imread((out_ / chart).string());

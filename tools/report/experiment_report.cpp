@@ -154,7 +154,7 @@ std::string groups_table(const SuiteView& view) {
   std::vector<std::string> columns = {"point", "strategy", "instances", "success %", "timeout %"};
   if (off_graph) columns.push_back("start not in graph %");
   for (const char* c : {"other failures %", "time median (s)", "time mean (s)", "time p90 (s)", "CPU median (s)", "cost median",
-                        "n_local median", "n_config median", "stack median"}) {
+                        "n_local median", "n_config median", "stack median", "replayed exactly"}) {
     columns.push_back(c);
   }
   std::string md = header(columns);
@@ -171,6 +171,7 @@ std::string groups_table(const SuiteView& view) {
     cells.push_back(median_text(g->n_local));
     cells.push_back(median_text(g->n_config));
     cells.push_back(median_text(g->plan_stacks));
+    cells.push_back(std::to_string(g->replayed_exact) + "/" + std::to_string(g->successes));
     md += row(cells);
   }
   return md;
@@ -193,16 +194,33 @@ std::string failures_table(const SuiteView& view) {
   return md;
 }
 
-std::string agreement_table(const std::vector<AgreementStatistics>& agreement) {
-  if (agreement.empty()) return "";
-  std::string md =
-      "\nOutcome of each perturbed start against its unperturbed base (same sample and strategy): a reliable "
-      "planner keeps its outcome.\n\n" +
-      header({"point", "strategy", "pairs", "same outcome %", "successes lost", "successes gained"});
-  for (const AgreementStatistics& a : agreement) {
-    md += row({a.point.label, name_of(a.strategy), std::to_string(a.pairs),
-               percent_text(100.0 * static_cast<double>(a.same_outcome) / static_cast<double>(a.pairs)),
-               std::to_string(a.lost), std::to_string(a.gained)});
+// Open-loop replays from moved starts, per displacement: the share that still assembles, with
+// its Wilson 95 % interval.
+std::string open_loop_table(const SuiteView& view) {
+  std::set<double> levels;
+  for (const GroupStatistics* g : view.groups) {
+    for (const auto& [level, counts] : g->open_loop) levels.insert(level);
+  }
+  if (levels.empty()) return "";
+  std::vector<std::string> columns = {"point", "strategy", "plans"};
+  for (const double level : levels) columns.push_back(value_text(level) + " r_C: assembled % [95 % CI]");
+  std::string md = "\nOpen-loop replays: every successful plan played as the coils would play it from its start with "
+                   "every structure moved by up to the given displacement; the share of replays that still hold "
+                   "the target.\n\n" + header(columns, 2);
+  for (const GroupStatistics* g : view.groups) {
+    std::vector<std::string> cells = {g->point.label, name_of(g->strategy), std::to_string(g->successes)};
+    for (const double level : levels) {
+      const auto found = g->open_loop.find(level);
+      if (found == g->open_loop.end() || found->second.first == 0) {
+        cells.push_back("–");
+        continue;
+      }
+      const auto [replays, assembled] = found->second;
+      const auto [low, high] = wilson_interval(assembled, replays);
+      cells.push_back(percent_text(100.0 * static_cast<double>(assembled) / static_cast<double>(replays)) + " [" +
+                      percent_text(100.0 * low) + ", " + percent_text(100.0 * high) + "] of " + std::to_string(replays));
+    }
+    md += row(cells);
   }
   return md;
 }
@@ -265,7 +283,9 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
   }
   md << "\nShares are over all instances of a row. Planning time, n_local (local plans simulated) and n_config "
         "(configurations explored) are over all instances, a timed-out one with the time it took; cost (rad) "
-        "and stack (local plans in the final plan) are over the successful plans. Quantiles interpolate "
+        "and stack (local plans in the final plan) are over the successful plans. \"Replayed exactly\": the "
+        "successful plans whose motions, replayed from the start in one simulated world, end bit for bit "
+        "where the plan says (and so hold the target). Quantiles interpolate "
         "linearly between order statistics. Boxes span the quartiles with the median marked; whiskers reach "
         "the furthest points within 1.5 interquartile ranges; rings are the points beyond.\n";
   if (results.records.empty()) {
@@ -279,7 +299,7 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
        << charts(view, dir) << "\n"
        << groups_table(view) << "\nFailures by reason:\n\n"
        << failures_table(view);
-    if (view.suite == planner::Suite::kReliability) md << agreement_table(reliability_agreement(results.records));
+    md << open_loop_table(view);
   }
   const std::filesystem::path report = dir / "report.md";
   write_text_file(report, md.str());

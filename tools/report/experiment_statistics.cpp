@@ -14,11 +14,6 @@ using planner::ExperimentRecord;
 // Groups sort by suite, point and strategy, in the order of the enums and of the suite's points.
 auto group_key(const ExperimentRecord& r) { return std::tuple(r.instance.suite, r.instance.point.index, r.instance.strategy); }
 
-// The base instance a reliability record was perturbed from: everything but the point.
-auto base_key(const ExperimentRecord& r) {
-  return std::tuple(r.instance.sample, r.instance.base_seed, r.instance.allow_contacts, r.instance.strategy);
-}
-
 }  // namespace
 
 double quantile(std::vector<double> values, double q) {
@@ -54,6 +49,13 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
       ++g.successes;
       g.costs.push_back(r.cost);
       g.plan_stacks.push_back(r.n_plan_stack);
+      g.replayed_exact += r.replay && r.replay->exact;
+      g.replayed_assembled += r.replay && r.replay->assembled;
+      for (const planner::OpenLoopReplays& o : r.open_loop) {
+        auto& [replays, assembled] = g.open_loop[o.perturbation_rc];
+        replays += static_cast<std::size_t>(o.replays);
+        assembled += static_cast<std::size_t>(o.assembled);
+      }
       continue;
     }
     ++g.failures[r.failure];
@@ -70,29 +72,14 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
   return result;
 }
 
-std::vector<AgreementStatistics> reliability_agreement(const std::vector<ExperimentRecord>& records) {
-  const auto perturbed = [](const ExperimentRecord& r) { return r.instance.point.parameters.perturbation > 0.0; };
-  const auto reliability = [](const ExperimentRecord& r) { return r.instance.suite == planner::Suite::kReliability; };
-  std::map<decltype(base_key(records.front())), bool> base_success;
-  for (const ExperimentRecord& r : records) {
-    if (reliability(r) && !perturbed(r)) base_success.emplace(base_key(r), r.success);
-  }
-  std::map<decltype(group_key(records.front())), AgreementStatistics> groups;
-  for (const ExperimentRecord& r : records) {
-    if (!reliability(r) || !perturbed(r)) continue;
-    const auto base = base_success.find(base_key(r));
-    if (base == base_success.end()) continue;
-    AgreementStatistics& a = groups[group_key(r)];
-    a.point = r.instance.point;
-    a.strategy = r.instance.strategy;
-    ++a.pairs;
-    a.same_outcome += base->second == r.success;
-    a.lost += base->second && !r.success;
-    a.gained += !base->second && r.success;
-  }
-  std::vector<AgreementStatistics> result;
-  for (auto& [key, a] : groups) result.push_back(a);
-  return result;
+std::pair<double, double> wilson_interval(std::size_t successes, std::size_t trials, double z) {
+  if (trials == 0) return {0.0, 1.0};
+  const double n = static_cast<double>(trials);
+  const double p = static_cast<double>(successes) / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 }  // namespace mmc::tools

@@ -42,6 +42,10 @@ struct GroupStatistics {
   std::vector<double> n_config;        // every instance
   std::vector<double> plan_stacks;     // successes
   double time_limit = 0.0;             // the largest timeout_s of the group
+  std::size_t replayed_exact = 0;      // successes whose replay ended where the plan says
+  std::size_t replayed_assembled = 0;  // successes whose replay holds the target
+  /// Open-loop replays from moved starts, by displacement (r_C): (replays, assembled).
+  std::map<double, std::pair<std::size_t, std::size_t>> open_loop;
 
   double percent(std::size_t count) const { return 100.0 * static_cast<double>(count) / static_cast<double>(instances); }
 };
@@ -50,18 +54,8 @@ struct GroupStatistics {
 /// planner::Suite), point index and strategy (in the order of planner::Strategy).
 std::vector<GroupStatistics> group_statistics(const std::vector<planner::ExperimentRecord>& records);
 
-/// Reliability: how perturbed starts fare against the unperturbed start of the same base
-/// instance (same sample, seed, strategy and start rule) in the reliability suite.
-struct AgreementStatistics {
-  planner::ParameterPoint point;
-  planner::Strategy strategy = planner::Strategy::kMinDist;
-  std::size_t pairs = 0;          // perturbed instances whose unperturbed base is in the results
-  std::size_t same_outcome = 0;   // both succeeded or both failed
-  std::size_t lost = 0;           // the base succeeded, the perturbed start failed
-  std::size_t gained = 0;         // the base failed, the perturbed start succeeded
-};
-
-/// For every perturbed point and strategy of the reliability suite, ordered like group_statistics.
-std::vector<AgreementStatistics> reliability_agreement(const std::vector<planner::ExperimentRecord>& records);
+/// The Wilson score interval of a proportion of `successes` in `trials` at confidence z
+/// (1.96: 95 %), as fractions; [0, 1] for no trials.
+std::pair<double, double> wilson_interval(std::size_t successes, std::size_t trials, double z = 1.96);
 
 }  // namespace mmc::tools
