@@ -50,7 +50,8 @@ nlohmann::json to_json(const LocalPlan& plan, const Configuration& start) {
           {"final", mmc::to_json(plan.final_state)}};
 }
 
-nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strategy strategy) {
+nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strategy strategy,
+                       const std::vector<RobustnessCheck>& open_loop) {
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : plan.steps) {
     const LocalRequest& r = s.option.request;
@@ -82,6 +83,11 @@ nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strat
                       {"local_plans", steps},
                       {"final", mmc::to_json(plan.final_state)}};
   if (!plan.settle.empty()) j["settled"] = mmc::to_json(plan.settled_state);
+  nlohmann::json replays = nlohmann::json::array();
+  for (const RobustnessCheck& c : open_loop) {
+    replays.push_back({{"perturbation_rc", c.perturbation / start.cube_radius}, {"replays", c.replays}, {"assembled", c.assembled}});
+  }
+  j["open_loop"] = replays;
   return j;
 }
 
@@ -91,7 +97,7 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
     in.expect_keys({"success", "failure", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
                     "n_config", "n_plan_stack", "tcsa", "local_outcomes", "start", "settle", "motions",
                     "local_plans", "final"},
-                   {"settled"});
+                   {"settled", "open_loop"});
     file.is_plan = true;
     file.start = configuration_from_json(in.at("start"));
     const std::vector<Motion> settle = read_motion_list(in.at("settle"));

@@ -6,7 +6,7 @@
 //    "n_config", "n_plan_stack", "tcsa": {"nodes", "edges"}, "local_outcomes",
 //    "start", "settle": [motions], "settled", "motions",
 //    "local_plans": [{"connection", "outcome", "motions", "cost", "planning_time_s", "final"}],
-//    "final"}
+//    "final", "open_loop": [{"perturbation_rc", "replays", "assembled"}]}
 // A local plan file has "success", "failure", "cost", "planning_time_s", "sim_steps",
 // "sim_steps_total", "variants", "distance_walked", "slide_in", "toward", "start", "motions",
 // "final". Both carry their start, so a plan replays without anything else; configurations
@@ -23,11 +23,15 @@
 #include "planner/global_planner.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/plan_replay.hpp"
+#include "planner/plan_robustness.hpp"
 
 namespace mmc::planner {
 
 nlohmann::json to_json(const LocalPlan& plan, const Configuration& start);
-nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strategy strategy);
+/// `open_loop`: the plan's open-loop replays from moved starts (planner/plan_robustness.hpp),
+/// when measured.
+nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strategy strategy,
+                       const std::vector<RobustnessCheck>& open_loop = {});
 
 /// What a motions, local plan or global plan file says is to be played.
 struct ReplayableFile {

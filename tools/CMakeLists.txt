@@ -72,6 +72,7 @@ add_executable(mmc
   mmc/record_command.cpp
   mmc/recording.cpp
   mmc/render_command.cpp
+  mmc/robustness_options.cpp
   mmc/replay_command.cpp
   mmc/experiment_command.cpp
   mmc/report_command.cpp

@@ -13,22 +13,12 @@
 #include "tools/cli/arg_parser.hpp"
 #include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
+#include "tools/mmc/robustness_options.hpp"
 
 namespace mmc::tools {
 namespace {
 
 constexpr std::string_view kShardPlaceholder = "{shard}";
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', begin), text.size());
-    items.push_back(text.substr(begin, comma - begin));
-    begin = comma + 1;
-  }
-  return items;
-}
 
 std::vector<planner::Strategy> strategies_of(const std::string& text) {
   std::vector<planner::Strategy> strategies;
@@ -40,19 +30,6 @@ std::vector<planner::Strategy> strategies_of(const std::string& text) {
     strategies.push_back(*s);
   }
   return strategies;
-}
-
-std::vector<double> displacements_of(const std::string& text) {
-  std::vector<double> values;
-  for (const std::string& item : split_list(text)) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !(v > 0.0) || v > 5.0) {
-      throw cli::UsageError("--open-loop: \"" + item + "\" is not a displacement in r_C from 0 (excluded) to 5");
-    }
-    values.push_back(v);
-  }
-  return values;
 }
 
 std::optional<std::string> environment_variable(const std::string& name) {
@@ -102,13 +79,9 @@ int run_experiment(const Args& args) {
   p.add_flag("--contacts", "let cubes start side by side, as on the real table (default: every cube alone)");
   p.add_option("--out", "FILE.jsonl", "results file, appended to; {shard} becomes .shard-I-of-N on a shard and "
                                        "nothing otherwise (default: SUITE{shard}.jsonl, e.g. size.jsonl)");
-  p.add_option("--replays", "N", "replay every successful plan open-loop N times from its start moved by up to each "
-                                 "--open-loop displacement (default: 10 in the reliability suite, 0 otherwise)");
-  p.add_option("--open-loop", "LIST", "displacements of those replays, r_C (default: 0.01,0.05,0.2,0.5 in the "
-                                      "reliability suite, 0.05,0.2 otherwise)");
-  p.add_option("--robust-replays", "N", "the planner keeps a local plan only if it holds from N moved copies of its "
-                                        "start (0: no check)", "4");
-  p.add_option("--robust-perturbation", "RC", "how far those copies are moved, r_C", "0.1");
+  add_robustness_options(p);
+  add_open_loop_options(p, "default: 10 replays at 0.01,0.05,0.2,0.5 in the reliability suite, none otherwise; with "
+                           "--replays, 0.05,0.2");
   p.add_flag("--dry-run", "print the points and instance counts, plan nothing");
   std::string epilog = "Suites:\n";
   for (const planner::Suite suite : planner::kAllSuites) {
@@ -141,21 +114,12 @@ int run_experiment(const Args& args) {
   const long long jobs = p.get_int("--jobs");
   if (jobs < 1 || jobs > 1024) throw cli::UsageError("--jobs must be between 1 and 1024");
   run.jobs = static_cast<int>(jobs);
+  run.planning.robustness = robustness_options(p);
+  // Open-loop replays: on by default in the reliability suite, whose question they answer.
   const bool reliability = *suite == planner::Suite::kReliability;
-  const long long replays = p.has("--replays") ? p.get_int("--replays") : (reliability ? 10 : 0);
-  if (replays < 0 || replays > 10000) throw cli::UsageError("--replays must be between 0 and 10000");
-  run.planning.open_loop_replays = static_cast<int>(replays);
-  if (replays > 0) {
-    run.planning.open_loop_perturbations_rc =
-        displacements_of(p.has("--open-loop") ? p.get("--open-loop") : reliability ? "0.01,0.05,0.2,0.5" : "0.05,0.2");
-  }
-  const long long robust_replays = p.get_int("--robust-replays");
-  if (robust_replays < 0 || robust_replays > 1000) throw cli::UsageError("--robust-replays must be between 0 and 1000");
-  run.planning.robustness.replays = static_cast<int>(robust_replays);
-  run.planning.robustness.perturbation_rc = p.get_double("--robust-perturbation");
-  if (!(run.planning.robustness.perturbation_rc > 0.0) || run.planning.robustness.perturbation_rc > 5.0) {
-    throw cli::UsageError("--robust-perturbation must be a displacement in r_C from 0 (excluded) to 5");
-  }
+  const OpenLoopRequest open_loop = open_loop_request(p, reliability ? 10 : 0, reliability ? "0.01,0.05,0.2,0.5" : "0.05,0.2");
+  run.planning.open_loop_replays = open_loop.replays;
+  run.planning.open_loop_perturbations_rc = open_loop.perturbations_rc;
   const planner::Shard shard = p.has("--shard") ? planner::parse_shard(p.get("--shard"))
                                                 : planner::shard_from_slurm(environment_variable).value_or(planner::Shard{});
   const std::string out = output_path(p.has("--out") ? p.get("--out") : suite_name + "{shard}.jsonl", shard);

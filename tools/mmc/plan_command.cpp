@@ -10,11 +10,13 @@
 
 #include "core/json_io.hpp"
 #include "planner/global_planner.hpp"
-#include "planner/plan_json.hpp"
 #include "planner/instance_generators.hpp"
+#include "planner/plan_json.hpp"
+#include "planner/plan_robustness.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
+#include "tools/mmc/robustness_options.hpp"
 #include "tools/mmc/recording.hpp"
 
 namespace mmc::tools {
@@ -32,7 +34,9 @@ int run_plan(const Args& args) {
   p.add_option("--timeout", "S", "planning time limit, wall-clock seconds", "600");
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--local-options", "LOCAL.json", "local planner options");
-  p.add_option("--out", "PLAN.json", "write the plan result (ARCHITECTURE §4)");
+  add_robustness_options(p);
+  add_open_loop_options(p, "default: 10 replays at 0.05,0.2");
+  p.add_option("--out", "PLAN.json", "write the plan result (docs/formats.md)");
   add_media_options(p, "video of the whole assembly", "8");
   p.add_flag("--verbose", "print every local plan the search tries (on stderr)");
   p.add_flag("--quiet", "print nothing but errors");
@@ -64,6 +68,8 @@ int run_plan(const Args& args) {
   options.timeout_s = p.get_double("--timeout");
   if (!(options.timeout_s > 0.0)) throw cli::UsageError("mmc plan: --timeout must be positive");
   if (p.has("--local-options")) options.local = planner::read_local_planner_options_file(p.get("--local-options"));
+  options.robustness = robustness_options(p);
+  const OpenLoopRequest open_loop = open_loop_request(p, 10, "0.05,0.2");
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
   const MediaRequest media = media_request(p);
   const bool quiet = p.flag("--quiet");
@@ -85,8 +91,16 @@ int run_plan(const Args& args) {
   };
 
   const planner::GlobalPlan plan = planner::plan_global(start, target.shape, options, params);
+  std::vector<planner::RobustnessCheck> replays;
+  if (plan.success) {
+    for (std::size_t k = 0; k < open_loop.perturbations_rc.size(); ++k) {
+      if (progress) progress->show("open-loop replays " + std::to_string(k + 1) + "/" + std::to_string(open_loop.perturbations_rc.size()));
+      replays.push_back(planner::check_robustness(start, plan.motions, target.shape, open_loop.perturbations_rc[k] * start.cube_radius,
+                                                  open_loop.replays, 1 + k, params, options.jobs));
+    }
+  }
   progress.reset();
-  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start, options.strategy));
+  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start, options.strategy, replays));
   const std::string title = target.name.empty() ? p.get("--target") : target.name;
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
   if (media.video) {
@@ -100,6 +114,10 @@ int run_plan(const Args& args) {
     std::printf("%s  %zu cubes  planning %.2f s  cost %.1f rad  n_local %d  n_config %d  stack %zu\n",
                 plan.success ? "success" : ("failure: " + plan.failure).c_str(), start.cubes.size(), plan.planning_time_s,
                 plan.cost, plan.n_local, plan.n_config, plan.steps.size());
+    for (const planner::RobustnessCheck& c : replays) {
+      std::printf("open loop from starts moved by up to %.2f r_C: %d of %d replays assemble\n", c.perturbation / start.cube_radius,
+                  c.assembled, c.replays);
+    }
   }
   return plan.success ? cli::kExitOk : cli::kExitFailure;
 }
