@@ -13,6 +13,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
+#include <mmc/sim_truth_t.hpp>
 
 #include "core/structures.hpp"
 #include "tests/lab/test_lab.hpp"
@@ -136,16 +137,23 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
     plan.num_motions = 2;
     put(1350000, "MMC_PLAN", plan);
     put(1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
+    sim_truth_t truth{};
+    truth.state = lcm_bridge::to_lcm(c, find_structures(c), {11, 11});
+    put(1450000, "MMC_SIM_TRUTH", truth);
     const std::uint8_t junk[3] = {1, 2, 3};
     log.write(1500000, "MMC_PLAN", junk, sizeof junk);
   }
   const lcm_log::LogSummary s = lcm_log::summarize_log(path);
-  EXPECT_EQ(s.events, 14);
+  EXPECT_EQ(s.events, 15);
   EXPECT_NEAR(s.duration_s(), 1.0, 1e-9);
-  ASSERT_EQ(s.channels.size(), 3u);
-  EXPECT_EQ(s.channels[2].channel, "MMC_STATE");
-  EXPECT_EQ(s.channels[2].messages, 11);
-  EXPECT_NEAR(s.channels[2].rate_hz(), 10.0, 1e-9);
+  ASSERT_EQ(s.channels.size(), 4u);
+  EXPECT_EQ(s.channels[3].channel, "MMC_STATE");
+  EXPECT_EQ(s.channels[3].messages, 11);
+  EXPECT_NEAR(s.channels[3].rate_hz(), 10.0, 1e-9);
+  // The true table's last structures: the two cubes joined.
+  ASSERT_TRUE(s.last_truth.has_value());
+  EXPECT_EQ(s.truths, 1);
+  EXPECT_EQ(s.last_truth->total(), 1);
   ASSERT_EQ(s.plans.size(), 1u);
   EXPECT_EQ(s.plans[0].motions, 2);
   EXPECT_DOUBLE_EQ(s.plans[0].cost, 12.5);
@@ -159,6 +167,7 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
   lcm_log::print_summary(text, s);
   EXPECT_NE(text.str().find("MMC_STATE                      11    10.0 Hz"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("success, cost 12.5 rad, 2 motions"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("true table (MMC_SIM_TRUTH): 1 states, the last: 1x["), std::string::npos) << text.str();
 }
 
 // Exit codes of the namespaced body.

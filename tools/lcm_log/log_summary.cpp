@@ -7,6 +7,7 @@
 #include <mmc/coil_status_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
+#include <mmc/sim_truth_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 
 #include "tools/lcm_bridge/convert.hpp"
@@ -43,6 +44,7 @@ class Summarizer {
     c.bytes += static_cast<std::int64_t>(e.data.size());
     if (e.channel == "MMC_PLAN") on_plan(e);
     if (e.channel == "MMC_STATE") on_state(e);
+    if (e.channel == "MMC_SIM_TRUTH") on_truth(e);
     if (e.channel == "MMC_HEARTBEAT") on_heartbeat(e);
     if (e.channel == "MMC_COIL_STATUS") on_coil_status(e);
   }
@@ -76,6 +78,17 @@ class Summarizer {
     std::vector<StateChange>& changes = summary_.state_changes;
     if (!changes.empty() && changes.back().cubes == m->num_cubes && changes.back().shapes == shapes) return;
     changes.push_back({since_start(e), m->seq, m->num_cubes, std::move(shapes)});
+  }
+
+  void on_truth(const LogEvent& e) {
+    const auto m = decode<sim_truth_t>(e);
+    if (!m) return count_undecodable();
+    try {
+      summary_.last_truth = lcm_bridge::shapes_from_lcm(m->state);
+      ++summary_.truths;
+    } catch (const std::invalid_argument&) {
+      count_undecodable();
+    }
   }
 
   void on_heartbeat(const LogEvent& e) {
@@ -145,6 +158,9 @@ void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_chang
   if (n > max_changes) {
     out << "  ... " << n - max_changes << " more ...\n";
     for (std::size_t k = n - (max_changes - head); k < n; ++k) print_change(out, s.state_changes[k]);
+  }
+  if (s.last_truth) {
+    out << "\ntrue table (MMC_SIM_TRUTH): " << s.truths << " states, the last: " << s.last_truth->to_string() << "\n";
   }
   if (!s.nodes.empty()) {
     out << "\nnodes (last MMC_HEARTBEAT)\n";

@@ -1,8 +1,9 @@
 #pragma once
 // What happened in a recorded lab run, from its event log (`mmc log-summary`): messages, bytes
 // and rates per channel; every plan on MMC_PLAN; how the tracked workspace on MMC_STATE changed
-// (each change of its structures or of the cubes tracked); the last word of each node's
-// heartbeat; the last coil currents measured.
+// (each change of its structures or of the cubes tracked); the structures of the true table at
+// the end (MMC_SIM_TRUTH, a simulated table only: how a run is judged); the last word of each
+// node's heartbeat; the last coil currents measured.
 
 #include <cstdint>
 #include <filesystem>
@@ -60,6 +61,8 @@ struct LogSummary {
   std::vector<PlanRecord> plans;
   std::vector<StateChange> state_changes;  // the first state, then every change
   std::int64_t states = 0;
+  std::optional<PolyominoMultiset> last_truth;  // the true table's structures in its last MMC_SIM_TRUTH
+  std::int64_t truths = 0;
   std::map<std::string, HeartbeatRecord> nodes;  // by node name, the last heartbeat
   std::optional<std::vector<double>> last_coil_currents;  // A, measured
   std::int64_t undecodable = 0;  // MMC_* messages that did not decode as their type
