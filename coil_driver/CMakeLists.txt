@@ -1,4 +1,4 @@
-# mmc_coil_driver: field commands to safe coil currents, and the firmware link (ARCHITECTURE §8).
+# mmc_coil_driver: field commands to safe coil currents, and the firmware link (docs/architecture.md, "The lab").
 # Plain C++ with Eigen and POSIX terminals; no LCM (the node in tools/coil_node/ knows LCM).
 add_library(mmc_coil_driver
   byte_stream.cpp

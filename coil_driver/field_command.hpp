@@ -2,7 +2,7 @@
 // Field commands: what the planner asks for — azimuth, elevation, magnitude — and the field
 // vector that means.
 //
-// Direction convention (ARCHITECTURE §3). Every cube turns its north face along the field, so
+// Direction convention (docs/architecture.md, "Frames and conventions"). Every cube turns its north face along the field, so
 // the in-plane direction of azimuth φ is n̂(φ) = face_direction(Face::kNorth, φ) =
 // (−sin φ, cos φ): φ = 0 points the field (and every cube's north face) to world +y. z is up.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The field model of the coil system: B = M·I + b₀ (ARCHITECTURE §8).
+// The field model of the coil system: B = M·I + b₀ (docs/architecture.md, "The lab").
 //
 // M is the 3×3 actuation matrix in tesla per ampere (column k: the field of one ampere in
 // channel k) and b₀ the field with every coil off (the earth's field, remanence), in tesla.

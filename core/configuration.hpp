@@ -1,5 +1,5 @@
 #pragma once
-// A workspace state: the walled table, the field, and every cube's pose (ARCHITECTURE §4).
+// A workspace state: the walled table, the field, and every cube's pose (docs/formats.md).
 //
 // Cube order is identity: the i-th cube of any configuration a tool writes is the i-th cube of
 // the configuration it read. Connections are derived from poses (core/structures.hpp), never

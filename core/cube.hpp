@@ -1,5 +1,5 @@
 #pragma once
-// Cubes, their faces and magnets (ARCHITECTURE §3).
+// Cubes, their faces and magnets (docs/architecture.md, "Frames and conventions").
 //
 // A cube has a magnet in each of its four side faces. The north face shows a north pole and
 // the south face a south pole; east and west show north on a red cube and south on a blue one.

@@ -12,7 +12,7 @@
 // interpolation, and expanding motions one at a time gives the very samples that expanding them
 // together gives: a plan replays exactly however its motions are grouped.
 //
-// A pivot-walking cycle with angle α is, from neutral (ARCHITECTURE §3): south-up, turn −α/2;
+// A pivot-walking cycle with angle α is, from neutral (docs/architecture.md, "Frames and conventions"): south-up, turn −α/2;
 // north-up, turn +α; south-up, turn −α/2; neutral. Its azimuth ends where it started.
 
 #include <cstddef>

@@ -2,7 +2,7 @@
 // Plane geometry of the workspace: vectors, SE(2) poses and angles.
 //
 // All quantities are SI (metres, radians). Angles are counter-clockwise, world frame x east,
-// y north (ARCHITECTURE §3).
+// y north (docs/architecture.md, "Frames and conventions").
 
 #include <Eigen/Core>
 

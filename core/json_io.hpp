@@ -1,5 +1,5 @@
 #pragma once
-// JSON forms of targets, configurations and motions, exactly as ARCHITECTURE §4 fixes them.
+// JSON forms of targets, configurations and motions, exactly as docs/formats.md fixes them.
 //
 // Readers validate everything (unknown or missing keys, wrong types, unknown cube types,
 // non-finite numbers, overlapping cells, disconnected targets, cubes outside the walls) and

@@ -1,5 +1,5 @@
 #pragma once
-// Motions of the global field and their cost (ARCHITECTURE §3, §4).
+// Motions of the global field and their cost (docs/architecture.md, "Frames and conventions"; docs/formats.md, "Motions").
 //
 // A plan is a list of motions. Each motion acts on every structure at once: a rotation turns
 // the in-plane field (and with it every structure about its centre of mass), a pivot walk

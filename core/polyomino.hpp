@@ -1,5 +1,5 @@
 #pragma once
-// Polyominoes of red and blue cubes on the integer grid (ARCHITECTURE §3).
+// Polyominoes of red and blue cubes on the integer grid (docs/architecture.md, "Frames and conventions").
 //
 // A Polyomino is a value: a set of typed cells, always kept in canonical form (translated so
 // that the smallest x and the smallest y are 0, cells sorted). Polyominoes are *fixed*: two are

@@ -1,5 +1,5 @@
 #pragma once
-// Choosing the rotation that lines two structures up for a join (ARCHITECTURE §6, step 2).
+// Choosing the rotation that lines two structures up for a join (docs/architecture.md, "Local planner").
 //
 // A rotation by β turns every structure about its own centre of mass, so it moves the two
 // connection cubes relative to each other. The best β points the vector from cube A to an aim

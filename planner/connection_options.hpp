@@ -1,6 +1,6 @@
 #pragma once
-// What can be joined next in a workspace, and in which order to try it (ARCHITECTURE §6,
-// global planner step 3).
+// What can be joined next in a workspace, and in which order to try it (docs/architecture.md,
+// "Global planner").
 //
 // For each assembly edge of the workspace's node in the TCSA graph — "join part P and part Q
 // along this cut" — every pair of distinct physical structures shaped P and Q is an option,

@@ -1,5 +1,5 @@
 #pragma once
-// The experiment suites (ARCHITECTURE §7) as lists of planning instances.
+// The experiment suites (docs/architecture.md, "Experiments") as lists of planning instances.
 //
 // A suite is a list of parameter points; an instance is one point × one sample × one strategy,
 // with its target and start configuration drawn from seeds that depend only on the base seed,

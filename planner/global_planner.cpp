@@ -33,6 +33,7 @@ struct Frame {
   int rejections_in_a_row = 0;
   std::optional<PlanStep> arrival;         // the local plan that led here (none for the start)
   std::map<std::size_t, Candidate> ready;  // options after `next`, planned ahead
+  std::vector<PlanStep> fragile;           // plans to build on when no robust one is left
 };
 
 // Where the plan stands after a local plan: success, or a clean failure that still moved the
@@ -129,7 +130,18 @@ class GlobalSearch {
       const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
                             top.rejections_in_a_row >= options_.dead_end_rejections;
       if (top.next >= top.options.size() || dead_end) {
-        stack_.pop_back();
+        if (top.fragile.empty()) {
+          stack_.pop_back();
+          continue;
+        }
+        // Robustness is a preference: with no robust plan left here, the first fragile one.
+        PlanStep step = std::move(top.fragile.front());
+        top.fragile.erase(top.fragile.begin());
+        top.next = top.options.size();
+        ++result_.local_outcomes["fragile, kept for want of a robust one"];
+        const TcsaNodeId reached = *node_of(step.plan.final_state);
+        Configuration next = step.plan.final_state;
+        push(std::move(next), reached, std::move(step));
         continue;
       }
       if (!top.ready.contains(top.next)) plan_ahead(top);
@@ -145,6 +157,7 @@ class GlobalSearch {
       if (options_.on_local_plan) {
         options_.on_local_plan({stack_.size() - 1, top.next - 1, top.options.size(), &option, &c.plan, c.keep});
       }
+      if (c.fragile) top.fragile.push_back(PlanStep{option, std::move(c.plan)});
       if (!c.keep) continue;
       Configuration next = c.plan.final_state;
       push(std::move(next), *c.reached, PlanStep{option, std::move(c.plan)});
@@ -160,7 +173,7 @@ class GlobalSearch {
   void push(Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params_.connection);
     std::vector<ConnectionOption> choices = connection_options(graph_, node, config, structures, options_.strategy);
-    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}});
+    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}, {}});
     ++result_.n_config;
   }
 

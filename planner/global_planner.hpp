@@ -1,6 +1,6 @@
 #pragma once
 // The global planner: assemble a target polyomino from whatever the workspace holds
-// (ARCHITECTURE §6, global planner).
+// (docs/architecture.md, "Global planner").
 //
 // Depth-first search over physical configurations, guided by the target's two-cut
 // sub-assembly graph: at each configuration the connection options are tried in strategy
@@ -51,7 +51,9 @@ struct SearchEvent {
 /// (the same cubes in the same shapes) as the plan itself and with no cube farther than
 /// `max_deviation_rc` from its place in the plan — a plan that turns a small error into a large
 /// one leaves the next joins to chance; otherwise it counts as "fragile" and the next option is
-/// tried.
+/// tried. Robustness is a preference, not a condition: when a configuration has no robust
+/// option left, the search builds on its first fragile one before giving it up ("fragile, kept
+/// for want of a robust one").
 struct RobustnessOptions {
   int replays = 4;                // 0: keep plans without checking
   double perturbation_rc = 0.1;   // r_C

@@ -1,5 +1,5 @@
 #pragma once
-// Random planning instances (ARCHITECTURE §7): target polyominoes grown from a seed, and initial
+// Random planning instances (docs/architecture.md, "Experiments"): target polyominoes grown from a seed, and initial
 // workspace configurations holding a target's cubes.
 //
 // Both are seeded and bit-deterministic: the same arguments and seed give the same result on
@@ -15,7 +15,7 @@
 namespace mmc::planner {
 
 /// Cube radius r_C used when none is given: 0.5 mm, a cube of 1 mm edge (the millimetre-scale
-/// cubes of ARCHITECTURE §1). Workspace sizes given in r_C (`--workspace 50x50`) scale with it.
+/// cubes of docs/architecture.md). Workspace sizes given in r_C (`--workspace 50x50`) scale with it.
 inline constexpr double kDefaultCubeRadius = 0.5e-3;
 
 /// A random valid, connected target of `cubes` cubes of which `red` are red, grown cell by cell

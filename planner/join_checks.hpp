@@ -1,5 +1,5 @@
 #pragma once
-// Grid checks of a requested join, made before any simulation (ARCHITECTURE §6, step 1).
+// Grid checks of a requested join, made before any simulation (docs/architecture.md, "Local planner").
 //
 // Joining face `face_a` of structure A to face `face_b` of structure B can be impossible on
 // the grid alone: the faces are taken or do not face each other, the joined shapes would

@@ -1,6 +1,6 @@
 #pragma once
 // The local planner: join a chosen face of one structure to a chosen face of another
-// ("Align–Walk–Realign", ARCHITECTURE §6).
+// ("Align–Walk–Realign", docs/architecture.md, "Planning").
 //
 // Grid checks come first and fail without simulating (planner/join_checks.hpp). Then each
 // variant — walking toward or away from B (walls stop one structure and let the other catch

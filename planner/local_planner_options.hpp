@@ -1,5 +1,5 @@
 #pragma once
-// Every constant of the local planner, with its unit and default (ARCHITECTURE §6).
+// Every constant of the local planner, with its unit and default (docs/architecture.md, "Planning").
 // Lengths are in cube radii r_C, angles in radians, times in seconds.
 
 #include <filesystem>

@@ -113,11 +113,15 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
       const std::string label = step_label(read_connection(step.at("connection")), k, steps.size());
       file.segments.push_back({label, read_motion_list(step.at("motions")), configuration_from_json(step.at("final"))});
     }
-    // The whole list must be the segments' motions in order: one plan, not two.
+    // A successful plan's list is its segments' motions in order: one plan, not two. A failed
+    // plan has none (its settling wait stays a segment of its own).
     std::vector<Motion> joined;
-    for (const PlanSegment& s : file.segments) joined.insert(joined.end(), s.motions.begin(), s.motions.end());
+    if (in.at("success").boolean()) {
+      for (const PlanSegment& s : file.segments) joined.insert(joined.end(), s.motions.begin(), s.motions.end());
+    }
     if (read_motion_list(in.at("motions")) != joined) {
-      in.at("motions").fail("the plan's motions are not its settling wait and local plans in order");
+      in.at("motions").fail(joined.empty() ? "a failed plan has no motions"
+                                           : "the plan's motions are not its settling wait and local plans in order");
     }
     return file;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The named target shapes of the shapes suite (ARCHITECTURE §7).
+// The named target shapes of the shapes suite (docs/architecture.md, "Experiments").
 //
 // Rectangles are named "HxW", height × width in cubes: the suite uses 3x3, 5x2, 2x5, 10x1 (a
 // column ten cubes tall) and 1x10 (a row ten cubes wide), and any other size is accepted too. The

@@ -1,5 +1,5 @@
 #pragma once
-// The two-cut sub-assembly (TCSA) graph of a target (ARCHITECTURE §6, global planner step 2).
+// The two-cut sub-assembly (TCSA) graph of a target (docs/architecture.md, "Global planner").
 //
 // Nodes are multisets of polyominoes (by canonical form, with counts) that a workspace may hold
 // on the way to the target. The graph is built breadth first from the node {target}: every

@@ -1,5 +1,5 @@
 #pragma once
-// Monotone two-cuts of a polyomino (ARCHITECTURE §6, global planner step 1).
+// Monotone two-cuts of a polyomino (docs/architecture.md, "Global planner").
 //
 // What a cut is. Cell (x, y) is the unit square [x, x+1] × [y, y+1] of the plane; its four faces
 // are the sides of that square, and two neighbouring cells touch along one unit edge (a *face

@@ -1,7 +1,7 @@
 #pragma once
 // An ideal pinhole camera above the table, for synthetic overhead camera frames.
 //
-// World frame as in ARCHITECTURE §3 (x east, y north, origin at the lower-left inner corner of
+// World frame as in docs/architecture.md, "Frames and conventions" (x east, y north, origin at the lower-left inner corner of
 // the walls) with z up out of the table, in metres. The camera frame is OpenCV's: x to the right
 // of the image, y down, z along the optical axis. Pixel coordinates are OpenCV's too: the centre
 // of the top-left pixel is (0, 0), so pixel (u, v) covers [u − ½, u + ½] × [v − ½, v + ½].

@@ -1,5 +1,5 @@
 #pragma once
-// The point-dipole magnets of the cubes and the forces between them (ARCHITECTURE §5).
+// The point-dipole magnets of the cubes and the forces between them (docs/architecture.md, "Physics model").
 //
 // Internal units (sim/sim_params.hpp): lengths in r_C. Moments are unit vectors; the strength
 // μ of MagnetParams carries the magnitude.

@@ -1,9 +1,9 @@
 #pragma once
-// Every constant of the cube simulator, with its unit and default (ARCHITECTURE §5).
+// Every constant of the cube simulator, with its unit and default (docs/architecture.md, "Physics model").
 //
 // Inside the simulator lengths are in cube radii r_C, masses in cube masses and time in
 // seconds: Box2D works best with bodies of size ~1, and the model's constants then do not
-// depend on the physical cube size. sim/units.hpp converts to SI at the boundary. The defaults
+// depend on the physical cube size; sim/simulator.cpp converts to SI at the boundary. The defaults
 // were chosen against the behaviour checks of tests/sim/ (see the notes on each); a lab
 // calibrates them against its own cubes with `mmc simulate --params sim.json`.
 

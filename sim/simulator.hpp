@@ -1,5 +1,5 @@
 #pragma once
-// The cube simulator: a Box2D world of magnetic cubes on a walled table (ARCHITECTURE §5).
+// The cube simulator: a Box2D world of magnetic cubes on a walled table (docs/architecture.md, "Physics model").
 //
 // A Simulator is loaded from a configuration (a snapshot) and stepped at a fixed time step
 // under the field the caller sets. Each step applies the magnet forces between nearby cubes,

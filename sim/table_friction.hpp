@@ -1,7 +1,7 @@
 #pragma once
 // Friction of the cubes with the table, and the implicit velocity update that applies it.
 //
-// The table is a 2-D world, so pivoting is made by *where* friction acts (ARCHITECTURE §5):
+// The table is a 2-D world, so pivoting is made by *where* friction acts (docs/architecture.md, "Physics model"):
 // at cube centres when the field is in the plane; at the pivot edge of the northern-most (or
 // southern-most) row when a pole is lifted. Friction is viscous, −c·v(p) at each contact
 // point p. It is stiff, so it is integrated implicitly together with the linearised alignment

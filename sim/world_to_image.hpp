@@ -1,7 +1,7 @@
 #pragma once
 // The one mapping from the workspace plane to picture pixels.
 //
-// The world frame has x east and y north in metres (ARCHITECTURE §3); an image has x to the
+// The world frame has x east and y north in metres (docs/architecture.md, "Frames and conventions"); an image has x to the
 // right and rows going down, in pixels. Every picture element (walls, cubes, traces, grid,
 // scale bar) goes through this type, so they cannot disagree about where things are.
 // Pixel coordinates are continuous, with the centre of pixel (col, row) at (col, row).

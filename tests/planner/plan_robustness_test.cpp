@@ -43,7 +43,7 @@ TEST(PlanRobustness, CountsTheReplaysThatStillAssembleTheTarget) {
   EXPECT_EQ(one.perturbation, 0.2 * kR);
 }
 
-TEST(GlobalPlanner, KeepsOnlyLocalPlansThatSurvivePerturbedStarts) {
+TEST(GlobalPlanner, PrefersLocalPlansThatSurvivePerturbedStarts) {
   const Polyomino target = shape_from_rows({"RB"});
   const Configuration start = scattered(target, 5);
   GlobalPlannerOptions unchecked;
@@ -52,14 +52,16 @@ TEST(GlobalPlanner, KeepsOnlyLocalPlansThatSurvivePerturbedStarts) {
   ASSERT_TRUE(trusting.success) << trusting.failure;
   EXPECT_FALSE(trusting.local_outcomes.contains("fragile"));
   // Starts moved by up to 4 r_C: no plan for the nominal start survives them, so every local
-  // plan is fragile and nothing is left to try.
+  // plan is fragile; with nothing robust left the search builds on the first fragile one, which
+  // here is the plan it would have made without the check.
   GlobalPlannerOptions strict;
   strict.robustness = {3, 4.0};
-  const GlobalPlan refused = plan_global(start, target, strict);
-  EXPECT_FALSE(refused.success);
-  EXPECT_EQ(refused.failure, "no connection option left to try");
-  ASSERT_TRUE(refused.local_outcomes.contains("fragile"));
-  EXPECT_GE(refused.local_outcomes.at("fragile"), 1);
+  const GlobalPlan fallback = plan_global(start, target, strict);
+  EXPECT_TRUE(fallback.success) << fallback.failure;
+  ASSERT_TRUE(fallback.local_outcomes.contains("fragile"));
+  EXPECT_GE(fallback.local_outcomes.at("fragile"), 1);
+  EXPECT_EQ(fallback.local_outcomes.at("fragile, kept for want of a robust one"), 1);
+  EXPECT_EQ(fallback.motions, trusting.motions);
   // The default check keeps this easy join.
   const GlobalPlan checked = plan_global(start, target);
   EXPECT_TRUE(checked.success) << checked.failure;

@@ -1,4 +1,4 @@
-// Behaviour checks of the simulator a physicist would make (ARCHITECTURE §5).
+// Behaviour checks of the simulator a physicist would make (docs/architecture.md, "Physics model").
 
 #include <cmath>
 #include <set>

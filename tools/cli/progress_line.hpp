@@ -1,5 +1,5 @@
 #pragma once
-// A progress line for long work (ARCHITECTURE §2): rewritten in place on stderr when stderr
+// A progress line for long work (docs/architecture.md, "Layout"): rewritten in place on stderr when stderr
 // is a terminal, silent when it is piped or redirected.
 
 #include <string>

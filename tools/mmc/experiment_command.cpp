@@ -10,6 +10,8 @@
 
 #include "planner/experiment_runner.hpp"
 #include "planner/experiment_suites.hpp"
+#include "planner/local_planner_options.hpp"
+#include "sim/sim_params.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
@@ -79,6 +81,8 @@ int run_experiment(const Args& args) {
   p.add_flag("--contacts", "let cubes start side by side, as on the real table (default: every cube alone)");
   p.add_option("--out", "FILE.jsonl", "results file, appended to; {shard} becomes .shard-I-of-N on a shard and "
                                        "nothing otherwise (default: SUITE{shard}.jsonl, e.g. size.jsonl)");
+  p.add_option("--local-options", "LOCAL.json", "local planner options (planner/local_planner_options.hpp)");
+  p.add_option("--params", "SIM.json", "simulator parameters (sim/sim_params.hpp)");
   add_robustness_options(p);
   add_open_loop_options(p, "default: 10 replays at 0.01,0.05,0.2,0.5 in the reliability suite, none otherwise; with "
                            "--replays, 0.05,0.2");
@@ -115,6 +119,8 @@ int run_experiment(const Args& args) {
   if (jobs < 1 || jobs > 1024) throw cli::UsageError("--jobs must be between 1 and 1024");
   run.jobs = static_cast<int>(jobs);
   run.planning.robustness = robustness_options(p);
+  if (p.has("--local-options")) run.planning.local = planner::read_local_planner_options_file(p.get("--local-options"));
+  if (p.has("--params")) run.planning.sim = sim::read_sim_params_file(p.get("--params"));
   // Open-loop replays: on by default in the reliability suite, whose question they answer.
   const bool reliability = *suite == planner::Suite::kReliability;
   const OpenLoopRequest open_loop = open_loop_request(p, reliability ? 10 : 0, reliability ? "0.01,0.05,0.2,0.5" : "0.05,0.2");

@@ -1,5 +1,5 @@
 #pragma once
-// The lab control daemon `mmcd` (ARCHITECTURE §8): runs the lab's nodes and the closed loop
+// The lab control daemon `mmcd` (docs/architecture.md, "The lab"): runs the lab's nodes and the closed loop
 // camera → vision → tracked state → planner → field commands → coils → table.
 //
 // It starts, as child processes (tools/mmcd/node_supervisor.hpp): the LCM recorder (with a

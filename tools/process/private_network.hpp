@@ -1,6 +1,6 @@
 #pragma once
 // A private network namespace for a process and everything it starts, so that LCM's multicast
-// traffic never leaves the machine's loopback (ARCHITECTURE §9): the multi-process tests and
+// traffic never leaves the machine's loopback (docs/architecture.md, "Tests and benchmarks"): the multi-process tests and
 // `mmcd --private-network` enter one before they open LCM or start a node.
 
 #include <optional>
