@@ -62,6 +62,7 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, int sta
   assert(plan.success == plan.failure.empty() && "a failed plan names its reason");
   r.success = plan.success;
   r.failure = plan.failure;
+  r.robust = plan.robust;
   // The planner checks its deadline between steps and stops once it has passed, so a failure
   // that took the whole time limit is the time limit's.
   r.timeout = !plan.success && plan.planning_time_s >= timeout_s;
@@ -102,6 +103,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"start_in_graph", r.start_in_graph},
           {"success", r.success},
           {"failure", text_or_null(r.failure)},
+          {"robust", r.robust},
           {"timeout", r.timeout},
           {"planning_time_s", r.planning_time_s},
           {"planning_cpu_s", r.planning_cpu_s},
@@ -122,7 +124,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
 ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "suite", "point", "point_index", "parameters", "sample", "base_seed", "seed", "config_seed",
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
-                  "success", "failure", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
+                  "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"});
   ExperimentRecord r;
   Instance& i = r.instance;
@@ -154,6 +156,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   r.start_in_graph = in.at("start_in_graph").boolean();
   r.success = in.at("success").boolean();
   r.failure = text_or_empty(in.at("failure"));
+  r.robust = in.at("robust").boolean();
   if (r.success != r.failure.empty()) in.at("failure").fail(r.success ? "a success has no failure" : "a failure needs its reason");
   r.timeout = in.at("timeout").boolean();
   r.planning_time_s = in.at("planning_time_s").non_negative_number();

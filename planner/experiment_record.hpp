@@ -11,7 +11,7 @@
 //    "sample": 3, "base_seed": 1, "seed": ..., "config_seed": ..., "perturbation_seed": ...,
 //    "allow_contacts": false, "strategy": "min-dist", "timeout_s": 600,
 //    "start_structures": 8, "start_in_graph": true,
-//    "success": true, "failure": null, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
+//    "success": true, "failure": null, "robust": true, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
 //    "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
 //    "local_outcomes": {"success": 7, "stuck": 5},
 //    "replay": {"exact": true, "assembled": true},
@@ -62,6 +62,7 @@ struct ExperimentRecord {
 
   bool success = false;
   std::string failure;  // empty on success
+  bool robust = true;   // every local plan passed the planner's robustness check
   bool timeout = false;
   double planning_time_s = 0.0;
   double planning_cpu_s = 0.0;  // CPU seconds: what a free core would have needed

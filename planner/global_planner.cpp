@@ -16,6 +16,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr const char* kNothingLeft = "no connection option left to try";
+
 // A local plan of an option, with what the search needs to decide on it.
 struct Candidate {
   LocalPlan plan;
@@ -33,7 +35,6 @@ struct Frame {
   int rejections_in_a_row = 0;
   std::optional<PlanStep> arrival;         // the local plan that led here (none for the start)
   std::map<std::size_t, Candidate> ready;  // options after `next`, planned ahead
-  std::vector<PlanStep> fragile;           // plans to build on when no robust one is left
 };
 
 // Where the plan stands after a local plan: success, or a clean failure that still moved the
@@ -130,18 +131,7 @@ class GlobalSearch {
       const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
                             top.rejections_in_a_row >= options_.dead_end_rejections;
       if (top.next >= top.options.size() || dead_end) {
-        if (top.fragile.empty()) {
-          stack_.pop_back();
-          continue;
-        }
-        // Robustness is a preference: with no robust plan left here, the first fragile one.
-        PlanStep step = std::move(top.fragile.front());
-        top.fragile.erase(top.fragile.begin());
-        top.next = top.options.size();
-        ++result_.local_outcomes["fragile, kept for want of a robust one"];
-        const TcsaNodeId reached = *node_of(step.plan.final_state);
-        Configuration next = step.plan.final_state;
-        push(std::move(next), reached, std::move(step));
+        stack_.pop_back();
         continue;
       }
       if (!top.ready.contains(top.next)) plan_ahead(top);
@@ -157,12 +147,11 @@ class GlobalSearch {
       if (options_.on_local_plan) {
         options_.on_local_plan({stack_.size() - 1, top.next - 1, top.options.size(), &option, &c.plan, c.keep});
       }
-      if (c.fragile) top.fragile.push_back(PlanStep{option, std::move(c.plan)});
       if (!c.keep) continue;
       Configuration next = c.plan.final_state;
       push(std::move(next), *c.reached, PlanStep{option, std::move(c.plan)});
     }
-    return done("no connection option left to try");
+    return done(kNothingLeft);
   }
 
  private:
@@ -173,7 +162,7 @@ class GlobalSearch {
   void push(Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params_.connection);
     std::vector<ConnectionOption> choices = connection_options(graph_, node, config, structures, options_.strategy);
-    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}, {}});
+    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}});
     ++result_.n_config;
   }
 
@@ -261,7 +250,22 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
                       count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue));
     return refused;
   }
-  return GlobalSearch(target, options, sim_params).run(start);
+  GlobalPlan robust = GlobalSearch(target, options, sim_params).run(start);
+  if (robust.success || options.robustness.replays <= 0 || robust.failure != kNothingLeft) return robust;
+  // Robustness is a preference: with no robust plan at all, the best the model allows, in
+  // the time that is left.
+  GlobalPlannerOptions trusting = options;
+  trusting.robustness.replays = 0;
+  trusting.timeout_s = std::max(0.0, options.timeout_s - robust.planning_time_s);
+  GlobalPlan plan = GlobalSearch(target, trusting, sim_params).run(start);
+  plan.robust = false;
+  plan.planning_time_s += robust.planning_time_s;
+  plan.planning_cpu_s += robust.planning_cpu_s;
+  plan.n_local += robust.n_local;
+  plan.n_local_ahead += robust.n_local_ahead;
+  plan.n_config += robust.n_config;
+  for (const auto& [reason, count] : robust.local_outcomes) plan.local_outcomes[reason] += count;
+  return plan;
 }
 
 }  // namespace mmc::planner

@@ -51,9 +51,8 @@ struct SearchEvent {
 /// (the same cubes in the same shapes) as the plan itself and with no cube farther than
 /// `max_deviation_rc` from its place in the plan — a plan that turns a small error into a large
 /// one leaves the next joins to chance; otherwise it counts as "fragile" and the next option is
-/// tried. Robustness is a preference, not a condition: when a configuration has no robust
-/// option left, the search builds on its first fragile one before giving it up ("fragile, kept
-/// for want of a robust one").
+/// tried. Robustness is a preference, not a condition: when no plan of robust local plans
+/// exists, the search runs again without the check in the time left (GlobalPlan::robust false).
 struct RobustnessOptions {
   int replays = 4;                // 0: keep plans without checking
   double perturbation_rc = 0.1;   // r_C
@@ -91,6 +90,7 @@ struct PlanStep {
 struct GlobalPlan {
   bool success = false;
   std::string failure;          // empty on success
+  bool robust = true;           // every local plan passed the robustness check (when there was one)
   double planning_time_s = 0.0;  // wall clock
   double planning_cpu_s = 0.0;   // CPU over every thread that worked on the plan
   double cost = 0.0;

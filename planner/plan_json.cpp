@@ -68,6 +68,7 @@ nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strat
   for (const auto& [reason, count] : plan.local_outcomes) outcomes[reason] = count;
   nlohmann::json j = {{"success", plan.success},
                       {"failure", plan.success ? nlohmann::json(nullptr) : nlohmann::json(plan.failure)},
+                      {"robust", plan.robust},
                       {"strategy", to_string(strategy)},
                       {"planning_time_s", plan.planning_time_s},
                       {"planning_cpu_s", plan.planning_cpu_s},
@@ -94,7 +95,7 @@ nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strat
 ReplayableFile replayable_from_json(const JsonReader& in) {
   ReplayableFile file;
   if (in.find("local_plans")) {
-    in.expect_keys({"success", "failure", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
+    in.expect_keys({"success", "failure", "robust", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
                     "n_config", "n_plan_stack", "tcsa", "local_outcomes", "start", "settle", "motions",
                     "local_plans", "final"},
                    {"settled", "open_loop"});

@@ -2,7 +2,7 @@
 // Plan files: what `mmc plan` and `mmc connect` write, and the part of them that replays.
 //
 // A global plan file (docs/formats.md, "Plan files"):
-//   {"success", "failure", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
+//   {"success", "failure", "robust", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
 //    "n_config", "n_plan_stack", "tcsa": {"nodes", "edges"}, "local_outcomes",
 //    "start", "settle": [motions], "settled", "motions",
 //    "local_plans": [{"connection", "outcome", "motions", "cost", "planning_time_s", "final"}],

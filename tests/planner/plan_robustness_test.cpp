@@ -51,20 +51,23 @@ TEST(GlobalPlanner, PrefersLocalPlansThatSurvivePerturbedStarts) {
   const GlobalPlan trusting = plan_global(start, target, unchecked);
   ASSERT_TRUE(trusting.success) << trusting.failure;
   EXPECT_FALSE(trusting.local_outcomes.contains("fragile"));
+  EXPECT_TRUE(trusting.robust);
   // Starts moved by up to 4 r_C: no plan for the nominal start survives them, so every local
-  // plan is fragile; with nothing robust left the search builds on the first fragile one, which
-  // here is the plan it would have made without the check.
+  // plan is fragile; with no robust plan at all the search runs again without the check and
+  // finds the plan it would have made without it, marked as not robust.
   GlobalPlannerOptions strict;
   strict.robustness = {3, 4.0};
   const GlobalPlan fallback = plan_global(start, target, strict);
   EXPECT_TRUE(fallback.success) << fallback.failure;
+  EXPECT_FALSE(fallback.robust);
   ASSERT_TRUE(fallback.local_outcomes.contains("fragile"));
   EXPECT_GE(fallback.local_outcomes.at("fragile"), 1);
-  EXPECT_EQ(fallback.local_outcomes.at("fragile, kept for want of a robust one"), 1);
   EXPECT_EQ(fallback.motions, trusting.motions);
+  EXPECT_GT(fallback.n_local, trusting.n_local);  // both searches counted
   // The default check keeps this easy join.
   const GlobalPlan checked = plan_global(start, target);
   EXPECT_TRUE(checked.success) << checked.failure;
+  EXPECT_TRUE(checked.robust);
 }
 
 }  // namespace
