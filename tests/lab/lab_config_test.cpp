@@ -84,6 +84,17 @@ TEST(LabConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(error_with([](json& j) { j["table"] = {{"kind", "real"}}; }).find(file + ": /time_scale"),
             std::string::npos);
   EXPECT_NE(error_with([](json& j) { j["vision"] = "missing.json"; }).find("missing.json"), std::string::npos);
+  // A time-scaled table must get the field at least once per simulator step (200 Hz at x8 is
+  // 25 Hz of lab time); faster commands make the same scale fine.
+  EXPECT_NE(error_with([](json& j) { j["time_scale"] = 8; })
+                .find(file + ": /time_scale: at time_scale 8 the executor's command_rate reaches the simulated table "
+                             "every 40.0 ms of lab time, coarser than the planner's step of 16.7 ms"),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) {
+              j["time_scale"] = 8;
+              j["executor"]["command_rate"] = 500;
+            }).find("the coil driver's tick_period reaches the simulated table every 40.0 ms"),
+            std::string::npos);
   EXPECT_NE(error_with([](json& j) { j["sim_params"] = {{"max_angular_speed", 1.0}}; }).find(file + ": /sim_params"),
             std::string::npos);
 

@@ -19,7 +19,7 @@ struct TestLabOptions {
   double height = 0.02;
   std::string input = "coil_cmd";       // the simulated table's "input"
   std::string coil_backend = "emulator";  // "" for a lab without coils
-  double time_scale = 8.0;
+  double time_scale = 3.0;
   nlohmann::json initial = {{"random_seed", 1}, {"allow_contacts", false}};
   nlohmann::json disturbance;  // null for none
   nlohmann::json executor = nlohmann::json::object();

@@ -1,5 +1,7 @@
 #include "tools/lab/lab_config.hpp"
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
@@ -224,6 +226,22 @@ LabConfig read_lab_config(const std::filesystem::path& path) {
     lab.sim = sim_table_from_json(table, lab);
     if (lab.sim->min_field >= lab.executor.field_magnitude) {
       table.fail("\"min_field\" must be below the executor's field_magnitude, or the cubes never move");
+    }
+    // A time-scaled table gets every command time_scale times faster: the field must still
+    // change at least once per simulator step, or the table walks another path than the plan.
+    const double step = lab.sim_params.time_step;
+    const auto too_coarse = [&](double period_lab, const std::string& what) {
+      if (period_lab <= step * (1.0 + 1e-9)) return;
+      char text[320];
+      std::snprintf(text, sizeof text,
+                    "at time_scale %g the %s reaches the simulated table every %.1f ms of lab time, coarser than the "
+                    "planner's step of %.1f ms: lower time_scale or shorten the period",
+                    lab.time_scale, what.c_str(), 1e3 * period_lab, 1e3 * step);
+      (in.find("time_scale") ? in.at("time_scale") : in).fail(text);
+    };
+    too_coarse(lab.time_scale / lab.executor.command_rate, "executor's command_rate");
+    if (lab.coils && lab.sim->input == SimInput::kCoilCommands) {
+      too_coarse(lab.time_scale * lab.coils->tick_period, "coil driver's tick_period");
     }
   } else if (kind == "real") {
     table.expect_keys({"kind"});
