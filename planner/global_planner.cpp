@@ -17,6 +17,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kNothingLeft = "no connection option left to try";
+constexpr const char* kCancelled = "cancelled";
 
 // A local plan of an option, with what the search needs to decide on it.
 struct Candidate {
@@ -127,6 +128,7 @@ class GlobalSearch {
     while (!stack_.empty()) {
       Frame& top = stack_.back();
       if (top.node == graph_.target_node()) return finish_plan();
+      if (options_.stop.stop_requested()) return done(kCancelled);
       if (Clock::now() > deadline_) return done("time limit");
       const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
                             top.rejections_in_a_row >= options_.dead_end_rejections;
@@ -141,6 +143,7 @@ class GlobalSearch {
       if (c.plan.stats.sim_steps_total > 0) ++result_.n_local;
       ++result_.local_outcomes[c.fragile ? "fragile" : c.plan.success() ? "success" : c.plan.failure_reason()];
       if (c.plan.outcome == LocalOutcome::kTimeout) return done("time limit");
+      if (c.plan.outcome == LocalOutcome::kCancelled) return done(kCancelled);
       const bool left_graph =
           c.plan.outcome == LocalOutcome::kRejected || c.plan.outcome == LocalOutcome::kInvalidPolyomino;
       top.rejections_in_a_row = left_graph ? top.rejections_in_a_row + 1 : 0;
@@ -189,7 +192,7 @@ class GlobalSearch {
   // reads the frame and the graph only.
   Candidate evaluate(const Frame& f, std::size_t k) const {
     Candidate c;
-    c.plan = plan_local(f.config, f.options[k].request, local_, sim_params_, in_graph_, deadline_);
+    c.plan = plan_local(f.config, f.options[k].request, local_, sim_params_, in_graph_, {deadline_, options_.stop});
     c.reached = node_of(c.plan.final_state);
     if (!worth_keeping(c.plan, graph_, f.node, c.reached)) return c;
     // Seeded by the frame and the option, so the check is the same whatever the threads.

@@ -23,6 +23,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,9 @@ struct GlobalPlannerOptions {
   /// Options planned at once on threads; the plan does not depend on it. With more than one,
   /// each local plan runs its variants one after another.
   int jobs = 2;
+  /// Asks a running plan to stop: it returns within one simulated motion, failing with
+  /// "cancelled" (a goal change or SIGTERM in mmcd).
+  std::stop_token stop;
   /// Called after every local plan (on the planning thread).
   std::function<void(const SearchEvent&)> on_local_plan;
 };

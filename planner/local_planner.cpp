@@ -77,9 +77,9 @@ class VariantRun {
  public:
   VariantRun(const Configuration& start, const LocalRequest& request, Variant variant,
              const LocalPlannerOptions& options, const sim::SimParams& sim_params, const MultisetFilter& accept,
-             const std::atomic<double>& best_success, std::optional<std::chrono::steady_clock::time_point> deadline)
+             const std::atomic<double>& best_success, const PlanningLimits& limits)
       : request_(request), variant_(variant), options_(options), accept_(accept), best_success_(best_success),
-        deadline_(deadline), sim_(start, sim_params), r_(start.cube_radius),
+        limits_(limits), sim_(start, sim_params), r_(start.cube_radius),
         budget_(options.budget_factor * (start.workspace.width + start.workspace.height)) {}
 
   LocalPlan run() {
@@ -111,7 +111,8 @@ class VariantRun {
   // Success, or a reason to stop, from the current structures; nothing when the plan goes on.
   std::optional<LocalPlan> verdict() {
     if (total_cost(motions_) > best_success_.load()) return finish(LocalOutcome::kOutbid);
-    if (deadline_ && std::chrono::steady_clock::now() > *deadline_) return finish(LocalOutcome::kTimeout);
+    if (limits_.stop.stop_requested()) return finish(LocalOutcome::kCancelled);
+    if (limits_.deadline && std::chrono::steady_clock::now() > *limits_.deadline) return finish(LocalOutcome::kTimeout);
     const std::vector<Structure> structures = sim_.structures();
     const PolyominoMultiset shapes = shapes_of(structures);
     for (const auto& entry : shapes.entries()) {
@@ -234,7 +235,7 @@ class VariantRun {
   const LocalPlannerOptions& options_;
   const MultisetFilter& accept_;
   const std::atomic<double>& best_success_;  // cheapest success of any variant so far
-  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  const PlanningLimits& limits_;
   sim::Simulator sim_;
   double r_;
   double budget_;
@@ -260,6 +261,7 @@ std::string_view to_string(LocalOutcome outcome) {
     case LocalOutcome::kStuck: return "stuck";
     case LocalOutcome::kBudget: return "movement budget exceeded";
     case LocalOutcome::kTimeout: return "time limit";
+    case LocalOutcome::kCancelled: return "cancelled";
     case LocalOutcome::kOutbid: return "outbid by a cheaper variant";
   }
   return "?";
@@ -273,7 +275,7 @@ std::string LocalPlan::failure_reason() const {
 
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request, const LocalPlannerOptions& options,
                      const sim::SimParams& sim_params, const MultisetFilter& accept,
-                     std::optional<std::chrono::steady_clock::time_point> deadline) {
+                     const PlanningLimits& limits) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto with_time = [&](LocalPlan plan) {
     plan.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -305,7 +307,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   std::vector<LocalPlan> plans(variants.size());
   std::atomic<double> best_success{std::numeric_limits<double>::infinity()};
   const auto run_one = [&](std::size_t k) {
-    plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept, best_success, deadline).run();
+    plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept, best_success, limits).run();
     if (plans[k].success()) {
       // Lower the bound to this cost unless another variant already beat it.
       double current = best_success.load();

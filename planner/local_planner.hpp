@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,7 @@ enum class LocalOutcome {
   kStuck,               // no progress, even after a straight align and a wait
   kBudget,              // movement budget spent
   kTimeout,             // the caller's deadline passed
+  kCancelled,           // the caller asked to stop
   kOutbid,              // a variant stopped once it cost more than another's success (never returned)
 };
 
@@ -80,11 +82,17 @@ struct LocalPlan {
 /// global planner passes "is still a node of the assembly graph").
 using MultisetFilter = std::function<bool(const PolyominoMultiset&)>;
 
-/// Plans the join. `deadline`, when given, ends every variant (outcome kTimeout) once passed.
+/// When to give up: at a deadline (kTimeout), or when the caller asks (kCancelled). Checked after
+/// every motion a variant simulates, so a plan ends within one motion of either.
+struct PlanningLimits {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  std::stop_token stop;
+};
+
+/// Plans the join.
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request,
                      const LocalPlannerOptions& options = {}, const sim::SimParams& sim_params = {},
-                     const MultisetFilter& accept = {},
-                     std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt);
+                     const MultisetFilter& accept = {}, const PlanningLimits& limits = {});
 
 std::string_view to_string(LocalOutcome outcome);
 

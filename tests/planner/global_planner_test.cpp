@@ -121,6 +121,30 @@ TEST(GlobalPlanner, HonoursTheTimeLimit) {
   EXPECT_LT(plan.planning_time_s, options.timeout_s + 0.5);
 }
 
+TEST(GlobalPlanner, StopsWhenAsked) {
+  // A goal change or SIGTERM asks the running plan to stop: here after its first local plan.
+  const Polyomino target = random_target(12, 6, 5);
+  std::stop_source stop;
+  GlobalPlannerOptions options;
+  options.stop = stop.get_token();
+  int local_plans = 0;
+  options.on_local_plan = [&](const SearchEvent&) {
+    ++local_plans;
+    stop.request_stop();
+  };
+  const GlobalPlan plan = plan_global(scattered(target, 5), target, options);
+  EXPECT_FALSE(plan.success);
+  EXPECT_EQ(plan.failure, "cancelled");
+  EXPECT_LE(local_plans, 2);  // the one that asked, and at most one planned ahead beside it
+  // A local plan asked to stop before it starts simulating stops at its first check.
+  const Configuration start = scattered(shape_from_rows({"RB"}), 2);
+  std::stop_source stopped;
+  stopped.request_stop();
+  const LocalPlan local = plan_local(start, {0, Face::kEast, 1, Face::kWest}, {}, {}, {}, {std::nullopt, stopped.get_token()});
+  EXPECT_EQ(local.outcome, LocalOutcome::kCancelled);
+  EXPECT_EQ(local.failure_reason(), "cancelled");
+}
+
 TEST(GlobalPlanner, SameInputSamePlan) {
   const Polyomino target = shape_from_rows({"R.", "BR"});
   const Configuration start = scattered(target, 4);

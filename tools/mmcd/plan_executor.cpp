@@ -26,6 +26,7 @@ PlanExecutor::PlanExecutor(const lab::LabConfig& lab, std::ostream& log)
       watch_(lab.cube_types().size(), lab.executor.stable_states, lab.executor.stable_distance * lab.cube_radius()) {}
 
 PlanExecutor::~PlanExecutor() {
+  planning_stop_.request_stop();
   if (planning_.valid()) planning_.wait();
 }
 
@@ -48,7 +49,8 @@ void PlanExecutor::set_goal(Goal goal) {
        << planner::to_string(goal.planner.strategy) << std::endl;
   goal_ = std::move(goal);
   if (phase_ == Phase::kPlanning) {
-    planning_stale_ = true;  // begins once the running plan is done
+    planning_stale_ = true;  // begins once the running plan has stopped
+    planning_stop_.request_stop();
     return;
   }
   begin_goal();
@@ -116,6 +118,8 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   options.timeout_s = goal_->planner.timeout_s;
   options.jobs = goal_->planner.jobs;
   options.local = goal_->planner.local;
+  planning_stop_ = std::stop_source();
+  options.stop = planning_stop_.get_token();
   const Polyomino target = goal_->target.shape;
   const sim::SimParams params = lab_.sim_params;
   planning_from_ = state.seq;

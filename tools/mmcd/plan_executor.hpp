@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <future>
 #include <optional>
+#include <stop_token>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -60,12 +61,12 @@ struct GoalResult {
 class PlanExecutor {
  public:
   PlanExecutor(const lab::LabConfig& lab, std::ostream& log);
-  /// Waits for a plan still being computed (at most the planner's time limit).
+  /// Stops a plan still being computed and waits for it (within one simulated motion).
   ~PlanExecutor();
   PlanExecutor(const PlanExecutor&) = delete;
   PlanExecutor& operator=(const PlanExecutor&) = delete;
 
-  /// A new goal replaces the current one (a plan being computed for the old one is dropped).
+  /// A new goal replaces the current one (a plan being computed for the old one is stopped).
   void set_goal(Goal goal);
   /// The next MMC_STATE message.
   void on_state(const workspace_state_t& message);
@@ -111,6 +112,7 @@ class PlanExecutor {
   StabilityWatch watch_;
   PolyominoMultiset latest_shapes_;  // of the latest state
   std::future<planner::GlobalPlan> planning_;
+  std::stop_source planning_stop_;  // asks the plan being computed to stop
   std::int64_t planning_from_ = -1;
   bool planning_stale_ = false;  // the goal changed while planning
   std::vector<Segment> segments_;
