@@ -1,5 +1,7 @@
 #include "planner/join_checks.hpp"
 
+#include <utility>
+
 namespace mmc::planner {
 namespace {
 
@@ -17,6 +19,20 @@ bool path_blocked(const Polyomino& a, const Polyomino& b, const JoinResult& plac
     }
   }
   return false;
+}
+
+// Whether `cell` is empty and held between at least two cubes of `shape`.
+bool corner_trap(const Polyomino& shape, GridPos cell) {
+  if (shape.contains(cell)) return false;
+  int neighbours = 0;
+  for (const Face f : {Face::kNorth, Face::kEast, Face::kSouth, Face::kWest}) neighbours += shape.contains(cell.neighbour(f));
+  return neighbours >= 2;
+}
+
+// A sliding in from the side `from` (−1 west, +1 east) passes a corner trap of B beside B's face
+// cell on that side, or one of A's beside A's face cell on the other (B passes A the other way).
+bool passes_a_trap(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b, int from) {
+  return corner_trap(b, face_b.cell.shifted({from, 0})) || corner_trap(a, face_a.cell.shifted({-from, 0}));
 }
 
 }  // namespace
@@ -74,8 +90,12 @@ JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, Ce
     const GridOffset n = face_offset(face_a.face);
     if (!path_blocked(a, b, placed, {-n.dx, -n.dy})) check.slide_ins.push_back(SlideIn::kStraight);
   } else {
-    if (!path_blocked(a, b, placed, {-1, 0})) check.slide_ins.push_back(SlideIn::kFromWest);
-    if (!path_blocked(a, b, placed, {1, 0})) check.slide_ins.push_back(SlideIn::kFromEast);
+    std::vector<SlideIn> trapped;
+    for (const auto& [side, from] : {std::pair{SlideIn::kFromWest, -1}, std::pair{SlideIn::kFromEast, 1}}) {
+      if (path_blocked(a, b, placed, {from, 0})) continue;
+      (passes_a_trap(a, face_a, b, face_b, from) ? trapped : check.slide_ins).push_back(side);
+    }
+    if (check.slide_ins.empty()) check.slide_ins = trapped;
   }
   if (check.slide_ins.empty()) check.failure = JoinFailure::kNoSlideIn;
   return check;

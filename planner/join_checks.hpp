@@ -41,7 +41,11 @@ struct JoinCheck {
 bool in_cave(const Polyomino& shape, CellFace face);
 
 /// Runs every grid check of joining A's `face_a` to B's `face_b`, in the order of
-/// JoinFailure, and lists the admissible slide-in directions.
+/// JoinFailure, and lists the admissible slide-in directions. A sideways slide-in passes just
+/// beside the face it joins; where the cell there is empty but held between two cubes of the
+/// structure (a corner, as beside the top of an L), the magnets of those two cubes pull the
+/// passing cube into the corner instead ("connected at other faces"). Such a way in is listed
+/// only when no other is free.
 JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b);
 
 }  // namespace mmc::planner

@@ -37,6 +37,23 @@ TEST(JoinChecks, EastWestJoinsComeStraightNorthSouthOnesSideways) {
   EXPECT_EQ(ns.joined, shape_from_rows({"R", "B"}));
 }
 
+TEST(JoinChecks, SlideInsAvoidCornersBesideTheFace) {
+  // A red cube onto the top of an L tromino: from the east it would pass over the corner held
+  // by the L's two blue cubes and drop in there; from the west nothing holds it.
+  const Polyomino l = shape_from_rows({"B.", "RB"});
+  const JoinCheck onto_l = check_join(kRed, {{0, 0}, Face::kSouth}, l, {{0, 1}, Face::kNorth});
+  EXPECT_EQ(onto_l.failure, JoinFailure::kNone);
+  EXPECT_EQ(onto_l.slide_ins, std::vector<SlideIn>{SlideIn::kFromWest});
+  // The same from A's side: an L comes down onto a single cube. Sliding in from the west, the
+  // cube passes the L's corner east of its face; from the east, nothing.
+  const JoinCheck l_onto = check_join(shape_from_rows({"RB", "B."}), {{0, 0}, Face::kSouth}, kRed, {{0, 0}, Face::kNorth});
+  EXPECT_EQ(l_onto.slide_ins, std::vector<SlideIn>{SlideIn::kFromEast});
+  // With both ways past a corner, both stay: better a risky way than none.
+  const Polyomino t = shape_from_rows({".B.", "BRB"});
+  const JoinCheck onto_t = check_join(kRed, {{0, 0}, Face::kSouth}, t, {{1, 1}, Face::kNorth});
+  EXPECT_EQ(onto_t.slide_ins, (std::vector<SlideIn>{SlideIn::kFromWest, SlideIn::kFromEast}));
+}
+
 TEST(JoinChecks, EachFailureInOrder) {
   const Polyomino domino = shape_from_rows({"RB"});
   EXPECT_EQ(check_join(domino, {{0, 0}, Face::kEast}, kBlue, {{0, 0}, Face::kWest}).failure, JoinFailure::kFaceNotFree);
