@@ -57,7 +57,7 @@ struct SearchEvent {
 struct RobustnessOptions {
   int replays = 4;                // 0: keep plans without checking
   double perturbation_rc = 0.1;   // r_C
-  double max_deviation_rc = 0.5;  // r_C
+  double max_deviation_rc = 0.3;  // r_C
 };
 
 struct GlobalPlannerOptions {

@@ -36,7 +36,7 @@ std::vector<std::string> split_list(const std::string& text) {
 void add_robustness_options(cli::ArgParser& p) {
   p.add_option("--robust-replays", "N", "keep a local plan only if it holds from N moved copies of its start (0: no check)", "4");
   p.add_option("--robust-perturbation", "RC", "how far those copies are moved, r_C", "0.1");
-  p.add_option("--robust-deviation", "RC", "and how far from the plan a cube of them may end, r_C", "0.5");
+  p.add_option("--robust-deviation", "RC", "and how far from the plan a cube of them may end, r_C", "0.3");
 }
 
 planner::RobustnessOptions robustness_options(const cli::ArgParser& p) {
