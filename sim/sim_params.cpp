@@ -8,7 +8,7 @@ SimParams sim_params_from_json(const JsonReader& in) {
   SimParams p;
   in.expect_keys({}, {"time_step", "velocity_iterations", "position_iterations",
                       "max_angular_speed", "magnet", "alignment", "friction", "bonds", "settle",
-                      "connection"});
+                      "connection", "per_cube"});
   read_optional_positive(in, "time_step", p.time_step);
   read_optional_int(in, "velocity_iterations", p.velocity_iterations, 1, 100);
   read_optional_int(in, "position_iterations", p.position_iterations, 1, 100);
@@ -53,6 +53,15 @@ SimParams sim_params_from_json(const JsonReader& in) {
     read_optional_positive(*c, "position", p.connection.position);
     read_optional_positive(*c, "heading", p.connection.heading);
   }
+  if (const auto cubes = in.find("per_cube")) {
+    for (const JsonReader& c : cubes->elements()) {
+      c.expect_keys({}, {"magnet", "friction"});
+      CubeVariation v;
+      read_optional_range(c, "magnet", v.magnet, 0.1, 10.0, "times the nominal magnet");
+      read_optional_range(c, "friction", v.friction, 0.1, 10.0, "times the nominal friction");
+      p.per_cube.push_back(v);
+    }
+  }
   return p;
 }
 
@@ -62,7 +71,7 @@ SimParams read_sim_params_file(const std::filesystem::path& path) {
 }
 
 nlohmann::json to_json(const SimParams& p) {
-  return {
+  nlohmann::json j = {
       {"time_step", p.time_step},
       {"velocity_iterations", p.velocity_iterations},
       {"position_iterations", p.position_iterations},
@@ -90,6 +99,12 @@ nlohmann::json to_json(const SimParams& p) {
         {"max_time", p.settle.max_time}}},
       {"connection", {{"position", p.connection.position}, {"heading", p.connection.heading}}},
   };
+  if (!p.per_cube.empty()) {
+    nlohmann::json cubes = nlohmann::json::array();
+    for (const CubeVariation& v : p.per_cube) cubes.push_back({{"magnet", v.magnet}, {"friction", v.friction}});
+    j["per_cube"] = cubes;
+  }
+  return j;
 }
 
 }  // namespace mmc::sim

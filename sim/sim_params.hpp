@@ -8,6 +8,7 @@
 // calibrates them against its own cubes with `mmc simulate --params sim.json`.
 
 #include <filesystem>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -77,6 +78,16 @@ struct SettleParams {
   double max_time = 5.0;
 };
 
+/// How one cube differs from the nominal one: a real batch scatters in magnet strength (the
+/// moment: pull between cubes i and j scales with magnet_i·magnet_j, the alignment torque with
+/// magnet_i) and in friction with the table (every table contact of the cube scales with it).
+/// Bonds keep the nominal break limits.
+struct CubeVariation {
+  double magnet = 1.0;
+  double friction = 1.0;
+  bool operator==(const CubeVariation&) const = default;
+};
+
 struct SimParams {
   /// Fixed simulation step (s). Friction and alignment are implicit, so the step is bounded
   /// by accuracy, not stability: halving it changes pivot-walk steps by < 0.2 %.
@@ -92,6 +103,8 @@ struct SimParams {
   SettleParams settle;
   /// When two touching faces count as connected (core/structures.hpp).
   ConnectionTolerance connection;
+  /// Per cube, in cube order: empty for nominal cubes, else one entry per cube of the world.
+  std::vector<CubeVariation> per_cube;
 
   /// The trajectory options matching these parameters: speed limit, one sample per step.
   TrajectoryOptions trajectory_options() const { return {max_angular_speed, 1.0 / time_step}; }

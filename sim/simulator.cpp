@@ -8,6 +8,7 @@
 
 #include <box2d/box2d.h>
 
+#include "core/error.hpp"
 #include "sim/magnets.hpp"
 #include "sim/neighbor_grid.hpp"
 #include "sim/table_friction.hpp"
@@ -90,6 +91,16 @@ struct Simulator::Impl {
         grid(width, height, p.magnet.critical_distance),
         friction_listener(p.friction.cube_cube, p.friction.cube_wall) {
     for (const CubeState& c : snapshot.cubes) load_cube(c);
+    if (!p.per_cube.empty() && p.per_cube.size() != snapshot.cubes.size()) {
+      throw UserError("simulator parameters: per_cube describes " + std::to_string(p.per_cube.size()) +
+                      " cubes, the configuration holds " + std::to_string(snapshot.cubes.size()));
+    }
+    magnet_scale.assign(snapshot.cubes.size(), 1.0);
+    friction_scale.assign(snapshot.cubes.size(), 1.0);
+    for (std::size_t i = 0; i < p.per_cube.size(); ++i) {
+      magnet_scale[i] = p.per_cube[i].magnet;
+      friction_scale[i] = p.per_cube[i].friction;
+    }
     for (const BondCooldown& c : snapshot.bond_cooldowns) cooldowns.push_back({c.a, c.b, c.steps});
     read_state();
     update_connections();
@@ -409,7 +420,7 @@ struct Simulator::Impl {
   // Where the table holds cube i under the current elevation.
   void table_contacts(std::size_t i, std::vector<TableContact>& out) const {
     out.clear();
-    const double gamma = params.friction.rate * kCubeMass;
+    const double gamma = params.friction.rate * kCubeMass * friction_scale[i];
     if (field.elevation == Elevation::kNeutral) {
       out.push_back({Vec2::Zero(), gamma});
       return;
@@ -467,10 +478,12 @@ struct Simulator::Impl {
       const auto si = static_cast<std::size_t>(i);
       const auto sj = static_cast<std::size_t>(j);
       if (bond_group[si] == bond_group[sj]) continue;
-      add_magnet_forces(magnets[si], positions[si], magnets[sj], positions[sj], params.magnet, wrenches[si], wrenches[sj]);
+      MagnetParams pair = params.magnet;
+      pair.strength *= magnet_scale[si] * magnet_scale[sj];
+      add_magnet_forces(magnets[si], positions[si], magnets[sj], positions[sj], pair, wrenches[si], wrenches[sj]);
     }
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      wrenches[i].torque += params.alignment.stiffness * sin_to_field(i);
+      wrenches[i].torque += params.alignment.stiffness * magnet_scale[i] * sin_to_field(i);
     }
   }
 
@@ -561,7 +574,7 @@ struct Simulator::Impl {
   }
 
   double alignment_spring(std::size_t i) const {
-    return params.alignment.stiffness * std::max(0.0, cos_to_field(i));
+    return params.alignment.stiffness * magnet_scale[i] * std::max(0.0, cos_to_field(i));
   }
 
   CubeState cube(std::size_t i) const {
@@ -578,6 +591,8 @@ struct Simulator::Impl {
   std::int64_t rebond_steps;
   std::int64_t steps = 0;
   std::vector<CubeType> types;
+  std::vector<double> magnet_scale;    // per cube (SimParams::per_cube)
+  std::vector<double> friction_scale;
   NeighborGrid grid;
 
   // The state, in internal units.

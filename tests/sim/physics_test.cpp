@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 #include "tests/support/shapes.hpp"
@@ -138,6 +139,31 @@ TEST(Magnets, NorthSouthNeighboursThreeRadiiApartAttractAndConnect) {
   ASSERT_FALSE(events.empty());
   EXPECT_TRUE(events.back().made);
   EXPECT_GT(events.back().time, 0.0);
+}
+
+// Per-cube scatter (SimParams::per_cube): weaker magnets pull later; more friction slows the
+// pull too; a list of the wrong length is refused.
+TEST(Magnets, ScatteredCubesPullWithTheirOwnStrength) {
+  const auto connect_time = [](const std::vector<CubeVariation>& per_cube) {
+    Configuration c = empty_workspace(40, 40, kR, 0.0);
+    c.cubes = {{CubeType::kRed, {{20 * kR, 20 * kR}, 0.0}, std::nullopt},
+               {CubeType::kRed, {{20 * kR, 23.2 * kR}, 0.0}, std::nullopt}};
+    SimParams p;
+    p.per_cube = per_cube;
+    Simulator sim(c, p);
+    while (sim.connections().empty() && sim.time() < 30.0) sim.step();
+    return sim.time();
+  };
+  const double nominal = connect_time({});
+  EXPECT_EQ(connect_time({{1.0, 1.0}, {1.0, 1.0}}), nominal);  // all nominal: the very same run
+  EXPECT_GT(connect_time({{0.7, 1.0}, {0.7, 1.0}}), 1.2 * nominal);
+  EXPECT_GT(connect_time({{1.0, 2.0}, {1.0, 2.0}}), 1.2 * nominal);
+  EXPECT_LT(connect_time({{1.3, 1.0}, {1.3, 1.0}}), nominal);
+  Configuration one = empty_workspace(40, 40, kR, 0.0);
+  one.cubes = {{CubeType::kRed, {{20 * kR, 20 * kR}, 0.0}, std::nullopt}};
+  SimParams two;
+  two.per_cube = {{1.0, 1.0}, {1.0, 1.0}};
+  EXPECT_THROW(Simulator(one, two), UserError);
 }
 
 TEST(Magnets, RedAndBlueSideBySideConnect) {
