@@ -1,5 +1,7 @@
 #include "planner/portable_random.hpp"
 
+#include <cmath>
+
 #include <cassert>
 #include <limits>
 
@@ -21,6 +23,12 @@ double uniform_unit(std::mt19937_64& rng) {
 
 double uniform_real(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * uniform_unit(rng);
+}
+
+double standard_normal(std::mt19937_64& rng) {
+  const double u = 1.0 - uniform_unit(rng);  // (0, 1]: the logarithm stays finite
+  const double v = uniform_unit(rng);
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * 3.14159265358979323846 * v);
 }
 
 }  // namespace mmc::planner

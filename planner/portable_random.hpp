@@ -20,4 +20,7 @@ double uniform_unit(std::mt19937_64& rng);
 /// A uniform double between lo and hi: lo + (hi − lo)·uniform_unit (so hi only by rounding).
 double uniform_real(std::mt19937_64& rng, double lo, double hi);
 
+/// A standard normal draw (Box–Muller on two uniform draws; the second value is dropped).
+double standard_normal(std::mt19937_64& rng);
+
 }  // namespace mmc::planner

@@ -122,6 +122,7 @@ mmc_add_test_suite(mmc_vision_tests
 # The lab: the sim node, mmcd end to end, LCM logs, the lab configuration.
 mmc_add_test_suite(mmc_lab_tests
   SOURCES
+    lab/camera_errors_test.cpp
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp
     lab/mmcd_test.cpp

@@ -45,6 +45,43 @@ TEST(LabConfig, TheExampleLabIsASimLabOfTheLTetrominoCubes) {
   EXPECT_LE(lab.executor.field_magnitude, lab.coils->controller.command.max_magnitude);
 }
 
+// The named example labs: matched, the literature's friction on the table only, and a
+// combination a real lab would plausibly see.
+TEST(LabConfig, ExampleTablesThatAreNotTheModel) {
+  const auto read = [](const char* name) { return lab::read_lab_config(testing::example_lab_dir() / name); };
+  const lab::LabConfig matched = read("sim_lab.json");
+  EXPECT_EQ(lab::table_physics(matched).friction.nominal_fraction, matched.sim_params.friction.nominal_fraction);
+  EXPECT_TRUE(lab::table_physics(matched).per_cube.empty());
+
+  const lab::LabConfig friction = read("sim_lab_reference_friction.json");
+  EXPECT_EQ(lab::table_physics(friction).friction.nominal_fraction, 0.35);
+  EXPECT_EQ(friction.sim_params.friction.nominal_fraction, sim::SimParams{}.friction.nominal_fraction);  // the planner's
+
+  const lab::LabConfig like = read("sim_lab_lab_like.json");
+  const sim::SimParams table = lab::table_physics(like);
+  ASSERT_EQ(table.per_cube.size(), like.cube_types().size());
+  bool scattered = false;
+  for (const sim::CubeVariation& v : table.per_cube) {
+    EXPECT_GE(v.magnet, 0.85);
+    EXPECT_LE(v.magnet, 1.15);
+    EXPECT_GE(v.friction, 0.8);
+    EXPECT_LE(v.friction, 1.2);
+    scattered = scattered || v.magnet != 1.0;
+  }
+  EXPECT_TRUE(scattered);
+  EXPECT_EQ(lab::table_physics(like).per_cube, table.per_cube);  // seeded
+  EXPECT_EQ(table.max_angular_speed, like.executor.max_angular_speed);
+  // The coils' true field: 5 % more per ampere on every axis than the driver's model.
+  const coil::FieldModel truth = lab::true_field_model(like);
+  const coil::Vec3 current(1.0, -0.5, 0.2);
+  const coil::Vec3 nominal = like.coils->model.field(current) - like.coils->model.offset();
+  EXPECT_NEAR((truth.field(current) - truth.offset() - 1.05 * nominal).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(like.sim->field.azimuth_offset, 2.0 * kPi / 180.0, 1e-4);
+  EXPECT_EQ(like.sim->camera.errors.pose_noise, 5e-5);
+  EXPECT_EQ(like.sim->camera.errors.dropped, 0.05);
+  EXPECT_EQ(like.sim->camera.errors.latency, 0.1);
+}
+
 TEST(LabConfig, RandomStartsHoldTheLabsCubesInTagTableOrderAndFollowTheSeed) {
   const testing::TempDir dir;
   testing::TestLabOptions o;
@@ -84,6 +121,21 @@ TEST(LabConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(error_with([](json& j) { j["table"] = {{"kind", "real"}}; }).find(file + ": /time_scale"),
             std::string::npos);
   EXPECT_NE(error_with([](json& j) { j["vision"] = "missing.json"; }).find("missing.json"), std::string::npos);
+  // What the table gets wrong is bounded, and gains need currents to act on.
+  EXPECT_NE(error_with([](json& j) { j["table"]["scatter"] = {{"magnet", 0.9}, {"seed", 1}}; })
+                .find(file + ": /table/scatter/magnet: expected a number from 0 to 0.5"),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["table"]["field"] = {{"gain", {1.0, 1.0}}}; }).find("/table/field/gain: expected [x, y, z]"),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) {
+              j["table"]["input"] = "field_cmd";
+              j["table"]["field"] = {{"gain", {1.1, 1.0, 1.0}}};
+            }).find("need \"input\": \"coil_cmd\""),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["table"]["camera"]["dropped"] = 1.5; }).find("/table/camera/dropped"),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["table"]["physics"] = {{"friction", {{"rate", -1}}}}; }).find("/table/physics/friction/rate"),
+            std::string::npos);
   // A time-scaled table must get the field at least once per simulator step (200 Hz at x8 is
   // 25 Hz of lab time); faster commands make the same scale fine.
   EXPECT_NE(error_with([](json& j) { j["time_scale"] = 8; })

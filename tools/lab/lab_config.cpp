@@ -1,11 +1,14 @@
 #include "tools/lab/lab_config.hpp"
 
 #include <cstdio>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
+#include "core/error.hpp"
 #include "planner/instance_generators.hpp"
+#include "planner/portable_random.hpp"
 
 namespace mmc::lab {
 namespace {
@@ -34,9 +37,51 @@ sim::ImagingEffects effects_from_json(const JsonReader& in) {
   return e;
 }
 
+std::uint64_t seed_from(const JsonReader& in) {
+  const std::int64_t seed = in.integer();
+  if (seed < 0) in.fail("must be a seed >= 0");
+  return static_cast<std::uint64_t>(seed);
+}
+
+coil::Vec3 vec3_from(const JsonReader& in, const char* unit) {
+  const std::vector<JsonReader> xyz = in.elements();
+  if (xyz.size() != 3) in.fail(std::string("expected [x, y, z] in ") + unit);
+  return {xyz[0].number(), xyz[1].number(), xyz[2].number()};
+}
+
+TrueField true_field_from_json(const JsonReader& in) {
+  in.expect_keys({}, {"gain", "cross_coupling", "offset", "azimuth_offset"});
+  TrueField f;
+  if (const auto v = in.find("gain")) {
+    f.gain = vec3_from(*v, "field per nominal field");
+    if ((f.gain.array() < 0.5).any() || (f.gain.array() > 2.0).any()) v->fail("each gain must be within 0.5..2");
+  }
+  if (const auto v = in.find("cross_coupling")) {
+    const std::vector<JsonReader> rows = v->elements();
+    if (rows.size() != 3) v->fail("expected three rows of three");
+    for (int r = 0; r < 3; ++r) f.cross_coupling.row(r) = vec3_from(rows[static_cast<std::size_t>(r)], "field per nominal field").transpose();
+    if (f.cross_coupling.cwiseAbs().maxCoeff() > 0.2) v->fail("cross-coupling terms must be within -0.2..0.2");
+  }
+  if (const auto v = in.find("offset")) {
+    f.offset = vec3_from(*v, "tesla");
+    if (f.offset.cwiseAbs().maxCoeff() > 1e-3) v->fail("an offset beyond 1 mT is not a coil system's error");
+  }
+  read_optional_range(in, "azimuth_offset", f.azimuth_offset, -kPi / 4, kPi / 4, "rad");
+  return f;
+}
+
+CubeScatter scatter_from_json(const JsonReader& in) {
+  in.expect_keys({"seed"}, {"magnet", "friction"});
+  CubeScatter s;
+  s.seed = seed_from(in.at("seed"));
+  read_optional_range(in, "magnet", s.magnet, 0.0, 0.5, "(a fraction)");
+  read_optional_range(in, "friction", s.friction, 0.0, 0.5, "(a fraction)");
+  return s;
+}
+
 SimCamera camera_from_json(const JsonReader& in) {
   in.expect_keys({"width", "height", "focal_px", "height_m", "aim", "fps"},
-                 {"tilt", "yaw", "jpeg_quality", "effects"});
+                 {"tilt", "yaw", "jpeg_quality", "effects", "pose_noise", "dropped", "latency", "seed"});
   SimCamera c;
   c.spec.width = in.at("width").int32();
   c.spec.height = in.at("height").int32();
@@ -55,6 +100,10 @@ SimCamera camera_from_json(const JsonReader& in) {
     if (c.jpeg_quality < 1 || c.jpeg_quality > 100) v->fail("must be 1..100");
   }
   if (const auto e = in.find("effects")) c.effects = effects_from_json(*e);
+  read_optional_range(in, "pose_noise", c.errors.pose_noise, 0.0, 0.01, "m");
+  read_optional_range(in, "dropped", c.errors.dropped, 0.0, 0.9, "(a probability)");
+  read_optional_range(in, "latency", c.errors.latency, 0.0, 5.0, "s");
+  if (const auto v = in.find("seed")) c.errors.seed = seed_from(*v);
   return c;
 }
 
@@ -86,15 +135,16 @@ InitialCubes initial_from_json(const JsonReader& in, const LabConfig& lab) {
     return start;
   }
   in.expect_keys({"random_seed"}, {"allow_contacts"});
-  const std::int64_t seed = in.at("random_seed").integer();
-  if (seed < 0) in.at("random_seed").fail("must be a seed >= 0");
-  RandomStart r{static_cast<std::uint64_t>(seed), false};
+  RandomStart r{seed_from(in.at("random_seed")), false};
   if (const auto v = in.find("allow_contacts")) r.allow_contacts = v->boolean();
   return r;
 }
 
+sim::SimParams sim_params_from(const JsonReader& in, const std::filesystem::path& file);
+
 SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
-  in.expect_keys({"kind", "initial", "camera"}, {"input", "truth_rate", "min_field", "disturbance"});
+  in.expect_keys({"kind", "initial", "camera"},
+                 {"input", "truth_rate", "min_field", "disturbance", "physics", "scatter", "field"});
   SimTable t;
   if (const auto v = in.find("input")) {
     const std::string input = v->string();
@@ -123,6 +173,18 @@ SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
   if (const auto d = in.find("disturbance")) {
     d->expect_keys({"separate_first_join"});
     t.separate_first_join = d->at("separate_first_join").positive_number();
+  }
+  if (const auto v = in.find("physics")) {
+    t.physics = sim_params_from(*v, lab.file);
+    if (!t.physics->per_cube.empty()) v->fail("the table's cubes scatter through \"scatter\", not per_cube");
+  }
+  if (const auto v = in.find("scatter")) t.scatter = scatter_from_json(*v);
+  if (const auto v = in.find("field")) {
+    t.field = true_field_from_json(*v);
+    if (t.input != SimInput::kCoilCommands && (t.field.gain != coil::Vec3::Ones() || !t.field.cross_coupling.isZero() ||
+                                               !t.field.offset.isZero())) {
+      v->fail("gain, cross_coupling and offset act on coil currents: they need \"input\": \"coil_cmd\"");
+    }
   }
   return t;
 }
@@ -250,6 +312,30 @@ LabConfig read_lab_config(const std::filesystem::path& path) {
     table.at("kind").fail("unknown table \"" + kind + "\" (expected \"sim\" or \"real\")");
   }
   return lab;
+}
+
+sim::SimParams table_physics(const LabConfig& lab) {
+  if (!lab.sim) throw UserError(lab.file.string() + ": a real table has no simulated physics");
+  sim::SimParams p = lab.sim->physics.value_or(lab.sim_params);
+  p.max_angular_speed = lab.executor.max_angular_speed;
+  const CubeScatter& s = lab.sim->scatter;
+  if (s.magnet > 0.0 || s.friction > 0.0) {
+    std::mt19937_64 rng(s.seed);
+    for (std::size_t i = 0; i < lab.cube_types().size(); ++i) {
+      const double magnet = 1.0 + s.magnet * planner::uniform_real(rng, -1.0, 1.0);
+      const double friction = 1.0 + s.friction * planner::uniform_real(rng, -1.0, 1.0);
+      p.per_cube.push_back({magnet, friction});
+    }
+  }
+  return p;
+}
+
+coil::FieldModel true_field_model(const LabConfig& lab) {
+  if (!lab.sim || !lab.coils) throw UserError(lab.file.string() + ": the true field needs a simulated table and coils");
+  const TrueField& f = lab.sim->field;
+  const coil::FieldModel& nominal = lab.coils->model;
+  const coil::Mat3 m = (coil::Mat3::Identity() + f.cross_coupling) * nominal.actuation() * f.gain.asDiagonal();
+  return coil::FieldModel(m, nominal.offset() + f.offset);
 }
 
 Configuration initial_configuration(const LabConfig& lab, std::optional<std::uint64_t> seed) {

@@ -43,6 +43,22 @@
 //                                   the run forms, its higher-index cube is moved this far
 //                                   away from its partner — the world departs from the plan
 //
+// How the simulated table differs from the planner's model, as a real one does (all optional;
+// without them the table is the model):
+//   "physics": {...} | "table.json" the table's own simulator parameters (sim/sim_params.hpp),
+//                                   instead of the lab's "sim_params" the planner uses
+//   "scatter": {"magnet": 0.15, "friction": 0.2, "seed": 1}   every cube's magnet strength and
+//                                   table friction drawn uniformly from 1 ± these fractions
+//   "field": {"gain": [gx, gy, gz], "cross_coupling": [[3×3]], "offset": [bx, by, bz],
+//             "azimuth_offset": rad}   the coils' true field, B = (1 + C)·M·diag(g)·I + b₀ + Δb₀
+//                                   against the coil driver's M, b₀ (currents input only), and
+//                                   the field turned by azimuth_offset in the plane
+//   "camera": {..., "pose_noise": m, "dropped": 0.05, "latency": s, "seed": 1}   the camera
+//                                   sees every cube moved by Gaussian noise of this standard
+//                                   deviation per axis, misses a cube's tag with this
+//                                   probability per frame, and shows the table as it was
+//                                   `latency` lab seconds before the frame is sent
+//
 // Errors name the file and JSON path, or both files when two disagree (a camera size that is
 // not the calibration's, a start whose cubes are not the tag table's).
 
@@ -65,11 +81,36 @@ namespace mmc::lab {
 /// What moves the simulated field.
 enum class SimInput { kCoilCommands, kFieldCommands };
 
+/// What the simulated camera gets wrong, as a real one does.
+struct CameraErrors {
+  double pose_noise = 0.0;  // m, standard deviation per axis of every cube's seen position
+  double dropped = 0.0;     // probability that a cube's tag is missing from a frame
+  double latency = 0.0;     // lab s between the state a frame shows and its sending
+  std::uint64_t seed = 0;
+};
+
 struct SimCamera {
   sim::OverheadCameraSpec spec;
   double fps = 10.0;  // frames per wall-clock second
   int jpeg_quality = 80;
   sim::ImagingEffects effects;
+  CameraErrors errors;
+};
+
+/// Per-cube scatter of the simulated cubes: factors drawn uniformly from 1 ± these fractions.
+struct CubeScatter {
+  double magnet = 0.0;
+  double friction = 0.0;
+  std::uint64_t seed = 0;
+};
+
+/// The coils' true field against the coil driver's model M, b₀:
+/// B = (1 + cross_coupling)·M·diag(gain)·I + b₀ + offset, turned by azimuth_offset in the plane.
+struct TrueField {
+  coil::Vec3 gain = coil::Vec3::Ones();
+  coil::Mat3 cross_coupling = coil::Mat3::Zero();
+  coil::Vec3 offset = coil::Vec3::Zero();  // T
+  double azimuth_offset = 0.0;             // rad
 };
 
 /// A random start of the lab's cubes (planner/instance_generators.hpp).
@@ -86,6 +127,9 @@ struct SimTable {
   double min_field = 1e-4;
   SimCamera camera;
   std::optional<double> separate_first_join;  // m
+  std::optional<sim::SimParams> physics;  // the table's own; the lab's sim_params when empty
+  CubeScatter scatter;
+  TrueField field;
 };
 
 struct PlannerSettings {
@@ -143,6 +187,13 @@ struct LabConfig {
 
 /// Reads and checks a lab configuration and the files it names.
 LabConfig read_lab_config(const std::filesystem::path& path);
+
+/// The physics of the simulated table: its own parameters (or the planner's) with every cube's
+/// scatter drawn from its seed.
+sim::SimParams table_physics(const LabConfig& lab);
+
+/// The coils' true field model of a simulated table (TrueField applied to the coil driver's).
+coil::FieldModel true_field_model(const LabConfig& lab);
 
 /// Where a simulated table's cubes start: the configured start, or a random one (with `seed`
 /// instead of the configured seed, when given).

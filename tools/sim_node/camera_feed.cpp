@@ -20,11 +20,11 @@ CameraFeed::~CameraFeed() {
   thread_.join();
 }
 
-void CameraFeed::submit(Configuration config, std::int64_t utime) {
+void CameraFeed::submit(Configuration config, std::int64_t utime, std::vector<bool> hidden) {
   {
     const std::lock_guard lock(mutex_);
     if (pending_) ++skipped_;
-    pending_ = Pending{std::move(config), utime};
+    pending_ = Pending{std::move(config), utime, std::move(hidden)};
   }
   wake_.notify_one();
 }
@@ -39,7 +39,7 @@ void CameraFeed::run() {
       next = std::move(*pending_);
       pending_.reset();
     }
-    const cv::Mat image = camera_.render(next.config, static_cast<std::uint64_t>(seq) + 1);
+    const cv::Mat image = camera_.render(next.config, static_cast<std::uint64_t>(seq) + 1, next.hidden);
     const camera_frame_t frame = lcm_bridge::to_lcm_jpeg(image, {next.utime, seq}, "sim", jpeg_quality_);
     lcm_.publish(channel_, &frame);
     ++published_;

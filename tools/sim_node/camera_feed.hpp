@@ -32,8 +32,8 @@ class CameraFeed {
   CameraFeed(const CameraFeed&) = delete;
   CameraFeed& operator=(const CameraFeed&) = delete;
 
-  /// The table at lab time `utime` (µs), for the next frame.
-  void submit(Configuration config, std::int64_t utime);
+  /// The table at lab time `utime` (µs), for the next frame; cubes marked in `hidden` show no tag.
+  void submit(Configuration config, std::int64_t utime, std::vector<bool> hidden = {});
 
   std::int64_t frames_published() const { return published_; }
   /// States replaced before they were rendered.
@@ -43,6 +43,7 @@ class CameraFeed {
   struct Pending {
     Configuration config;
     std::int64_t utime = 0;
+    std::vector<bool> hidden;
   };
   void run();
 

@@ -17,6 +17,7 @@
 #include "tools/lcm_bridge/convert.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
 #include "tools/node/node_loop.hpp"
+#include "tools/sim_node/camera_errors.hpp"
 #include "tools/sim_node/camera_feed.hpp"
 #include "tools/sim_node/simulated_table.hpp"
 #include "tools/sim_node/table_field.hpp"
@@ -41,13 +42,15 @@ TableCamera table_camera(const lab::LabConfig& lab) {
   return TableCamera(sim_table(lab).camera, lab.vision.pipeline.tags, lab.vision.pipeline.calibration.references);
 }
 
-// Turns what the lab sends into the table's field; counts what it ignored.
+// Turns what the lab sends into the table's field — through the coils' true field, which
+// differs from the coil driver's model as the lab file says — and counts what it ignored.
 class FieldFollower {
  public:
-  FieldFollower(const lab::LabConfig& lab, SimulatedTable& table) : lab_(lab), table_(table) {}
+  FieldFollower(const lab::LabConfig& lab, SimulatedTable& table)
+      : lab_(lab), table_(table), true_model_(lab.coils ? std::optional(lab::true_field_model(lab)) : std::nullopt) {}
 
   void on_currents(const coil_cmd_t& m) {
-    apply(field_from_currents(lab_.coils->model, lab_.coils->controller.command,
+    apply(field_from_currents(*true_model_, lab_.coils->controller.command,
                               coil::Vec3(m.current[0], m.current[1], m.current[2]), lab_.sim->min_field));
   }
   void on_command(const field_cmd_t& m) { apply(field_from_command(m, command_settings(lab_), lab_.sim->min_field)); }
@@ -56,17 +59,19 @@ class FieldFollower {
   std::int64_t ignored() const { return ignored_; }
 
  private:
-  void apply(const std::optional<FieldState>& field) {
+  void apply(std::optional<FieldState> field) {
     if (!field) {
       ++ignored_;
       return;
     }
+    field->azimuth += lab_.sim->field.azimuth_offset;
     table_.set_field(*field);
     ++applied_;
   }
 
   const lab::LabConfig& lab_;
   SimulatedTable& table_;
+  std::optional<coil::FieldModel> true_model_;
   std::int64_t applied_ = 0;
   std::int64_t ignored_ = 0;
 };
@@ -80,7 +85,9 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   lcm::LCM lcm(lab.lcm_url);
   if (!lcm.good()) throw UserError("sim-node: cannot open LCM at \"" + lab.lcm_url + "\"");
   node::NodeLoop loop(lcm, stop, "sim");
-  SimulatedTable table(start, lab.sim_params, {config.separate_first_join}, log);
+  SimulatedTable table(start, lab::table_physics(lab), {config.separate_first_join}, log);
+  CameraErrors camera_errors(config.camera.errors);
+  if (camera_errors.has_latency()) camera_errors.record(0.0, start);
   const std::string& camera_channel = std::get<vision::LcmFrameSpec>(lab.vision.source).channel;
   CameraFeed camera(table_camera(lab), lab.lcm_url, camera_channel, config.camera.jpeg_quality);
   std::optional<sim::ConfigurationVideo> video;
@@ -103,10 +110,11 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   }
 
   const std::int64_t start_utime = node::now_utime();
-  const auto lab_utime = [&] { return start_utime + std::llround(table.time() * 1e6); };
+  const auto utime_at = [&](double lab_time) { return start_utime + std::llround(lab_time * 1e6); };
   lab::LabClock clock(lab.time_scale);
   bool slipped = false;
   const auto on_step = [&] {
+    if (camera_errors.has_latency()) camera_errors.record(table.time(), table.snapshot());
     if (video) video->record(table.time(), table.snapshot(), video_text);
   };
   loop.every(table.time_step() / lab.time_scale, [&] {
@@ -129,7 +137,10 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
     truth.state = lcm_bridge::to_lcm(now, table.structures(), {truth.utime, truth.seq});
     lcm.publish("MMC_SIM_TRUTH", &truth);
   });
-  loop.every(1.0 / config.camera.fps, [&] { camera.submit(table.snapshot(), lab_utime()); });
+  loop.every(1.0 / config.camera.fps, [&] {
+    SeenTable seen = camera_errors.frame(table.time(), table.snapshot());
+    camera.submit(std::move(seen.config), utime_at(seen.time), std::move(seen.hidden));
+  });
   loop.every(1.0, [&] {
     char status[96];
     std::snprintf(status, sizeof status, "t = %.1f s lab time, x%.1f", table.time(), lab.time_scale);

@@ -1,5 +1,7 @@
 #include "tools/sim_node/table_camera.hpp"
 
+#include <algorithm>
+
 namespace mmc::sim_node {
 
 TableCamera::TableCamera(const lab::SimCamera& camera, const vision::TagTable& tags,
@@ -9,10 +11,17 @@ TableCamera::TableCamera(const lab::SimCamera& camera, const vision::TagTable& t
   for (const vision::ReferenceTag& r : references) scene_.table_tags.push_back({r.id, r.pose, r.size});
 }
 
-cv::Mat TableCamera::render(const Configuration& config, std::uint64_t noise_seed) const {
+cv::Mat TableCamera::render(const Configuration& config, std::uint64_t noise_seed, const std::vector<bool>& hidden) const {
   sim::ImagingEffects effects = effects_;
   effects.noise_seed = noise_seed;
-  return sim::render_camera_frame(config, camera_, family_.family(), scene_, effects);
+  if (std::find(hidden.begin(), hidden.end(), true) == hidden.end()) {
+    return sim::render_camera_frame(config, camera_, family_.family(), scene_, effects);
+  }
+  sim::CameraScene scene = scene_;
+  for (std::size_t i = 0; i < hidden.size() && i < scene.cube_tags.size(); ++i) {
+    if (hidden[i]) scene.cube_tags[i] = -1;
+  }
+  return sim::render_camera_frame(config, camera_, family_.family(), scene, effects);
 }
 
 }  // namespace mmc::sim_node

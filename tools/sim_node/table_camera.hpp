@@ -24,8 +24,9 @@ class TableCamera {
   TableCamera(const lab::SimCamera& camera, const vision::TagTable& tags,
               const std::vector<vision::ReferenceTag>& references);
 
-  /// An 8-bit grey frame of `config`; the sensor noise comes from `noise_seed`.
-  cv::Mat render(const Configuration& config, std::uint64_t noise_seed) const;
+  /// An 8-bit grey frame of `config`; the sensor noise comes from `noise_seed`. Cubes marked in
+  /// `hidden` show no tag (a missed detection).
+  cv::Mat render(const Configuration& config, std::uint64_t noise_seed, const std::vector<bool>& hidden = {}) const;
 
  private:
   sim::PinholeCamera camera_;
