@@ -110,19 +110,19 @@ TEST(Mmcd, AssemblesADominoFromASeededStart) {
   if (run.exit_code != kOk) print_file(log);
 }
 
-TEST(Mmcd, ADepartureFromThePlanTriggersAReplan) {
+TEST(Mmcd, AJoinPulledApartIsPlannedAgainFromTheTrackedState) {
   const testing::TempDir dir;
   testing::TestLabOptions o;
   o.initial = {{"random_seed", 3}, {"allow_contacts", false}};
   o.disturbance = {{"separate_first_join", 0.008}};  // the first join is pulled apart again
   const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
   const auto log = dir.path() / "mmcd.log";
-  const auto run = testing::run_in_private_network([&] { return assemble(lab, log, 1); });
+  const auto run = testing::run_in_private_network([&] { return assemble(lab, log, 0); });
   MMC_REQUIRE_PRIVATE_NETWORK(run);
   EXPECT_EQ(run.exit_code, kOk) << kAssemblyCodes;
   std::ifstream in(log);
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  EXPECT_NE(text.find("mmcd: departure: after step 1/1"), std::string::npos);
+  EXPECT_NE(text.find("the join has not formed: planning the join again from state"), std::string::npos);
   if (run.exit_code != kOk) print_file(log);
 }
 

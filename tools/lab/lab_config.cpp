@@ -214,7 +214,7 @@ int count_at_least(const JsonReader& in, int least) {
 
 ExecutorSettings executor_from_json(const JsonReader& in) {
   in.expect_keys({}, {"command_rate", "field_magnitude", "max_angular_speed", "max_replans", "stable_states",
-                      "stable_distance", "state_timeout"});
+                      "stable_distance", "state_timeout", "drift", "max_local_replans", "check_every"});
   ExecutorSettings e;
   if (const auto v = in.find("command_rate")) e.command_rate = v->positive_number();
   if (const auto v = in.find("field_magnitude")) e.field_magnitude = v->positive_number();
@@ -223,6 +223,9 @@ ExecutorSettings executor_from_json(const JsonReader& in) {
   if (const auto v = in.find("stable_states")) e.stable_states = count_at_least(*v, 1);
   if (const auto v = in.find("stable_distance")) e.stable_distance = v->positive_number();
   if (const auto v = in.find("state_timeout")) e.state_timeout = v->positive_number();
+  read_optional_range(in, "drift", e.drift, 0.02, 10.0, "r_C");
+  if (const auto v = in.find("max_local_replans")) e.max_local_replans = count_at_least(*v, 0);
+  read_optional_range(in, "check_every", e.check_every, 0.5, 3600.0, "s");
   return e;
 }
 

@@ -155,6 +155,13 @@ struct ExecutorSettings {
   double stable_distance = 0.1;
   /// Longest wait for a stable state, wall seconds.
   double state_timeout = 30.0;
+  /// After each walk of a join the two structures may be this far (r_C) from where the model
+  /// has them; farther, the join is planned again from the tracked state...
+  double drift = 0.25;
+  /// ...at most this many times per join before the whole goal is planned again.
+  int max_local_replans = 5;
+  /// A long walk is checked at least this often (lab s).
+  double check_every = 8.0;
 };
 
 struct Supervision {

@@ -74,8 +74,10 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
     out << (ending.timed_out ? "stopped at the time limit" : "stopped by signal " + std::to_string(ending.signal))
         << " before the end\n";
   }
-  std::snprintf(line, sizeof line, "  plans %d (replans after departures: %d), executed plan cost %.1f rad\n", r.plans,
-                r.replans, r.executed_cost);
+  std::snprintf(line, sizeof line,
+                "  plans %d (replans after departures: %d), joins planned again after a drift: %d, executed plan cost "
+                "%.1f rad\n",
+                r.plans, r.replans, r.local_replans, r.executed_cost);
   out << line;
   if (r.finished) {
     std::snprintf(line, sizeof line, "  goal time %.1f s wall, %.1f s lab time (time scale %g)\n", r.wall_time_s,
@@ -100,6 +102,8 @@ nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wal
           {"failure", r.finished && !r.assembled ? nlohmann::json(r.failure) : nlohmann::json(nullptr)},
           {"plans", r.plans},
           {"replans", r.replans},
+          {"local_replans", r.local_replans},
+          {"stale_plans", r.stale_plans},
           {"executed_cost", r.executed_cost},
           {"goal_wall_time_s", r.wall_time_s},
           {"goal_lab_time_s", r.lab_time_s},

@@ -1,11 +1,14 @@
 #include "tools/mmcd/plan_executor.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "core/structures.hpp"
 #include "planner/plan_replay.hpp"
+#include "sim/motion_executor.hpp"
+#include "sim/simulator.hpp"
 
 namespace mmc::mmcd {
 namespace {
@@ -16,7 +19,34 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
   return text;
 }
 
+// A segment's motions cut before every rotation, and before a walk once the chunk has run for
+// `check_every` lab seconds: each chunk is one realignment and (part of) the walk after it.
+std::vector<std::vector<Motion>> chunks_of(const std::vector<Motion>& motions, const TrajectoryOptions& options,
+                                           double check_every) {
+  std::vector<std::vector<Motion>> chunks;
+  double lasted = 0.0;
+  for (const Motion& m : motions) {
+    const bool cut = std::holds_alternative<Rotate>(m) || (std::holds_alternative<PivotWalk>(m) && lasted >= check_every);
+    if (chunks.empty() || (cut && !chunks.back().empty())) {
+      chunks.emplace_back();
+      lasted = 0.0;
+    }
+    chunks.back().push_back(m);
+    lasted += expand({m}, {}, options).duration();
+  }
+  return chunks;
+}
+
 }  // namespace
+
+std::vector<PlanExecutor::Chunk> PlanExecutor::predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const {
+  std::vector<Chunk> chunks;
+  for (std::vector<Motion>& part : chunks_of(motions, model.params().trajectory_options(), lab_.executor.check_every)) {
+    sim::replay(model, part);
+    chunks.push_back({std::move(part), model.snapshot()});
+  }
+  return chunks;
+}
 
 PlanExecutor::PlanExecutor(const lab::LabConfig& lab, std::ostream& log)
     : lab_(lab),
@@ -28,6 +58,7 @@ PlanExecutor::PlanExecutor(const lab::LabConfig& lab, std::ostream& log)
 PlanExecutor::~PlanExecutor() {
   planning_stop_.request_stop();
   if (planning_.valid()) planning_.wait();
+  if (local_planning_.valid()) local_planning_.wait();
 }
 
 void PlanExecutor::enter(Phase phase) {
@@ -48,7 +79,7 @@ void PlanExecutor::set_goal(Goal goal) {
   log_ << "mmcd: goal \"" << goal.target.name << "\": " << goal.target.shape.size() << " cubes, strategy "
        << planner::to_string(goal.planner.strategy) << std::endl;
   goal_ = std::move(goal);
-  if (phase_ == Phase::kPlanning) {
+  if (phase_ == Phase::kPlanning || phase_ == Phase::kReplanningJoin) {
     planning_stale_ = true;  // begins once the running plan has stopped
     planning_stop_.request_stop();
     return;
@@ -70,6 +101,7 @@ void PlanExecutor::begin_goal() {
 void PlanExecutor::on_state(const workspace_state_t& message) {
   const TrackedState state = tracked_state(message, lab_.cube_types().size());
   latest_shapes_ = state.shapes;
+  if (state.complete) latest_ = state;
   if (phase_ != Phase::kWaitingForCubes && phase_ != Phase::kSettling) return;
   if (watch_.add(state)) on_stable(state);
 }
@@ -94,19 +126,54 @@ void PlanExecutor::on_stable(const TrackedState& state) {
     start_planning(state);
     return;
   }
-  const Segment& done = segments_[segment_];
-  if (state.shapes == done.expected) {
-    log_ << "mmcd: " << done.label << " done: " << state.shapes.to_string() << ", as planned" << std::endl;
+  check_chunk(state);
+}
+
+void PlanExecutor::check_chunk(const TrackedState& state) {
+  const Segment& s = segments_[segment_];
+  if (state.shapes == s.expected) {
+    log_ << "mmcd: " << s.label << " done: " << state.shapes.to_string() << ", as planned" << std::endl;
     if (segment_ + 1 < segments_.size()) {
-      start_segment(segment_ + 1);
+      ++segment_;
+      chunk_ = 0;
+      local_replans_here_ = 0;
+      start_chunk();
     } else {
       replan("the plan is done, but the target is not tracked", &state);
     }
     return;
   }
-  replan("after " + done.label + " the plan expected " + done.expected.to_string() + ", the vision tracks " +
-             state.shapes.to_string(),
-         &state);
+  if (!s.join || state.shapes != s.before) {
+    replan("after " + s.label + " the plan expected " + s.expected.to_string() + ", the vision tracks " +
+               state.shapes.to_string(),
+           &state);
+    return;
+  }
+  // The join is still ahead: go on while the table is where the model has it.
+  if (chunk_ + 1 < s.chunks.size()) {
+    const double off = drift(state, s, s.chunks[chunk_].predicted);
+    if (off <= lab_.executor.drift * lab_.cube_radius()) {
+      ++chunk_;
+      start_chunk();
+      return;
+    }
+    start_local_replan(state, format("the two structures are %.2f r_C from the model's prediction", off / lab_.cube_radius()));
+    return;
+  }
+  start_local_replan(state, "its motions are done, the join has not formed");
+}
+
+double PlanExecutor::drift(const TrackedState& state, const Segment& segment, const Configuration& predicted) const {
+  const std::vector<Structure> structures = find_structures(state.config, lab_.sim_params.connection);
+  double worst = 0.0;
+  for (const Structure& st : structures) {
+    if (!st.contains_cube(segment.join->cube_a) && !st.contains_cube(segment.join->cube_b)) continue;
+    for (const int i : st.cubes) {
+      const auto k = static_cast<std::size_t>(i);
+      worst = std::max(worst, (state.config.cubes[k].pose.position - predicted.cubes[k].pose.position).norm());
+    }
+  }
+  return worst;
 }
 
 void PlanExecutor::start_planning(const TrackedState& state) {
@@ -123,6 +190,7 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   const Polyomino target = goal_->target.shape;
   const sim::SimParams params = lab_.sim_params;
   planning_from_ = state.seq;
+  planned_from_ = start;
   planning_stale_ = false;
   planning_ = std::async(std::launch::async,
                          [start, target, options, params] { return planner::plan_global(start, target, options, params); });
@@ -130,6 +198,20 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   log_ << "mmcd: plan " << result_.plans << ": planning from state " << state.seq << " (" << state.shapes.to_string()
        << ")" << std::endl;
   enter(Phase::kPlanning);
+}
+
+bool PlanExecutor::still_there(const Configuration& planned_from) {
+  const double tolerance = 2.0 * lab_.executor.stable_distance * lab_.cube_radius();
+  bool same = latest_ && latest_->config.cubes.size() == planned_from.cubes.size() &&
+              latest_->shapes == shapes_of(find_structures(planned_from, lab_.sim_params.connection));
+  for (std::size_t i = 0; same && i < planned_from.cubes.size(); ++i) {
+    same = (latest_->config.cubes[i].pose.position - planned_from.cubes[i].pose.position).norm() <= tolerance;
+  }
+  if (!same) {
+    ++result_.stale_plans;
+    log_ << "mmcd: the table moved while the plan was made: planning again" << std::endl;
+  }
+  return same;
 }
 
 void PlanExecutor::take_plan(planner::GlobalPlan plan) {
@@ -140,14 +222,26 @@ void PlanExecutor::take_plan(planner::GlobalPlan plan) {
   }
   log_ << "mmcd: plan " << result_.plans << ": " << (plan.success ? "success" : "failure: " + plan.failure)
        << format(", cost %.1f rad, planned in %.2f s", plan.cost, plan.planning_time_s) << ", " << plan.steps.size()
-       << " steps, n_local " << plan.n_local << std::endl;
+       << " steps, n_local " << plan.n_local << (plan.robust ? "" : ", not robust") << std::endl;
   const bool success = plan.success;
   const std::string failure = plan.failure;
   segments_.clear();
   if (success) {
+    // The model's predictions: the plan replayed in one world from the state it was made for.
     const ConnectionTolerance& tolerance = lab_.sim_params.connection;
-    for (const planner::PlanSegment& s : planner::plan_segments(plan)) {
-      segments_.push_back({s.label, s.motions, shapes_of(find_structures(*s.expected, tolerance)), total_cost(s.motions)});
+    sim::Simulator model(planned_from_, lab_.sim_params);
+    PolyominoMultiset before = shapes_of(find_structures(planned_from_, tolerance));
+    const std::vector<planner::PlanSegment> parts = planner::plan_segments(plan);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      Segment s;
+      s.label = parts[k].label;
+      const std::size_t step = plan.settle.empty() ? k : k - 1;
+      if (plan.settle.empty() || k > 0) s.join = plan.steps[step].option.request;
+      s.chunks = predicted_chunks(model, parts[k].motions);
+      s.before = before;
+      s.expected = shapes_of(find_structures(*parts[k].expected, tolerance));
+      before = s.expected;
+      segments_.push_back(std::move(s));
     }
   }
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
@@ -155,18 +249,79 @@ void PlanExecutor::take_plan(planner::GlobalPlan plan) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
   } else if (segments_.empty()) {
     replan("the planner sees the target assembled, the vision does not", nullptr);
+  } else if (!still_there(planned_from_)) {
+    enter(Phase::kSettling);
   } else {
-    start_segment(0);
+    segment_ = 0;
+    chunk_ = 0;
+    local_replans_here_ = 0;
+    start_chunk();
   }
 }
 
-void PlanExecutor::start_segment(std::size_t k) {
-  segment_ = k;
-  const Segment& s = segments_[k];
-  trajectory_ = expand(s.motions, *hold_, {lab_.executor.max_angular_speed, 1.0 / lab_.sim_params.time_step});
-  segment_lab_ = clock_.now();
-  log_ << "mmcd: " << s.label << ": " << s.motions.size() << " motions"
-       << format(", %.1f s lab time, cost %.1f rad", trajectory_.duration(), s.cost) << std::endl;
+void PlanExecutor::start_local_replan(const TrackedState& state, const std::string& why) {
+  const Segment& s = segments_[segment_];
+  if (local_replans_here_ >= lab_.executor.max_local_replans) {
+    replan("after " + std::to_string(local_replans_here_) + " local replans " + s.label + " still has not joined", &state);
+    return;
+  }
+  ++local_replans_here_;
+  ++result_.local_replans;
+  log_ << "mmcd: " << s.label << ": " << why << ": planning the join again from state " << state.seq << std::endl;
+  Configuration start = state.config;
+  start.field = {hold_->azimuth, Elevation::kNeutral};
+  for (CubeState& c : start.cubes) c.velocity.reset();
+  const planner::LocalRequest request = *s.join;
+  const planner::LocalPlannerOptions options = goal_->planner.local;
+  const sim::SimParams params = lab_.sim_params;
+  // While it joins, the workspace may only hold the structures it had, or the join's result.
+  const PolyominoMultiset before = s.before;
+  const PolyominoMultiset after = s.expected;
+  planning_stop_ = std::stop_source();
+  const planner::PlanningLimits limits{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                           std::chrono::duration<double>(goal_->planner.timeout_s)),
+                                       planning_stop_.get_token()};
+  planned_from_ = start;
+  planning_stale_ = false;
+  local_planning_ = std::async(std::launch::async, [start, request, options, params, before, after, limits] {
+    const planner::MultisetFilter accept = [&](const PolyominoMultiset& m) { return m == before || m == after; };
+    return planner::plan_local(start, request, options, params, accept, limits);
+  });
+  enter(Phase::kReplanningJoin);
+}
+
+void PlanExecutor::take_local_plan(planner::LocalPlan plan) {
+  if (planning_stale_) {
+    log_ << "mmcd: plan dropped: the goal changed" << std::endl;
+    begin_goal();
+    return;
+  }
+  Segment& s = segments_[segment_];
+  log_ << "mmcd: " << s.label << ": " << (plan.success() ? "success" : plan.failure_reason())
+       << format(", cost %.1f rad, planned in %.2f s", plan.cost, plan.stats.wall_time_s) << std::endl;
+  if (!plan.success()) {
+    replan("the join could not be planned again from the tracked state (" + plan.failure_reason() + ")", nullptr);
+    return;
+  }
+  if (!still_there(planned_from_)) {
+    checking_ = true;
+    enter(Phase::kSettling);  // the next stable state is checked again, and planned from
+    return;
+  }
+  sim::Simulator model(planned_from_, lab_.sim_params);
+  s.chunks = predicted_chunks(model, plan.motions);
+  chunk_ = 0;
+  start_chunk();
+}
+
+void PlanExecutor::start_chunk() {
+  const Segment& s = segments_[segment_];
+  const Chunk& c = s.chunks[chunk_];
+  trajectory_ = expand(c.motions, *hold_, {lab_.executor.max_angular_speed, 1.0 / lab_.sim_params.time_step});
+  chunk_lab_ = clock_.now();
+  log_ << "mmcd: " << s.label << ", part " << chunk_ + 1 << "/" << s.chunks.size() << ": " << c.motions.size()
+       << " motions" << format(", %.1f s lab time, cost %.1f rad", trajectory_.duration(), total_cost(c.motions))
+       << std::endl;
   enter(Phase::kExecuting);
 }
 
@@ -204,6 +359,9 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
 
 std::optional<FieldState> PlanExecutor::tick() {
   const double wall = lab::LabClock::wall_seconds();
+  const auto ready = [](const auto& future) {
+    return future.valid() && future.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  };
   switch (phase_) {
     case Phase::kWaitingForCubes:
     case Phase::kSettling:
@@ -219,16 +377,19 @@ std::optional<FieldState> PlanExecutor::tick() {
       }
       break;
     case Phase::kPlanning:
-      if (planning_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) take_plan(planning_.get());
+      if (ready(planning_)) take_plan(planning_.get());
+      break;
+    case Phase::kReplanningJoin:
+      if (ready(local_planning_)) take_local_plan(local_planning_.get());
       break;
     case Phase::kExecuting: {
-      const double t = clock_.now() - segment_lab_;
+      const double t = clock_.now() - chunk_lab_;
       if (t < trajectory_.duration()) {
         commanded_ = trajectory_.at(t);
         return commanded_;
       }
       if (!trajectory_.empty()) hold_ = trajectory_.samples().back().field;
-      result_.executed_cost += segments_[segment_].cost;
+      result_.executed_cost += total_cost(segments_[segment_].chunks[chunk_].motions);
       checking_ = true;
       enter(Phase::kSettling);
       break;
@@ -249,9 +410,10 @@ std::string PlanExecutor::status() const {
       return (checking_ ? "checking after " + segments_[segment_].label : std::string("settling before planning")) +
              ": " + watch_.waiting_for();
     case Phase::kPlanning: return "planning (plan " + std::to_string(result_.plans) + ")";
+    case Phase::kReplanningJoin: return "planning " + segments_[segment_].label + " again";
     case Phase::kExecuting:
       return "executing " + segments_[segment_].label +
-             format(" (%.0f of %.0f s lab time)", clock_.now() - segment_lab_, trajectory_.duration());
+             format(" (%.0f of %.0f s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());
     case Phase::kDone: return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
   }
   return "";

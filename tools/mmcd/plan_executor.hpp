@@ -1,26 +1,38 @@
 #pragma once
 // The daemon's planner and executor: goal → plan from the tracked state → field commands, with
-// a check after every step of the plan and a replan when the world has departed from it.
+// a check after every walk of the plan, and a new plan whenever the table is not where the
+// plan said it would be.
 //
 //   waiting for cubes ── stable state ──▶ idle (holding the field the cubes show)
 //   goal ──▶ settling ── stable state ──▶ planning (plan_global on a worker thread)
-//        ──▶ executing segment k (its motions expanded into a field trajectory, streamed in
-//            lab time) ──▶ settling: the tracked structures (a multiset of shapes) must be
-//            those the plan expected after segment k:
-//              target tracked          → done (assembled)
-//              as expected             → execute segment k + 1
-//              otherwise (a departure) → replan from the tracked state, at most max_replans
+//        ──▶ executing a chunk of segment k (its motions expanded into a field trajectory,
+//            streamed in lab time) ──▶ checking: the tracked state, once stable, against the
+//            model's prediction for that point of the plan:
+//              target tracked                  → done (assembled)
+//              the segment's structures formed → next segment
+//              other structures (a departure)  → global replan, at most max_replans
+//              the join still ahead, the two structures where the model has them
+//                                              → next chunk
+//              the join still ahead, but they drifted more than `drift` from the model, or
+//              the segment's motions are spent → local replan of the join from the tracked
+//                                                state (plan_local on a worker thread)
 //
-// A plan's segments are its settling wait (if any) and then its steps, one local plan each.
-// Every tick returns the field to command now — also while holding and planning, because the
-// coil driver's watchdog ramps the coils down when commands stop. Nothing here knows LCM: the
-// daemon feeds states and goals in and publishes what comes out.
+// A plan's segments are its settling wait (if any) and then its steps, one local plan each; a
+// chunk of a step ends before each of its rotations (and before a walk once it has run for
+// executor.check_every lab seconds), so every chunk is one realignment and the walk after it — the literature's "align, walk, realign", closed over the camera like
+// a model-predictive controller. The predictions are the model's own: the plan replayed in one
+// simulated world from the state it was made for. A plan is used only for the state it was
+// made for: if the table moved while it was computed, it is made again. Every tick returns the
+// field to command now — also while holding and planning, because the coil driver's watchdog
+// ramps the coils down when commands stop. Plans in flight are stopped when the goal changes or
+// the executor is destroyed. Nothing here knows LCM: the daemon feeds states and goals in and
+// publishes what comes out.
 
 #include <cstdint>
 #include <future>
 #include <optional>
-#include <stop_token>
 #include <ostream>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -30,6 +42,8 @@
 #include "core/field_trajectory.hpp"
 #include "core/polyomino_multiset.hpp"
 #include "planner/global_planner.hpp"
+#include "planner/local_planner.hpp"
+#include "sim/simulator.hpp"
 #include "tools/lab/lab_clock.hpp"
 #include "tools/lab/lab_config.hpp"
 #include "tools/mmcd/goal.hpp"
@@ -50,9 +64,11 @@ struct GoalResult {
   bool finished = false;
   bool assembled = false;
   std::string failure;        // why not, once finished without assembling
-  int plans = 0;
-  int replans = 0;            // plans after departures
-  double executed_cost = 0.0;  // rad: the segments streamed to the end
+  int plans = 0;              // global plans made
+  int replans = 0;            // global plans after departures
+  int local_replans = 0;      // joins planned again from the tracked state after a drift
+  int stale_plans = 0;        // plans dropped because the table moved while they were made
+  double executed_cost = 0.0;  // rad: the motions streamed to the end
   double wall_time_s = 0.0;   // from the goal to its end
   double lab_time_s = 0.0;
   PolyominoMultiset final_shapes;  // tracked at the end
@@ -81,45 +97,65 @@ class PlanExecutor {
   std::string status() const;
 
  private:
-  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kExecuting, kDone };
+  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kReplanningJoin, kExecuting, kDone };
+  struct Chunk {
+    std::vector<Motion> motions;
+    Configuration predicted;  // the model's state after the chunk
+  };
   struct Segment {
     std::string label;
-    std::vector<Motion> motions;
+    std::optional<planner::LocalRequest> join;  // none for the settling wait
+    std::vector<Chunk> chunks;
+    PolyominoMultiset before;    // the tracked shapes it starts from
     PolyominoMultiset expected;  // the tracked shapes when it went as planned
-    double cost = 0.0;
   };
 
   void enter(Phase phase);
   void begin_goal();
   void on_stable(const TrackedState& state);
+  void check_chunk(const TrackedState& state);
   void start_planning(const TrackedState& state);
   void take_plan(planner::GlobalPlan plan);
-  void start_segment(std::size_t k);
+  void start_local_replan(const TrackedState& state, const std::string& why);
+  void take_local_plan(planner::LocalPlan plan);
+  /// Whether the table still holds `planned_from` (same structures, no cube moved further
+  /// than twice the stable distance); counts and logs a stale plan when not.
+  bool still_there(const Configuration& planned_from);
+  void start_chunk();
   /// Counts a departure; plans again from `stable`, or from the next stable state.
   void replan(const std::string& why, const TrackedState* stable);
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
+  /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
+  std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
+  /// How far (m) the cubes of the join's two structures are from where the model has them.
+  double drift(const TrackedState& state, const Segment& segment, const Configuration& predicted) const;
 
   const lab::LabConfig& lab_;
   std::ostream& log_;
   lab::LabClock clock_;
   Phase phase_ = Phase::kWaitingForCubes;
   double phase_wall_ = 0.0;  // when the phase began
-  std::optional<FieldState> hold_;  // the field between segments
+  std::optional<FieldState> hold_;  // the field between chunks
   FieldState commanded_;            // the last field tick() returned
   std::optional<Goal> goal_;
   double goal_wall_ = 0.0;
   double goal_lab_ = 0.0;
   StabilityWatch watch_;
-  PolyominoMultiset latest_shapes_;  // of the latest state
+  std::optional<TrackedState> latest_;  // the latest complete state
+  PolyominoMultiset latest_shapes_;     // of the latest state
   std::future<planner::GlobalPlan> planning_;
+  std::future<planner::LocalPlan> local_planning_;
   std::stop_source planning_stop_;  // asks the plan being computed to stop
   std::int64_t planning_from_ = -1;
+  Configuration planned_from_;   // the state the plan in flight was made for
   bool planning_stale_ = false;  // the goal changed while planning
   std::vector<Segment> segments_;
   std::size_t segment_ = 0;  // executing, or checked after
-  bool checking_ = false;    // settling after a segment, not before planning
+  std::size_t chunk_ = 0;    // of the segment
+  bool checking_ = false;    // settling after a chunk, not before planning
+  int local_replans_here_ = 0;  // of the current segment
   FieldTrajectory trajectory_;
-  double segment_lab_ = 0.0;  // lab time the segment started
+  double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
   GoalResult result_;
 };
