@@ -6,6 +6,7 @@ add_library(mmc_core
   field_trajectory.cpp
   geometry.cpp
   json_io.cpp
+  json_lines.cpp
   json_reader.cpp
   motion.cpp
   polyomino.cpp

@@ -84,7 +84,7 @@ TEST(ResultsFile, ReadsEveryLineAndSkipsBlankOnes) {
   EXPECT_EQ(c.lines[1].line, 4u);
   EXPECT_EQ(c.lines[1].record, sample_record(1, false));
   EXPECT_EQ(c.incomplete_line, 0u);
-  EXPECT_FALSE(c.missing_final_newline);
+  EXPECT_FALSE(read_json_lines(path, "r").missing_final_newline);
 }
 
 TEST(ResultsFile, AnIncompleteLastLineIsCutOffBeforeAppending) {
@@ -96,7 +96,7 @@ TEST(ResultsFile, AnIncompleteLastLineIsCutOffBeforeAppending) {
   const ResultsContents c = read_results_file(path);
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_EQ(c.incomplete_line, 2u);
-  EXPECT_EQ(c.kept_bytes, first.size());
+  EXPECT_EQ(read_json_lines(path, "r").kept_bytes, first.size());
   {
     ResultsWriter writer(path);
     EXPECT_EQ(writer.existing().incomplete_line, 2u);
@@ -114,7 +114,7 @@ TEST(ResultsFile, ACompleteLastLineWithoutNewlineIsKept) {
   write(path, last);
   const ResultsContents c = read_results_file(path);
   ASSERT_EQ(c.lines.size(), 1u);
-  EXPECT_TRUE(c.missing_final_newline);
+  EXPECT_TRUE(read_json_lines(path, "r").missing_final_newline);
   {
     ResultsWriter writer(path);
     writer.append(sample_record(1, true));
