@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "planner/portable_random.hpp"
 #include "planner/shape_library.hpp"
 
 namespace mmc::planner {
@@ -23,32 +24,6 @@ constexpr std::array<std::pair<Suite, std::string_view>, 5> kSuiteNames = {{
 constexpr std::array<std::pair<int, int>, 8> kWorkspaces = {{
     {30, 30}, {50, 50}, {70, 70}, {100, 100}, {70, 35}, {35, 70}, {100, 25}, {25, 100},
 }};
-
-// Seeds stay below 2^53 so that every JSON reader (also those that hold numbers as doubles)
-// keeps them exact, and `mmc generate --seed` takes them as they are.
-constexpr std::uint64_t kSeedMask = (std::uint64_t{1} << 53) - 1;
-
-// SplitMix64's finaliser: a fixed bijection that spreads nearby inputs over all 64 bits.
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// 64-bit FNV-1a of a tag, so seeds follow from names rather than from positions in a list.
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-std::uint64_t derive_seed(std::uint64_t base, const std::string& tag) {
-  return splitmix64(base ^ splitmix64(fnv1a(tag))) & kSeedMask;
-}
 
 ParameterPoint random_point(std::string label, int cubes, int red, double width = 50.0, double height = 50.0) {
   InstanceParameters p;

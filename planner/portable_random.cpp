@@ -25,6 +25,21 @@ double uniform_real(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * uniform_unit(rng);
 }
 
+std::uint64_t derive_seed(std::uint64_t base, std::string_view tag) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a
+  for (const char c : tag) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  const auto splitmix64 = [](std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return x ^ (x >> 31);
+  };
+  return splitmix64(base ^ splitmix64(h)) & ((std::uint64_t{1} << 53) - 1);
+}
+
 double standard_normal(std::mt19937_64& rng) {
   const double u = 1.0 - uniform_unit(rng);  // (0, 1]: the logarithm stays finite
   const double v = uniform_unit(rng);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string_view>
 
 namespace mmc::planner {
 
@@ -19,6 +20,12 @@ double uniform_unit(std::mt19937_64& rng);
 
 /// A uniform double between lo and hi: lo + (hi − lo)·uniform_unit (so hi only by rounding).
 double uniform_real(std::mt19937_64& rng, double lo, double hi);
+
+/// A seed derived from a base seed and a tag (FNV-1a of the tag mixed into the base by
+/// SplitMix64's finaliser): seeds follow from names rather than from places in a list, spread
+/// over all bits, and stay below 2^53, so every JSON reader (also those that hold numbers as
+/// doubles) keeps them exact.
+std::uint64_t derive_seed(std::uint64_t base, std::string_view tag);
 
 /// A standard normal draw (Box–Muller on two uniform draws; the second value is dropped).
 double standard_normal(std::mt19937_64& rng);

@@ -123,6 +123,7 @@ mmc_add_test_suite(mmc_vision_tests
 mmc_add_test_suite(mmc_lab_tests
   SOURCES
     lab/camera_errors_test.cpp
+    lab/hil_test.cpp
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp
     lab/mmcd_test.cpp
@@ -130,7 +131,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/table_field_test.cpp
     lab/test_lab.cpp
     lab/tracked_state_test.cpp
-  LIBS mmc_daemon mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json)
+  LIBS mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json)
 target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>")
 add_dependencies(mmc_lab_tests mmcd)
 

@@ -52,10 +52,15 @@ target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_proc
 add_executable(mmcd mmcd/main.cpp)
 target_link_libraries(mmcd PRIVATE mmc_cli mmc_daemon)
 
+# The hardware-in-the-loop suite: closed-loop mmcd runs on simulated tables, judged by the truth.
+add_library(mmc_hil hil/hil_record.cpp hil/hil_runner.cpp hil/hil_suite.cpp)
+target_include_directories(mmc_hil PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_hil PUBLIC mmc_planner mmc_lcm_log mmc_process)
+
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_report PUBLIC mmc_planner mmc_sim ${OpenCV_LIBS})
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS})
 
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc
@@ -82,4 +87,4 @@ add_executable(mmc
   mmc/vision_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log mmc_hil)

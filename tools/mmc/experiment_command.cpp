@@ -8,6 +8,9 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <filesystem>
+
 #include "planner/experiment_runner.hpp"
 #include "planner/experiment_suites.hpp"
 #include "planner/local_planner_options.hpp"
@@ -15,6 +18,7 @@
 #include "tools/cli/arg_parser.hpp"
 #include "tools/cli/progress_line.hpp"
 #include "tools/mmc/commands.hpp"
+#include "tools/hil/hil_runner.hpp"
 #include "tools/mmc/robustness_options.hpp"
 
 namespace mmc::tools {
@@ -61,9 +65,91 @@ void print_progress(cli::ProgressLine& out, const std::string& suite, const plan
   out.show(line);
 }
 
+// mmc experiment --suite hil: closed-loop runs of mmcd, each in its own network namespace.
+int run_hil_suite(const Args& args) {
+  cli::ArgParser p("mmc experiment --suite hil",
+                   "Run mmcd in closed loop on simulated tables that are not the planner's model, one run per "
+                   "lab profile, target size and sample, each in its own private network namespace, and append "
+                   "one JSON object per run to a JSON Lines file; runs already in the file are skipped. A run is "
+                   "judged by the recorded MMC_SIM_TRUTH, never by what mmcd believes.");
+  p.add_option("--suite", "hil", "(this suite)");
+  const std::filesystem::path examples = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "../../tools/examples/lab";
+  p.add_option("--profiles", "LIST", "comma-separated lab files (default: sim_lab.json, sim_lab_reference_friction.json "
+                                    "and sim_lab_lab_like.json of tools/examples/lab/)");
+  p.add_option("--sizes", "LIST", "comma-separated target sizes n (n_red = n/2)", "6,8");
+  p.add_option("--samples", "K", "runs per profile and size", "20");
+  p.add_option("--seed", "S", "base seed of the targets and starts", "1");
+  p.add_option("--jobs", "J", "runs at once (each runs a lab of four processes)", "1");
+  p.add_option("--shard", "I/N", "run only the runs whose index is I modulo N (default: the SLURM job-array task)");
+  p.add_option("--timeout", "S", "time limit of one run, wall-clock seconds", "900");
+  p.add_option("--work", "DIR", "where runs are made and recorded", "hil-runs");
+  p.add_flag("--keep-runs", "keep every run's folder (failed runs are always kept)");
+  p.add_option("--out", "FILE.jsonl", "results file, appended to; {shard} as for the other suites", "hil{shard}.jsonl");
+  p.add_flag("--dry-run", "print the runs, run nothing");
+  if (!p.parse(args, std::cout)) return cli::kExitOk;
+
+  std::vector<std::filesystem::path> profiles;
+  if (p.has("--profiles")) {
+    for (const std::string& name : split_list(p.get("--profiles"))) profiles.emplace_back(name);
+  } else {
+    for (const char* name : {"sim_lab.json", "sim_lab_reference_friction.json", "sim_lab_lab_like.json"}) {
+      profiles.push_back(std::filesystem::weakly_canonical(examples / name));
+    }
+  }
+  std::vector<int> sizes;
+  for (const std::string& item : split_list(p.get("--sizes"))) {
+    try {
+      sizes.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      throw cli::UsageError("--sizes: \"" + item + "\" is not a number of cubes");
+    }
+  }
+  const long long samples = p.get_int("--samples");
+  if (samples < 1 || samples > 100000) throw cli::UsageError("--samples must be between 1 and 100000");
+  const long long seed = p.get_int("--seed");
+  if (seed < 0) throw cli::UsageError("--seed must not be negative");
+  const long long jobs = p.get_int("--jobs");
+  if (jobs < 1 || jobs > 64) throw cli::UsageError("--jobs must be between 1 and 64");
+  hil::HilSettings settings;
+  settings.mmcd = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "mmcd";
+  settings.work_dir = p.get("--work");
+  settings.timeout_s = p.get_double("--timeout");
+  if (!(settings.timeout_s > 0.0) || settings.timeout_s > 86400.0) throw cli::UsageError("--timeout must be within (0, 86400] s");
+  settings.keep_runs = p.flag("--keep-runs");
+  const planner::Shard shard = p.has("--shard") ? planner::parse_shard(p.get("--shard"))
+                                                : planner::shard_from_slurm(environment_variable).value_or(planner::Shard{});
+  const std::string out = output_path(p.get("--out"), shard);
+  const std::vector<hil::HilInstance> all = hil::hil_instances(profiles, sizes, static_cast<int>(samples), static_cast<std::uint64_t>(seed));
+  std::vector<hil::HilInstance> mine;
+  for (std::size_t i = static_cast<std::size_t>(shard.index); i < all.size(); i += static_cast<std::size_t>(shard.count)) mine.push_back(all[i]);
+  if (p.flag("--dry-run")) {
+    std::cout << "hil: " << all.size() << " runs, " << mine.size() << " in this shard, results in " << out << "\n";
+    for (const hil::HilInstance& i : mine) std::cout << "  " << i.key() << "  (" << i.lab.string() << ")\n";
+    return cli::kExitOk;
+  }
+  hil::HilProgress done;
+  {
+    cli::ProgressLine line;
+    const auto began = std::chrono::steady_clock::now();
+    done = hil::run_hil(mine, out, static_cast<int>(jobs), settings, [&](const hil::HilProgress& h) {
+      if (!line.enabled()) return;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+      line.show("hil: " + std::to_string(h.already_done + h.run) + "/" + std::to_string(h.total) + " | " +
+                std::to_string(h.assembled) + " assembled | " + cli::duration_text(s));
+    });
+  }
+  std::cout << "hil: " << done.total << " runs, " << done.already_done << " already in " << out << ", " << done.run
+            << " run (" << done.assembled << " assembled, judged by the simulator's truth)\n";
+  return cli::kExitOk;
+}
+
 }  // namespace
 
 int run_experiment(const Args& args) {
+  // The hardware-in-the-loop suite runs the lab, not the planner: options of its own.
+  for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+    if ((args[i] == "--suite" && args[i + 1] == "hil") || args[i] == "--suite=hil") return run_hil_suite(args);
+  }
   cli::ArgParser p("mmc experiment",
                    "Plan every instance of an experiment suite and append one JSON object per instance "
                    "to a JSON Lines file; instances already in the file are skipped, so an interrupted "

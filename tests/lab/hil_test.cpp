@@ -1,0 +1,107 @@
+// The hardware-in-the-loop suite: instances, their labs, records, and a closed-loop run on a
+// table that is not the model, judged by the simulator's truth.
+
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "tests/lab/test_lab.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tools/hil/hil_runner.hpp"
+#include "tools/lab/lab_config.hpp"
+
+namespace mmc::hil {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path example(const char* name) { return testing::example_lab_dir() / name; }
+
+TEST(HilSuite, InstancesAreSeededByProfileSizeAndSample) {
+  const auto all = hil_instances({example("sim_lab.json"), example("sim_lab_lab_like.json")}, {3, 4}, 2, 1);
+  ASSERT_EQ(all.size(), 8u);
+  EXPECT_EQ(all[0].key(), "hil/sim_lab/n=3/0/seed=1");
+  EXPECT_EQ(all[7].key(), "hil/sim_lab_lab_like/n=4/1/seed=1");
+  EXPECT_EQ(all[3].target.shape.size(), 4u);
+  EXPECT_EQ(all[3].target.shape.count(CubeType::kRed), 2u);
+  // The same instance whatever else is asked for; another profile, another seed.
+  const auto one = hil_instances({example("sim_lab_lab_like.json")}, {4}, 2, 1);
+  EXPECT_EQ(one[1], all[7]);
+  EXPECT_NE(all[3].seed, all[7].seed);
+  EXPECT_THROW(hil_instances({example("nothing.json")}, {3}, 1, 1), UserError);
+  EXPECT_THROW(hil_instances({example("sim_lab.json")}, {1}, 1, 1), UserError);
+}
+
+TEST(HilSuite, AnInstanceLabHoldsTheTargetsCubesAndTheProfilesTable) {
+  const testing::TempDir dir;
+  const HilInstance i = hil_instances({example("sim_lab_lab_like.json")}, {5}, 1, 3).front();
+  const lab::LabConfig lab = lab::read_lab_config(write_instance_lab(i, dir.path() / "lab"));
+  std::vector<CubeType> wanted;
+  for (const Cell& c : i.target.shape.cells()) wanted.push_back(c.type);
+  EXPECT_EQ(lab.cube_types(), wanted);
+  ASSERT_TRUE(lab.sim.has_value());
+  EXPECT_EQ(std::get<lab::RandomStart>(lab.sim->initial).seed, i.seed);
+  EXPECT_EQ(lab.sim->scatter.magnet, 0.15);  // the profile's table, unchanged
+  EXPECT_EQ(lab.sim->camera.errors.latency, 0.1);
+}
+
+TEST(HilRecord, RoundTripAndStrictReading) {
+  HilRecord r;
+  r.instance = hil_instances({example("sim_lab.json")}, {3}, 1, 1).front();
+  r.timeout_s = 600;
+  r.assembled = false;
+  r.truth_structures = "1x[R] 1x[BR]";
+  r.plans = 2;
+  r.local_replans = 3;
+  r.messages = 1234;
+  r.exit_code = 1;
+  r.failure = "the planner failed: time limit";
+  const nlohmann::json j = nlohmann::json::parse(to_json(r).dump());
+  EXPECT_TRUE(is_hil_record(j));
+  HilRecord back = hil_record_from_json(JsonReader(j, "line"));
+  back.instance.lab = r.instance.lab;  // not stored: the profile's name is
+  EXPECT_EQ(back, r);
+  nlohmann::json wrong = j;
+  wrong["failure"] = nullptr;
+  EXPECT_THROW(hil_record_from_json(JsonReader(wrong, "line")), UserError);
+  wrong = j;
+  wrong["key"] = "hil/other/n=3/0/seed=1";
+  EXPECT_THROW(hil_record_from_json(JsonReader(wrong, "line")), UserError);
+}
+
+// A table whose field is turned 8° from what the coils are told: every open-loop walk goes
+// off course. The loop must see it from the camera and plan the join again from the tracked
+// state; the run is judged by the simulator's truth.
+TEST(HilRun, ATableThatIsNotTheModelIsCorrectedByLocalReplansAndJudgedByTheTruth) {
+  const testing::TempDir dir;
+  nlohmann::json lab = read_json_file(example("sim_lab.json"));
+  for (const char* key : {"vision", "coils"}) lab[key] = example(lab[key].get<std::string>().c_str()).string();
+  lab["table"]["field"] = {{"azimuth_offset", 0.14}};
+  const std::filesystem::path profile = dir.path() / "turned.json";
+  std::ofstream(profile) << lab.dump(2);
+  HilSettings settings;
+  settings.mmcd = MMC_MMCD;
+  settings.work_dir = dir.path() / "runs";
+  settings.timeout_s = 300;
+  settings.keep_runs = true;
+  const HilInstance instance = hil_instances({profile}, {2}, 1, 2).front();
+  const HilRecord r = run_hil_instance(instance, settings);
+  EXPECT_TRUE(r.assembled) << r.failure << "; the true table holds " << r.truth_structures;
+  EXPECT_GE(r.local_replans, 1);
+  EXPECT_GT(r.messages, 100);
+  EXPECT_EQ(r.exit_code, 0);
+  // The results file of a run resumes: the same instance is not run again.
+  const std::filesystem::path out = dir.path() / "hil.jsonl";
+  std::ofstream(out) << to_json(r).dump() << "\n";
+  const HilProgress again = run_hil({instance}, out, 1, settings);
+  EXPECT_EQ(again.already_done, 1u);
+  EXPECT_EQ(again.run, 0u);
+  EXPECT_EQ(read_hil_results(out).size(), 1u);
+}
+
+}  // namespace
+}  // namespace mmc::hil
