@@ -12,6 +12,7 @@
 #include "tests/support/mmc_command.hpp"
 #include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tools/hil/hil_record.hpp"
 #include "tools/report/charts.hpp"
 #include "tools/report/experiment_statistics.hpp"
 
@@ -238,6 +239,32 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
     EXPECT_EQ(image.rows, kChartHeight) << chart;
     EXPECT_EQ(image.cols, kChartMinWidth) << chart;
   }
+}
+
+TEST_F(MmcReport, HardwareInTheLoopRunsGetASectionOfTheirOwn) {
+  // Two runs of one profile at n=3: one assembled (by the truth), one not.
+  const auto profile = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/lab/sim_lab.json";
+  const std::vector<hil::HilInstance> runs = hil::hil_instances({profile}, {3}, 2, 1);
+  std::ofstream out(results_);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    hil::HilRecord r;
+    r.instance = runs[k];
+    r.timeout_s = 600;
+    r.assembled = k == 0;
+    r.failure = k == 0 ? "" : "the true table does not hold the target";
+    r.lab_time_s = 100.0 + 100.0 * static_cast<double>(k);
+    r.wall_time_s = 40.0;
+    r.plans = 1 + static_cast<int>(k);
+    r.local_replans = 2;
+    out << hil::to_json(r).dump() << "\n";
+  }
+  out.close();
+  const auto r = testing::run_mmc({"report", results_.string(), "--out", out_.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = testing::file_text(out_ / "report.md");
+  EXPECT_THAT(md, HasSubstr("## Hardware in the loop"));
+  EXPECT_THAT(md, HasSubstr("| sim_lab | 3 | 2 | 50.0 [9.5, 90.5] | 150 | 40 | 1.5 | 0 | 2 |"));
+  EXPECT_THAT(md, HasSubstr("| the true table does not hold the target | 1 |"));
 }
 
 TEST_F(MmcReport, MalformedLinesNameFileAndLine) {

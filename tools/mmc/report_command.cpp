@@ -30,7 +30,8 @@ int run_report(const Args& args) {
                 << "writing, or killed); skipped\n";
     }
   }
-  std::cout << write_report(results, dir).string() << ": " << results.records.size() << " results\n";
+  std::cout << write_report(results, dir).string() << ": " << results.records.size() + results.hil_records.size()
+            << " results\n";
   return cli::kExitOk;
 }
 

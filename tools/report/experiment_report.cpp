@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
+#include "core/json_lines.hpp"
 #include "core/json_reader.hpp"
 #include "planner/results_file.hpp"
 #include "tools/report/charts.hpp"
@@ -225,6 +226,48 @@ std::string open_loop_table(const SuiteView& view) {
   return md;
 }
 
+// Hardware in the loop: per profile and size, the runs the true table says assembled, with
+// their Wilson 95 % interval, lab and wall time, plans, replans and local replans; and why the
+// others failed.
+std::string hil_section(const std::vector<hil::HilRecord>& records) {
+  std::map<std::pair<std::string, int>, std::vector<const hil::HilRecord*>> groups;
+  std::map<std::string, std::size_t> failures;
+  for (const hil::HilRecord& r : records) {
+    groups[{r.instance.profile, r.instance.cubes}].push_back(&r);
+    if (!r.assembled) ++failures[r.failure];
+  }
+  std::string md = "\n## Hardware in the loop\n\nClosed-loop runs of mmcd on simulated tables (lab profiles), each judged "
+                   "by the simulator's truth (MMC_SIM_TRUTH at the end of the run). Times are medians over all runs of "
+                   "a row; plans, replans (after departures) and local replans (joins planned again after a drift) "
+                   "are means.\n\n" +
+                   header({"profile", "n", "runs", "assembled % [95 % CI]", "lab time median (s)", "wall time median (s)",
+                           "plans mean", "replans mean", "local replans mean"});
+  for (const auto& [key, runs] : groups) {
+    std::size_t assembled = 0;
+    std::vector<double> lab, wall;
+    double plans = 0.0, replans = 0.0, local = 0.0;
+    for (const hil::HilRecord* r : runs) {
+      assembled += r->assembled;
+      lab.push_back(r->lab_time_s);
+      wall.push_back(r->wall_time_s);
+      plans += r->plans;
+      replans += r->replans;
+      local += r->local_replans;
+    }
+    const double n = static_cast<double>(runs.size());
+    const auto [low, high] = wilson_interval(assembled, runs.size());
+    md += row({key.first, std::to_string(key.second), std::to_string(runs.size()),
+               percent_text(100.0 * static_cast<double>(assembled) / n) + " [" + percent_text(100.0 * low) + ", " +
+                   percent_text(100.0 * high) + "]",
+               value_text(quantile(lab, 0.5)), value_text(quantile(wall, 0.5)), value_text(plans / n),
+               value_text(replans / n), value_text(local / n)});
+  }
+  if (failures.empty()) return md + "\nEvery run assembled.\n";
+  md += "\n" + header({"why a run failed", "runs"}, 1);
+  for (const auto& [why, count] : failures) md += row({why, std::to_string(count)});
+  return md;
+}
+
 // Per suite and strategy over all points, with the point of the lowest success rate: the
 // first place to look.
 std::string summary_table(const std::vector<SuiteView>& views) {
@@ -256,14 +299,21 @@ LoadedResults load_results(const std::vector<std::filesystem::path>& files) {
   LoadedResults loaded;
   std::map<std::string, std::string> seen;  // key → "file:line"
   for (const std::filesystem::path& path : files) {
-    planner::ResultsContents contents = planner::read_results_file(path);
+    const JsonLinesContents contents = read_json_lines(path, "a results file");
     loaded.sources.push_back({path, contents.lines.size(), contents.incomplete_line});
-    for (planner::ResultsLine& line : contents.lines) {
+    for (const JsonLine& line : contents.lines) {
       const std::string where = path.string() + ":" + std::to_string(line.line);
-      const std::string key = line.record.instance.key();
+      const JsonReader in(line.value, where);
+      std::string key;
+      if (hil::is_hil_record(line.value)) {
+        loaded.hil_records.push_back(hil::hil_record_from_json(in));
+        key = loaded.hil_records.back().instance.key();
+      } else {
+        loaded.records.push_back(planner::experiment_record_from_json(in));
+        key = loaded.records.back().instance.key();
+      }
       const auto [it, fresh] = seen.emplace(key, where);
       if (!fresh) throw UserError(where + ": instance " + key + " is already at " + it->second + "; give every result once");
-      loaded.records.push_back(std::move(line.record));
     }
   }
   return loaded;
@@ -275,7 +325,7 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
   if (error) throw UserError(dir.string() + ": cannot create the report folder: " + error.message());
 
   std::ostringstream md;
-  md << "# Experiment report\n\n" << results.records.size() << " results from:\n\n";
+  md << "# Experiment report\n\n" << results.records.size() + results.hil_records.size() << " results from:\n\n";
   for (const ResultsSource& s : results.sources) {
     md << "* `" << s.path.string() << "`: " << s.records << " results";
     if (s.incomplete_line != 0) md << " (incomplete line " << s.incomplete_line << " skipped: a run still writing, or killed)";
@@ -288,7 +338,7 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
         "where the plan says (and so hold the target). Quantiles interpolate "
         "linearly between order statistics. Boxes span the quartiles with the median marked; whiskers reach "
         "the furthest points within 1.5 interquartile ranges; rings are the points beyond.\n";
-  if (results.records.empty()) {
+  if (results.records.empty() && results.hil_records.empty()) {
     md << "\nNo results.\n";
   }
   const std::vector<GroupStatistics> groups = group_statistics(results.records);
@@ -301,6 +351,7 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
        << failures_table(view);
     md << open_loop_table(view);
   }
+  if (!results.hil_records.empty()) md << hil_section(results.hil_records);
   const std::filesystem::path report = dir / "report.md";
   write_text_file(report, md.str());
   return report;

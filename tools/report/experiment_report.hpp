@@ -5,14 +5,18 @@
 // parameter point, one bar or box per strategy), a table per parameter point and strategy
 // (instances; success, timeout and other-failure shares; median, mean and 90th percentile of
 // the planning time; medians of cost, n_local, n_config and plan-stack size), the failure
-// reasons, and for the reliability suite how often a perturbed start ends like its base.
-// The charts are DIR/<suite>_success.png, _time.png and _cost.png.
+// reasons, and the open-loop replays of the plans with Wilson intervals. Hardware-in-the-loop
+// results (mmc experiment --suite hil) get a section of their own: per lab profile and target
+// size, the runs assembled by the simulator's truth with Wilson intervals, lab and wall time,
+// plans, replans and joins planned again, and why runs failed. The charts are
+// DIR/<suite>_success.png, _time.png and _cost.png.
 
 #include <cstddef>
 #include <filesystem>
 #include <vector>
 
 #include "planner/experiment_record.hpp"
+#include "tools/hil/hil_record.hpp"
 
 namespace mmc::tools {
 
@@ -24,6 +28,7 @@ struct ResultsSource {
 
 struct LoadedResults {
   std::vector<planner::ExperimentRecord> records;
+  std::vector<hil::HilRecord> hil_records;
   std::vector<ResultsSource> sources;
 };
 
