@@ -159,7 +159,7 @@ struct ExecutorSettings {
   /// has them; farther, the join is planned again from the tracked state...
   double drift = 0.25;
   /// ...at most this many times per join before the whole goal is planned again.
-  int max_local_replans = 5;
+  int max_local_replans = 20;
   /// A long walk is checked at least this often (lab s).
   double check_every = 8.0;
 };
