@@ -78,6 +78,7 @@ mmc_add_test_suite(mmc_planner_tests
 mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/arg_parser_test.cpp
+    tools/calibration_test.cpp
     tools/describe_test.cpp
     tools/experiment_command_test.cpp
     tools/plan_commands_test.cpp
@@ -85,7 +86,7 @@ mmc_add_test_suite(mmc_tools_tests
     tools/progress_line_test.cpp
     tools/report_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_cli mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS mmc_calibration mmc_cli mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES

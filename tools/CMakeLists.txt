@@ -57,6 +57,17 @@ add_library(mmc_hil hil/hil_record.cpp hil/hil_runner.cpp hil/hil_suite.cpp)
 target_include_directories(mmc_hil PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_hil PUBLIC mmc_planner mmc_lcm_log mmc_process)
 
+# Fitting the simulator to recorded runs (mmc calibrate-sim), and the calibration routine.
+add_library(mmc_calibration calibration/calibration_routine.cpp calibration/log_fit_problem.cpp calibration/sim_fit.cpp
+            calibration/synthetic_log.cpp)
+target_include_directories(mmc_calibration PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_calibration PUBLIC mmc_sim mmc_planner mmc_lcm_log mmc_daemon PRIVATE NLopt::nlopt)
+if(MMC_BUILD_BENCHMARKS)
+  # Known physics recovered from synthetic calibration runs: parameter errors, pivot-step errors.
+  add_executable(mmc_calibration_bench calibration/bench/calibration_bench.cpp)
+  target_link_libraries(mmc_calibration_bench PRIVATE mmc_calibration)
+endif()
+
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
@@ -66,6 +77,7 @@ configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mm
 add_executable(mmc
   mmc/main.cpp
   mmc/calibrate_camera_command.cpp
+  mmc/calibrate_sim_command.cpp
   mmc/coil_calibrate_command.cpp
   mmc/coil_driver_command.cpp
   mmc/coil_emulator_command.cpp
@@ -87,4 +99,4 @@ add_executable(mmc
   mmc/vision_command.cpp
 )
 target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log mmc_hil)
+target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log mmc_hil mmc_calibration)

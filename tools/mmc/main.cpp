@@ -41,6 +41,8 @@ constexpr Command kCommands[] = {
     {"record", "record LCM messages into an LCM event log", mmc::tools::run_record},
     {"replay", "publish an LCM event log again", mmc::tools::run_replay},
     {"log-summary", "channels, plans and tracked states of an LCM event log", mmc::tools::run_log_summary},
+    {"calibrate-sim", "fit the simulator's physics to a recorded run", mmc::tools::run_calibrate_sim},
+    {"calibration-routine", "write the motions of the calibration routine", mmc::tools::run_calibration_routine},
 };
 
 void print_usage(std::ostream& out) {

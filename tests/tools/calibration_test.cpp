@@ -1,0 +1,105 @@
+// Fitting the simulator to a recorded run: known physics recovered from a synthetic log, and
+// mmc calibrate-sim end to end with bad input.
+
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "sim/sim_params.hpp"
+#include "tests/support/mmc_command.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tools/calibration/calibration_routine.hpp"
+#include "tools/calibration/log_fit_problem.hpp"
+#include "tools/calibration/sim_fit.hpp"
+#include "tools/calibration/synthetic_log.hpp"
+
+namespace mmc::calibration {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Two cubes 3.2 r_C apart north–south (they pull together) and one alone, 1 mm cubes.
+Configuration start() {
+  Configuration c;
+  c.workspace = {0.042, 0.034};
+  c.cube_radius = 0.001;
+  c.cubes = {{CubeType::kRed, {{0.012, 0.012}, 0.0}, std::nullopt},
+             {CubeType::kBlue, {{0.012, 0.0152}, 0.0}, std::nullopt},
+             {CubeType::kRed, {{0.028, 0.014}, 0.0}, std::nullopt}};
+  return c;
+}
+
+TEST(CalibrationRoutine, IsSeededAndWalksBothWays) {
+  const std::vector<Motion> a = calibration_routine(4, 2);
+  EXPECT_EQ(a, calibration_routine(4, 2));
+  EXPECT_NE(a, calibration_routine(5, 2));
+  int left = 0, right = 0;
+  for (const Motion& m : a) {
+    if (const auto* w = std::get_if<PivotWalk>(&m)) (w->alpha > 0 ? left : right) += w->cycles;
+  }
+  EXPECT_EQ(left, 8);
+  EXPECT_EQ(right, 8);
+}
+
+// The literature's friction on the table (nominal fraction 0.35 against the default 0.02): a
+// short routine under a noisy camera recovers it, and with it the pivot step.
+TEST(SimFit, RecoversTheNominalFrictionFractionOfASyntheticTable) {
+  const testing::TempDir dir;
+  const auto log = dir.path() / "run.lcm";
+  sim::SimParams truth;
+  truth.friction.nominal_fraction = 0.35;
+  write_synthetic_log(log, start(), calibration_routine(2, 1), truth, {10.0, 5e-5, 4});
+  const FitProblem problem = fit_problem_from_log(log);
+  EXPECT_EQ(problem.start.cubes.size(), 3u);
+  EXPECT_GT(problem.observations.size(), 200u);
+  FitOptions options;
+  options.parameters = {FitParameter::kNominalFraction};
+  options.max_evaluations = 60;
+  const FitResult fit = fit_sim_params(problem, {}, options);
+  ASSERT_EQ(fit.values.size(), 1u);
+  EXPECT_NEAR(fit.values[0].fitted, 0.35, 0.035);
+  EXPECT_LT(fit.rms_fitted, 0.2 * fit.rms_start);
+  EXPECT_LT(fit.rms_fitted, 0.15);  // about the camera's noise, r_C
+  constexpr double kAlpha = 40.0 * kPi / 180.0;
+  const double step = single_cube_step(truth, kAlpha);
+  EXPECT_NEAR(single_cube_step(fit.params, kAlpha), step, 0.03 * step);
+  EXPECT_GT(std::abs(single_cube_step({}, kAlpha) - step), 0.3 * step);  // the default model is far off
+}
+
+TEST(SimFit, ALogWithoutMotionsIsRefused) {
+  const testing::TempDir dir;
+  const auto log = dir.path() / "still.lcm";
+  write_synthetic_log(log, start(), {}, {}, {});
+  try {
+    fit_problem_from_log(log);
+    FAIL() << "fitted a log in which the field never moves";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the field never moves"));
+  }
+}
+
+TEST(MmcCalibrateSim, WritesTheFittedParametersAndRejectsBadInput) {
+  const testing::TempDir dir;
+  const auto log = dir.path() / "run.lcm";
+  sim::SimParams truth;
+  truth.friction.nominal_fraction = 0.3;
+  write_synthetic_log(log, start(), calibration_routine(2, 1), truth, {10.0, 5e-5, 5});
+  const auto out = dir.path() / "fitted.json";
+  const auto r = testing::run_mmc({"calibrate-sim", log.string(), "--out", out.string(), "--fit",
+                                   "friction.nominal_fraction", "--max-evaluations", "40"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("friction.nominal_fraction"));
+  EXPECT_THAT(r.out, HasSubstr("residual RMS per coordinate"));
+  EXPECT_NEAR(sim::read_sim_params_file(out).friction.nominal_fraction, 0.3, 0.03);
+  const auto bad = testing::run_mmc({"calibrate-sim", log.string(), "--out", out.string(), "--fit", "friction.colour"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("unknown parameter \"friction.colour\""));
+  std::ofstream(dir.path() / "junk.lcm") << "not a log";
+  EXPECT_EQ(testing::run_mmc({"calibrate-sim", (dir.path() / "junk.lcm").string(), "--out", out.string()}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace mmc::calibration

@@ -1,0 +1,83 @@
+#include "tools/calibration/log_fit_problem.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include <mmc/field_cmd_t.hpp>
+#include <mmc/workspace_state_t.hpp>
+
+#include "core/error.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_log/event_log.hpp"
+#include "tools/mmcd/tracked_state.hpp"
+
+namespace mmc::calibration {
+namespace {
+
+template <class Message>
+std::optional<Message> decode(const lcm_log::LogEvent& e) {
+  Message m;
+  if (m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) < 0) return std::nullopt;
+  return m;
+}
+
+struct Seen {
+  double time = 0.0;  // lab s since the log began
+  Configuration config;
+  bool complete = false;
+};
+
+}  // namespace
+
+FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_scale) {
+  if (!(time_scale > 0.0)) throw UserError("calibration: the time scale must be positive");
+  lcm_log::EventLogReader reader(log);
+  std::optional<std::int64_t> first;
+  std::vector<CommandedField> commands;
+  std::vector<Seen> states;
+  while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
+    if (!first) first = e->timestamp;
+    const double t = time_scale * 1e-6 * static_cast<double>(e->timestamp - *first);
+    if (e->channel == "MMC_FIELD_CMD") {
+      if (const auto m = decode<field_cmd_t>(*e)) {
+        if (m->elevation == field_cmd_t::ELEVATION_EXPLICIT) continue;  // not a pivoting command
+        commands.push_back({t, {m->azimuth, lcm_bridge::elevation_from_lcm(m->elevation)}});
+      }
+    } else if (e->channel == "MMC_STATE") {
+      if (const auto m = decode<workspace_state_t>(*e)) {
+        std::size_t cubes = 0;
+        for (const cube_state_t& c : m->cubes) cubes = std::max(cubes, static_cast<std::size_t>(std::max(0, c.id + 1)));
+        const mmcd::TrackedState tracked = mmcd::tracked_state(*m, cubes);
+        states.push_back({t, tracked.config, tracked.complete});
+      }
+    }
+  }
+  if (commands.empty()) throw UserError(log.string() + ": no field commands (MMC_FIELD_CMD) to fit against");
+  // The motions begin with the first command that changes the field.
+  std::size_t begin = 1;
+  while (begin < commands.size() && commands[begin].field == commands[0].field) ++begin;
+  if (begin == commands.size()) throw UserError(log.string() + ": the field never moves: nothing to fit");
+  const double t0 = commands[begin].time;
+  const Seen* start = nullptr;
+  for (const Seen& s : states) {
+    if (s.time > t0) break;
+    if (s.complete) start = &s;
+  }
+  if (!start) throw UserError(log.string() + ": no complete tracked state (MMC_STATE) before the motions began");
+  FitProblem problem;
+  problem.start = start->config;
+  problem.start.field = commands[begin - 1].field;
+  for (CubeState& c : problem.start.cubes) c.velocity.reset();
+  for (std::size_t k = begin; k < commands.size(); ++k) problem.commands.push_back({commands[k].time - start->time, commands[k].field});
+  const std::size_t n = problem.start.cubes.size();
+  for (const Seen& s : states) {
+    if (s.time <= t0 || s.config.cubes.size() != n) continue;
+    TrackedPoses poses{s.time - start->time, std::vector<std::optional<Vec2>>(n)};
+    for (std::size_t i = 0; i < n; ++i) poses.cubes[i] = s.config.cubes[i].pose.position;
+    problem.observations.push_back(std::move(poses));
+  }
+  if (problem.observations.empty()) throw UserError(log.string() + ": no tracked state (MMC_STATE) after the motions began");
+  return problem;
+}
+
+}  // namespace mmc::calibration

@@ -1,0 +1,20 @@
+#pragma once
+// A fit problem from a recorded lab run: the field commands that were sent (MMC_FIELD_CMD) and
+// the poses the vision node tracked (MMC_STATE) — never the simulator's truth, which a real
+// lab does not have.
+//
+// Times are the recorder's receive times, turned into lab time by `time_scale` (1 for a real
+// table). The problem starts at the last complete tracked state before the field first turns
+// or tilts, with the cubes at rest.
+
+#include <filesystem>
+
+#include "tools/calibration/sim_fit.hpp"
+
+namespace mmc::calibration {
+
+/// Throws UserError naming the log when it has no commands, no complete tracked state before
+/// the motions, or none after them.
+FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_scale = 1.0);
+
+}  // namespace mmc::calibration
