@@ -12,6 +12,8 @@
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/hil/hil_runner.hpp"
+#include "planner/tcsa_graph.hpp"
+#include "sim/simulator.hpp"
 #include "tools/lab/lab_config.hpp"
 
 namespace mmc::hil {
@@ -44,7 +46,12 @@ TEST(HilSuite, AnInstanceLabHoldsTheTargetsCubesAndTheProfilesTable) {
   for (const Cell& c : i.target.shape.cells()) wanted.push_back(c.type);
   EXPECT_EQ(lab.cube_types(), wanted);
   ASSERT_TRUE(lab.sim.has_value());
-  EXPECT_EQ(std::get<lab::RandomStart>(lab.sim->initial).seed, i.seed);
+  // A start of the target's cubes that settles into a node of its assembly graph.
+  const Configuration& start = std::get<Configuration>(lab.sim->initial);
+  ASSERT_EQ(start.cubes.size(), 5u);
+  sim::Simulator settling(start);
+  settling.advance(3.0);
+  EXPECT_TRUE(planner::TcsaGraph(i.target.shape).contains(settling.shapes()));
   EXPECT_EQ(lab.sim->scatter.magnet, 0.15);  // the profile's table, unchanged
   EXPECT_EQ(lab.sim->camera.errors.latency, 0.1);
 }

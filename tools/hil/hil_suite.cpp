@@ -6,6 +6,8 @@
 #include "core/json_reader.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/portable_random.hpp"
+#include "planner/tcsa_graph.hpp"
+#include "sim/simulator.hpp"
 
 namespace mmc::hil {
 namespace {
@@ -13,6 +15,25 @@ namespace {
 std::filesystem::path absolute_beside(const std::filesystem::path& file, const std::string& name) {
   const std::filesystem::path p(name);
   return std::filesystem::absolute(p.is_absolute() ? p : file.parent_path() / p);
+}
+
+// A random start of the target's cubes in the lab's workspace that the planner can start from:
+// once the cubes within magnet reach of each other have joined (as they do before any motion),
+// its structures are a node of the target's assembly graph. Seeded; the first good draw wins.
+Configuration plannable_start(const HilInstance& instance, const nlohmann::json& vision) {
+  planner::RandomConfigurationOptions options;
+  options.workspace = {vision.at("workspace").at("width").get<double>(), vision.at("workspace").at("height").get<double>()};
+  options.cube_radius = vision.at("cube_radius").get<double>();
+  options.allow_contacts = false;
+  const planner::TcsaGraph graph(instance.target.shape);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const Configuration start = planner::random_configuration(
+        instance.target.shape, options, planner::derive_seed(instance.seed, "start/" + std::to_string(attempt)));
+    sim::Simulator settling(start);
+    settling.advance(3.0);
+    if (graph.contains(settling.shapes())) return start;
+  }
+  throw UserError(instance.key() + ": no start of 100 drawn settles into a node of the target's assembly graph");
 }
 
 }  // namespace
@@ -70,7 +91,8 @@ std::filesystem::path write_instance_lab(const HilInstance& instance, const std:
   if (table.contains("physics") && table["physics"].is_string()) {
     table["physics"] = absolute_beside(instance.lab, table["physics"].get<std::string>()).string();
   }
-  table["initial"] = {{"random_seed", instance.seed}, {"allow_contacts", false}};
+  write_json_file(dir / "start.json", to_json(plannable_start(instance, vision)));
+  table["initial"] = {{"configuration", (std::filesystem::absolute(dir) / "start.json").string()}};
   write_json_file(dir / "lab.json", lab);
   return dir / "lab.json";
 }

@@ -38,8 +38,10 @@ std::vector<HilInstance> hil_instances(const std::vector<std::filesystem::path>&
                                        int samples, std::uint64_t base_seed);
 
 /// The lab of `instance` in `dir`: the profile's lab file with the target's cubes in a tag table
-/// of their own and a random start from the instance's seed, every other file of the profile
-/// named by its absolute path. Returns the lab file written.
+/// of their own and a random start (start.json) drawn from the instance's seed among the starts
+/// the planner can begin from — once the cubes within magnet reach have joined, the structures
+/// are a node of the target's assembly graph (a start that is not measures the generator, not
+/// the loop) — every other file of the profile named by its absolute path. Returns the lab file.
 std::filesystem::path write_instance_lab(const HilInstance& instance, const std::filesystem::path& dir);
 
 }  // namespace mmc::hil

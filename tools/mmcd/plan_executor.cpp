@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/structures.hpp"
 #include "planner/plan_replay.hpp"
@@ -200,13 +201,19 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   enter(Phase::kPlanning);
 }
 
+double PlanExecutor::max_displacement(const Configuration& a, const Configuration& b) {
+  if (a.cubes.size() != b.cubes.size()) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.cubes.size(); ++i) {
+    worst = std::max(worst, (a.cubes[i].pose.position - b.cubes[i].pose.position).norm());
+  }
+  return worst;
+}
+
 bool PlanExecutor::still_there(const Configuration& planned_from) {
   const double tolerance = 2.0 * lab_.executor.stable_distance * lab_.cube_radius();
-  bool same = latest_ && latest_->config.cubes.size() == planned_from.cubes.size() &&
-              latest_->shapes == shapes_of(find_structures(planned_from, lab_.sim_params.connection));
-  for (std::size_t i = 0; same && i < planned_from.cubes.size(); ++i) {
-    same = (latest_->config.cubes[i].pose.position - planned_from.cubes[i].pose.position).norm() <= tolerance;
-  }
+  const bool same = latest_ && latest_->shapes == shapes_of(find_structures(planned_from, lab_.sim_params.connection)) &&
+                    max_displacement(latest_->config, planned_from) <= tolerance;
   if (!same) {
     ++result_.stale_plans;
     log_ << "mmcd: the table moved while the plan was made: planning again" << std::endl;
@@ -265,6 +272,15 @@ void PlanExecutor::start_local_replan(const TrackedState& state, const std::stri
     replan("after " + std::to_string(local_replans_here_) + " local replans " + s.label + " still has not joined", &state);
     return;
   }
+  // The table has not moved since the join was last planned again: the model believes in a
+  // plan the table does not follow (an unstable contact, say). Plan the goal again instead,
+  // with the global planner's robustness check.
+  if (local_replans_here_ > 0 && max_displacement(state.config, last_local_start_) <=
+                                     lab_.executor.stable_distance * lab_.cube_radius()) {
+    replan(s.label + ": the table did not move under the join planned again", &state);
+    return;
+  }
+  last_local_start_ = state.config;
   ++local_replans_here_;
   ++result_.local_replans;
   log_ << "mmcd: " << s.label << ": " << why << ": planning the join again from state " << state.seq << std::endl;

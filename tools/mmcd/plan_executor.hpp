@@ -127,6 +127,8 @@ class PlanExecutor {
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
   /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
   std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
+  /// The largest distance (m) between a cube of `a` and the same cube of `b`.
+  static double max_displacement(const Configuration& a, const Configuration& b);
   /// How far (m) the cubes of the join's two structures are from where the model has them.
   double drift(const TrackedState& state, const Segment& segment, const Configuration& predicted) const;
 
@@ -154,6 +156,7 @@ class PlanExecutor {
   std::size_t chunk_ = 0;    // of the segment
   bool checking_ = false;    // settling after a chunk, not before planning
   int local_replans_here_ = 0;  // of the current segment
+  Configuration last_local_start_;  // the tracked state the join was last planned again from
   FieldTrajectory trajectory_;
   double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
