@@ -125,6 +125,7 @@ mmc_add_test_suite(mmc_lab_tests
   SOURCES
     lab/camera_errors_test.cpp
     lab/hil_test.cpp
+    lab/lab_clock_test.cpp
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp
     lab/mmcd_test.cpp

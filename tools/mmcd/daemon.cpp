@@ -1,5 +1,6 @@
 #include "tools/mmcd/daemon.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -7,6 +8,7 @@
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/goal_t.hpp>
 #include <mmc/heartbeat_t.hpp>
+#include <mmc/lab_clock_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 #include <nlohmann/json.hpp>
 
@@ -142,6 +144,10 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   if (options.goal) executor.set_goal(*options.goal);
   lcm_bridge::Subscription<workspace_state_t> states(lcm, "MMC_STATE",
                                                      [&](const workspace_state_t& m) { executor.on_state(m); });
+  // A simulated table sets the lab's time (tools/lab/lab_clock.hpp).
+  lcm_bridge::Subscription<lab_clock_t> table_clock(lcm, "MMC_LAB_CLOCK", [&](const lab_clock_t& m) {
+    if (lab.sim && std::isfinite(m.lab_time)) executor.follow_table_clock(m.lab_time);
+  });
   lcm_bridge::Subscription<goal_t> goals(lcm, "MMC_GOAL", [&](const goal_t& m) {
     try {
       executor.set_goal(goal_from_lcm(m, lab.planner));

@@ -86,6 +86,8 @@ class PlanExecutor {
   void set_goal(Goal goal);
   /// The next MMC_STATE message.
   void on_state(const workspace_state_t& message);
+  /// A simulated table reports its lab time: the executor's clock follows it from now on.
+  void follow_table_clock(double lab_time) { clock_.follow(lab_time); }
   /// Advances the executor; returns the field to command now, or nullopt before the cubes
   /// have been seen (nothing to hold yet).
   std::optional<FieldState> tick();

@@ -8,6 +8,7 @@
 #include <mmc/coil_cmd_t.hpp>
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/heartbeat_t.hpp>
+#include <mmc/lab_clock_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 
 #include "core/error.hpp"
@@ -117,15 +118,22 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
     if (camera_errors.has_latency()) camera_errors.record(table.time(), table.snapshot());
     if (video) video->record(table.time(), table.snapshot(), video_text);
   };
+  node::Sequence clock_seq;
   loop.every(table.time_step() / lab.time_scale, [&] {
     const double behind = clock.now() - table.time();
     if (behind > kMaxLagWall * lab.time_scale) {
       clock.reset_to(table.time() + kMaxLagWall * lab.time_scale);
       if (!slipped) log << "sim-node: the simulator cannot keep up with time_scale " << lab.time_scale
-                        << ": the lab clock slips" << std::endl;
+                        << ": the lab clock slips, and the lab follows it" << std::endl;
       slipped = true;
     }
     table.advance_to(clock.now(), on_step);
+    lab_clock_t tick;
+    tick.utime = node::now_utime();
+    tick.seq = clock_seq.next();
+    tick.lab_time = table.time();
+    tick.time_scale = lab.time_scale;
+    lcm.publish("MMC_LAB_CLOCK", &tick);
   });
   node::Sequence truth_seq;
   loop.every(1.0 / config.truth_rate, [&] {
