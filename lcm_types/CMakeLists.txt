@@ -1,4 +1,5 @@
-# mmc_lcm_types: C++ headers generated from the .lcm definitions at build time (never committed).
+# mmc_lcm_types: C++ headers generated from the .lcm definitions at build time (never committed),
+# with decoders that refuse lengths the datagram cannot hold (harden_decoders.cmake).
 file(GLOB MMC_LCM_DEFINITIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 set(MMC_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(MMC_LCM_HEADERS)
@@ -10,7 +11,8 @@ add_custom_command(
   OUTPUT ${MMC_LCM_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${MMC_LCM_GEN_DIR}
   COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${MMC_LCM_GEN_DIR} ${MMC_LCM_DEFINITIONS}
-  DEPENDS ${MMC_LCM_DEFINITIONS}
+  COMMAND ${CMAKE_COMMAND} "-DHEADERS=${MMC_LCM_HEADERS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
+  DEPENDS ${MMC_LCM_DEFINITIONS} ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
   COMMENT "Generating LCM C++ types"
   VERBATIM)
 add_custom_target(mmc_lcm_types_gen DEPENDS ${MMC_LCM_HEADERS})

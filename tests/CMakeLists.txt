@@ -1,6 +1,6 @@
 # One GoogleTest executable per module, each registered with CTest test by test.
 
-add_library(mmc_test_support support/private_network.cpp support/subprocess.cpp)
+add_library(mmc_test_support support/hostile_datagrams.cpp support/private_network.cpp support/subprocess.cpp)
 target_include_directories(mmc_test_support PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_test_support PUBLIC mmc_process)
 
@@ -124,7 +124,9 @@ mmc_add_test_suite(mmc_vision_tests
 mmc_add_test_suite(mmc_lab_tests
   SOURCES
     lab/camera_errors_test.cpp
+    lab/goal_test.cpp
     lab/hil_test.cpp
+    lab/hostile_bus_test.cpp
     lab/lab_clock_test.cpp
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp

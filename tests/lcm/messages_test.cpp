@@ -1,4 +1,5 @@
-// Every LCM message type survives publish → receive over memq:// unchanged.
+// Every LCM message type survives publish → receive over memq:// unchanged, and a datagram
+// whose lengths its bytes cannot hold does not decode (lcm_types/harden_decoders.cmake).
 
 #include <cstdint>
 #include <vector>
@@ -16,17 +17,13 @@
 #include <mmc/tag_detections_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 
+#include "tests/support/hostile_datagrams.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
 
 namespace mmc {
 namespace {
 
-template <class M>
-std::vector<std::uint8_t> encoded(const M& m) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-  EXPECT_EQ(m.encode(bytes.data(), 0, static_cast<int>(bytes.size())), static_cast<int>(bytes.size()));
-  return bytes;
-}
+using testing::encoded;
 
 // Publishes `sent` and returns what a subscriber on the same bus received.
 template <class M>
@@ -100,6 +97,37 @@ TEST(LcmMessages, CameraFrame) {
   const camera_frame_t r = round_trip(f);
   EXPECT_EQ(r.data, f.data);
   EXPECT_EQ(r.camera, "sim");
+}
+
+// Overwrites the big-endian int32 at `offset`.
+void put_int32(std::vector<std::uint8_t>& bytes, std::size_t offset, std::uint32_t value) {
+  for (int k = 0; k < 4; ++k) bytes[offset + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(value >> (24 - 8 * k));
+}
+
+TEST(LcmMessages, LengthsTheDatagramCannotHoldDoNotDecode) {
+  camera_frame_t f{};
+  f.camera = "sim";
+  f.data = {1, 2, 3};
+  f.size = 3;
+  const std::vector<std::uint8_t> valid = encoded(f);
+  constexpr std::size_t kCameraLength = 8 + 16;            // after the fingerprint, utime and seq
+  constexpr std::size_t kSize = kCameraLength + 4 + 4 + 12 + 2;  // after camera, width, height, stride, two bytes
+  for (const std::uint32_t length : {0u, 0xffffffffu, 0x80000000u}) {
+    std::vector<std::uint8_t> bytes = valid;
+    put_int32(bytes, kCameraLength, length);
+    camera_frame_t decoded;
+    EXPECT_LT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0) << "string length " << length;
+  }
+  for (const std::uint32_t count : {0xffffffffu, 0x7fffffffu, 4u}) {
+    std::vector<std::uint8_t> bytes = valid;
+    put_int32(bytes, kSize, count);
+    camera_frame_t decoded;
+    EXPECT_LT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0) << "array size " << count;
+    EXPECT_LE(decoded.data.capacity(), bytes.size()) << "allocated for a count the datagram cannot hold";
+  }
+  camera_frame_t decoded;
+  EXPECT_EQ(decoded.decode(valid.data(), 0, static_cast<int>(valid.size())), static_cast<int>(valid.size()));
+  EXPECT_EQ(decoded.data, f.data);
 }
 
 TEST(LcmMessages, TagDetections) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
 
@@ -15,6 +16,7 @@
 #include "coil_driver/faults.hpp"
 #include "core/error.hpp"
 #include "tools/coil_node/coil_messages.hpp"
+#include "tools/lcm_bridge/printable.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
 #include "tools/node/node_loop.hpp"
 
@@ -28,10 +30,12 @@ double monotonic_seconds() {
 // The node's state between callbacks; everything runs on the loop's thread.
 class CoilDriverNode {
  public:
-  CoilDriverNode(const coil::CoilDriverConfig& config, lcm::LCM& lcm, std::ostream& log)
+  CoilDriverNode(const coil::CoilDriverConfig& config, lcm::LCM& lcm, std::ostream& log,
+                 const lcm_bridge::Rejections& bus_rejections)
       : config_(config),
         lcm_(lcm),
         log_(log),
+        bus_rejections_(bus_rejections),
         controller_(config.model, config.controller, monotonic_seconds()),
         backend_(coil::make_backend(config, monotonic_seconds())) {}
 
@@ -60,7 +64,7 @@ class CoilDriverNode {
     backend_->reset_faults();
     refusal_.clear();
     logged_refusal_.clear();
-    log_ << "coil-driver: reset by " << (message.requested_by.empty() ? "?" : message.requested_by)
+    log_ << "coil-driver: reset by " << (message.requested_by.empty() ? "?" : lcm_bridge::printable(message.requested_by))
          << (clear ? ": faults cleared" : ": coils still hot, overtemp stays latched") << std::endl;
   }
 
@@ -114,7 +118,7 @@ class CoilDriverNode {
     s.faults = static_cast<std::int32_t>(out.faults | (reading_.link_ok ? 0 : coil::fault::kLink));
     s.last_seq_seen = reading_.last_seq_seen;
     s.device_faults = static_cast<std::int32_t>(reading_.device_faults);
-    s.commands_rejected = rejected_;
+    s.commands_rejected = rejected_ + static_cast<std::int64_t>(bus_rejections_.total());
     s.message = reading_.link_ok ? refusal_ : reading_.problem;
     lcm_.publish("MMC_COIL_STATUS", &s);
   }
@@ -138,6 +142,7 @@ class CoilDriverNode {
   const coil::CoilDriverConfig& config_;
   lcm::LCM& lcm_;
   std::ostream& log_;
+  const lcm_bridge::Rejections& bus_rejections_;  // messages that never reached a handler's checks
   coil::CoilController controller_;
   std::unique_ptr<coil::CoilBackend> backend_;
   coil::BackendReading reading_;
@@ -159,12 +164,13 @@ int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_u
   node::StopSignal stop;  // before LCM starts its threads
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) throw UserError("coil-driver: cannot open LCM at \"" + lcm_url + "\"");
-  CoilDriverNode driver(config, lcm, log);
+  lcm_bridge::Rejections rejections(log, "coil-driver");
+  CoilDriverNode driver(config, lcm, log, rejections);
   node::NodeLoop loop(lcm, stop, "coil-driver");
-  lcm_bridge::Subscription<field_cmd_t> commands(lcm, "MMC_FIELD_CMD",
-                                                 [&](const field_cmd_t& m) { driver.on_field_command(m); });
-  lcm_bridge::Subscription<coil_reset_t> resets(lcm, "MMC_COIL_RESET",
-                                                [&](const coil_reset_t& m) { driver.on_reset(m); });
+  lcm_bridge::Subscription<field_cmd_t> commands(
+      lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { driver.on_field_command(m); }, &rejections);
+  lcm_bridge::Subscription<coil_reset_t> resets(lcm, "MMC_COIL_RESET", [&](const coil_reset_t& m) { driver.on_reset(m); },
+                                                &rejections);
   bool stopping = false;
   bool confirmed = false;
   loop.every(config.tick_period, [&] {
@@ -176,11 +182,27 @@ int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_u
   });
   loop.every(config.status_period, [&] { driver.publish_status(); });
 
-  const int signal = loop.run();
-  log << "coil-driver: signal " << signal << std::endl;
+  // Whatever ends the run — a signal, or an error of the device or the node — the coils ramp
+  // down before the process exits.
+  std::exception_ptr failure;
+  try {
+    const int signal = loop.run();
+    log << "coil-driver: signal " << signal << std::endl;
+  } catch (const std::exception& e) {
+    log << "coil-driver: error: " << e.what() << std::endl;
+    failure = std::current_exception();
+  }
   stopping = true;
   driver.shut_down();
-  while (loop.run() != 0) log << "coil-driver: signal ignored: still ramping down" << std::endl;
+  for (;;) {
+    try {
+      if (loop.run() == 0) break;
+      log << "coil-driver: signal ignored: still ramping down" << std::endl;
+    } catch (const std::exception& e) {
+      log << "coil-driver: error while ramping down: " << e.what() << "; set-points stay at zero" << std::endl;
+      break;
+    }
+  }
   driver.publish_status();
   if (!confirmed) {
     log << "coil-driver: the device did not confirm zero current within " << config.shutdown_timeout
@@ -188,6 +210,7 @@ int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_u
     return 1;
   }
   log << "coil-driver: coils at zero, exiting" << std::endl;
+  if (failure) std::rethrow_exception(failure);
   return 0;
 }
 

@@ -47,10 +47,11 @@ class VisionNode {
     }
   }
 
-  // A frame that could not be used: reported on the heartbeat and counted.
+  // A frame that could not be used: reported on the heartbeat and counted (and logged by the
+  // caller's Rejections).
   void reject(const std::string& why) {
-    if (rejected_++ == 0) std::cerr << "mmc vision: " << why << "\n";
-    loop_.set_status(heartbeat_t::STATUS_WARN, why);
+    ++rejected_;
+    loop_.set_status(heartbeat_t::STATUS_WARN, lcm_bridge::printable(why));
   }
 
   void set_elevation(Elevation e) { elevation_ = e; }
@@ -108,26 +109,26 @@ int run_vision(const Args& args) {
   const auto count_frame = [&] {
     if (max_frames >= 0 && vision_node.frames() >= max_frames) loop.request_stop();
   };
-  lcm_bridge::Subscription<field_cmd_t> field(lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& cmd) {
-    vision_node.set_elevation(lcm_bridge::elevation_from_lcm(cmd.elevation));
-  });
+  lcm_bridge::Rejections rejections(std::cerr, "vision");
+  lcm_bridge::Subscription<field_cmd_t> field(
+      lcm, "MMC_FIELD_CMD",
+      [&](const field_cmd_t& cmd) { vision_node.set_elevation(lcm_bridge::elevation_from_lcm(cmd.elevation)); },
+      &rejections);
 
   std::optional<lcm_bridge::Subscription<camera_frame_t>> lcm_frames;
   std::unique_ptr<vision::FrameSource> source;
   std::visit(Overloaded{
                  [&](const vision::LcmFrameSpec& spec) {
-                   lcm_frames.emplace(lcm, spec.channel, [&](const camera_frame_t& msg) {
-                     cv::Mat image;
+                   const auto on_frame = [&, channel = spec.channel](const camera_frame_t& msg) {
                      try {
-                       image = lcm_bridge::image_from_lcm(msg);
-                       vision_node.process(image, {msg.utime, msg.seq});
-                     } catch (const std::invalid_argument& e) {
+                       vision_node.process(lcm_bridge::image_from_lcm(msg), {msg.utime, msg.seq});
+                     } catch (const std::exception& e) {  // a bad frame, not a bad node (cv::Exception too)
                        vision_node.reject(e.what());
-                     } catch (const UserError& e) {
-                       vision_node.reject(e.what());
+                       rejections.add(channel, e.what());
                      }
                      count_frame();
-                   });
+                   };
+                   lcm_frames.emplace(lcm, spec.channel, on_frame, &rejections);
                  },
                  [&](const vision::FrameSourceSpec& spec) {
                    source = vision::open_frame_source(spec);

@@ -142,19 +142,18 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   node::NodeLoop loop(lcm, stop, "mmcd");
   PlanExecutor executor(lab, log);
   if (options.goal) executor.set_goal(*options.goal);
-  lcm_bridge::Subscription<workspace_state_t> states(lcm, "MMC_STATE",
-                                                     [&](const workspace_state_t& m) { executor.on_state(m); });
+  lcm_bridge::Rejections rejections(log, "mmcd");
+  lcm_bridge::Subscription<workspace_state_t> states(
+      lcm, "MMC_STATE", [&](const workspace_state_t& m) { executor.on_state(m); }, &rejections);
   // A simulated table sets the lab's time (tools/lab/lab_clock.hpp).
-  lcm_bridge::Subscription<lab_clock_t> table_clock(lcm, "MMC_LAB_CLOCK", [&](const lab_clock_t& m) {
-    if (lab.sim && std::isfinite(m.lab_time)) executor.follow_table_clock(m.lab_time);
-  });
-  lcm_bridge::Subscription<goal_t> goals(lcm, "MMC_GOAL", [&](const goal_t& m) {
-    try {
-      executor.set_goal(goal_from_lcm(m, lab.planner));
-    } catch (const UserError& e) {
-      log << "mmcd: " << e.what() << std::endl;
-    }
-  });
+  lcm_bridge::Subscription<lab_clock_t> table_clock(
+      lcm, "MMC_LAB_CLOCK",
+      [&](const lab_clock_t& m) {
+        if (lab.sim && std::isfinite(m.lab_time)) executor.follow_table_clock(m.lab_time);
+      },
+      &rejections);
+  lcm_bridge::Subscription<goal_t> goals(
+      lcm, "MMC_GOAL", [&](const goal_t& m) { executor.set_goal(goal_from_lcm(m, lab.planner)); }, &rejections);
 
   Ending ending;
   node::Sequence field_seq;

@@ -4,9 +4,13 @@
 #include <stdexcept>
 
 #include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/printable.hpp"
 
 namespace mmc::mmcd {
 namespace {
+
+constexpr double kMinTimeout = 0.1;    // s
+constexpr double kMaxTimeout = 86400;  // s
 
 std::string colours(std::size_t red, std::size_t blue) {
   return std::to_string(red) + " red and " + std::to_string(blue) + " blue";
@@ -20,12 +24,18 @@ Goal goal_from_lcm(const goal_t& message, const lab::PlannerSettings& lab_planne
   goal.planner = lab_planner;
   if (!message.strategy.empty()) {
     const auto strategy = planner::parse_strategy(message.strategy);
-    if (!strategy) throw UserError("MMC_GOAL " + std::to_string(message.seq) + ": unknown strategy \"" + message.strategy + "\"");
+    if (!strategy) throw UserError("MMC_GOAL " + std::to_string(message.seq) + ": unknown strategy \"" + lcm_bridge::printable(message.strategy) + "\"");
     goal.planner.strategy = *strategy;
+  }
+  // 0 keeps the lab's planning time; anything else must be a time a planner can use.
+  if (!(message.timeout_s == 0.0 || (message.timeout_s >= kMinTimeout && message.timeout_s <= kMaxTimeout))) {
+    throw UserError("MMC_GOAL " + std::to_string(message.seq) + ": timeout_s " + std::to_string(message.timeout_s) +
+                    " is neither 0 (the lab's) nor between 0.1 s and a day");
   }
   if (message.timeout_s > 0.0) goal.planner.timeout_s = message.timeout_s;
   try {
     goal.target = lcm_bridge::target_from_lcm(message);
+    goal.target.name = lcm_bridge::printable(goal.target.name);
   } catch (const std::invalid_argument&) {
     throw UserError("MMC_GOAL " + std::to_string(message.seq) + ": two cells of the target share a position");
   }

@@ -22,8 +22,9 @@ struct Goal {
 };
 
 /// The goal of a goal_t message: the lab's planner settings, with the message's strategy and
-/// time limit where it gives them. Throws UserError for an unknown strategy or a target that
-/// is not a connected set of distinct cells.
+/// time limit where it gives them (0: the lab's; else 0.1 s to a day). Throws UserError for an
+/// unknown strategy, a time limit outside that range, or a target that is not a connected set of
+/// distinct cells. Text from the message is made printable (tools/lcm_bridge/printable.hpp).
 Goal goal_from_lcm(const goal_t& message, const lab::PlannerSettings& lab_planner);
 
 /// Why the lab's cubes (their types) cannot make `target`, or nullopt: the global planner

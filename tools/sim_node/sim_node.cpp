@@ -104,10 +104,11 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   FieldFollower follower(lab, table);
   std::optional<lcm_bridge::Subscription<coil_cmd_t>> currents;
   std::optional<lcm_bridge::Subscription<field_cmd_t>> commands;
+  lcm_bridge::Rejections rejections(log, "sim-node");
   if (config.input == lab::SimInput::kCoilCommands) {
-    currents.emplace(lcm, "MMC_COIL_CMD", [&](const coil_cmd_t& m) { follower.on_currents(m); });
+    currents.emplace(lcm, "MMC_COIL_CMD", [&](const coil_cmd_t& m) { follower.on_currents(m); }, &rejections);
   } else {
-    commands.emplace(lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { follower.on_command(m); });
+    commands.emplace(lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { follower.on_command(m); }, &rejections);
   }
 
   const std::int64_t start_utime = node::now_utime();
