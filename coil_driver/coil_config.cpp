@@ -13,6 +13,11 @@
 namespace mmc::coil {
 namespace {
 
+// Every setting has a physical range (docs/formats.md, "Coil driver"): a typo must not switch a
+// safety off, such as a watchdog of 1e308 s or a power limit no supply can reach.
+constexpr double kMaxCurrent = 100.0;  // A
+constexpr double kMaxWatchdog = 5.0;   // s: longer, and the coils run on unattended
+
 struct CoilSpec {
   EmulatedChannel channel;
   double max_rate = 0.0;
@@ -33,7 +38,7 @@ FieldModel read_field_model(const JsonReader& j, const std::filesystem::path& co
   std::array<HelmholtzPair, kChannels> p;
   for (int k = 0; k < kChannels; ++k) {
     e[k].expect_keys({"turns", "radius"});
-    p[k] = {e[k].at("turns").positive_number(), e[k].at("radius").positive_number()};
+    p[k] = {e[k].at("turns").number_in(1, 1e5), e[k].at("radius").number_in(0.001, 10.0, "m")};
   }
   const Vec3 offset = read_vec3(j.at("offset"));
   const Mat3 m = helmholtz_actuation(p);
@@ -46,8 +51,8 @@ ThermalParams read_thermal(const JsonReader& j) {
                  "trip_temperature"});
   ThermalParams t;
   t.ambient = j.at("ambient").number();
-  t.time_constant = j.at("time_constant").positive_number();
-  t.thermal_resistance = j.at("thermal_resistance").positive_number();
+  t.time_constant = j.at("time_constant").number_in(1.0, 1e5, "s");
+  t.thermal_resistance = j.at("thermal_resistance").number_in(1e-3, 1e3, "K/W");
   t.derate_temperature = j.at("derate_temperature").number();
   t.trip_temperature = j.at("trip_temperature").number();
   if (!(t.derate_temperature > t.ambient)) j.at("derate_temperature").fail("must be above the ambient temperature");
@@ -58,9 +63,9 @@ ThermalParams read_thermal(const JsonReader& j) {
 CoilSpec read_coil(const JsonReader& j, double supply_voltage) {
   j.expect_keys({"resistance", "inductance", "max_current", "thermal"}, {"max_rate"});
   CoilSpec c;
-  c.channel.resistance = j.at("resistance").positive_number();
-  c.channel.inductance = j.at("inductance").positive_number();
-  c.channel.max_current = j.at("max_current").positive_number();
+  c.channel.resistance = j.at("resistance").number_in(1e-3, 1e3, "ohm");
+  c.channel.inductance = j.at("inductance").number_in(1e-6, 10.0, "H");
+  c.channel.max_current = j.at("max_current").number_in(1e-3, kMaxCurrent, "A");
   c.channel.thermal = read_thermal(j.at("thermal"));
   const double headroom = supply_voltage - c.channel.resistance * c.channel.max_current;
   if (!(headroom > 0.0)) {
@@ -82,8 +87,8 @@ CoilSpec read_coil(const JsonReader& j, double supply_voltage) {
 
 LinkSettings read_link(const JsonReader& j) {
   LinkSettings link;
-  if (const auto v = j.find("reconnect_interval")) link.reconnect_interval = v->positive_number();
-  if (const auto v = j.find("link_timeout")) link.link_timeout = v->positive_number();
+  if (const auto v = j.find("reconnect_interval")) link.reconnect_interval = v->number_in(0.01, 60.0, "s");
+  if (const auto v = j.find("link_timeout")) link.link_timeout = v->number_in(0.01, kMaxWatchdog, "s");
   if (const auto v = j.find("baud")) {
     link.baud = v->int32();
     if (!is_supported_baud(link.baud)) v->fail("unsupported baud rate " + std::to_string(link.baud));
@@ -124,7 +129,7 @@ CoilDriverConfig read_coil_driver_config(const std::filesystem::path& path) {
                     "shutdown_timeout", "zero_current_tolerance", "backend"},
                    {"emulator"});
   const FieldModel model = read_field_model(root.at("field_model"), path);
-  const double supply = root.at("supply_voltage").positive_number();
+  const double supply = root.at("supply_voltage").number_in(0.1, 1000.0, "V");
 
   const JsonReader coils = root.at("coils");
   const std::vector<JsonReader> coil_list = coils.elements();
@@ -140,25 +145,25 @@ CoilDriverConfig read_coil_driver_config(const std::filesystem::path& path) {
     c.thermal[k] = spec.channel.thermal;
     emulator.channels[k] = spec.channel;
   }
-  c.limits.max_power = root.at("max_power").positive_number();
-  c.command.max_magnitude = root.at("max_field").positive_number();
+  c.limits.max_power = root.at("max_power").number_in(0.1, 1e4, "W");
+  c.command.max_magnitude = root.at("max_field").number_in(1e-6, 0.1, "T");
   c.command.pivot_elevation = root.at("pivot_elevation").positive_number();
   if (!(c.command.pivot_elevation < kPi / 2.0)) root.at("pivot_elevation").fail("must be below pi/2");
 
   CoilDriverConfig config{model, c, read_backend(root.at("backend")), emulator};
-  config.tick_period = root.at("tick_period").positive_number();
+  config.tick_period = root.at("tick_period").number_in(0.001, 0.1, "s");
   config.controller.max_step = 2.0 * config.tick_period;
-  config.controller.watchdog_timeout = root.at("watchdog_timeout").positive_number();
+  config.controller.watchdog_timeout = root.at("watchdog_timeout").number_in(0.002, kMaxWatchdog, "s");
   if (!(config.controller.watchdog_timeout > config.tick_period)) {
     root.at("watchdog_timeout").fail("must be longer than tick_period");
   }
-  config.status_period = root.at("status_period").positive_number();
-  config.shutdown_timeout = root.at("shutdown_timeout").positive_number();
-  config.zero_current_tolerance = root.at("zero_current_tolerance").positive_number();
+  config.status_period = root.at("status_period").number_in(0.01, 10.0, "s");
+  config.shutdown_timeout = root.at("shutdown_timeout").number_in(0.1, 60.0, "s");
+  config.zero_current_tolerance = root.at("zero_current_tolerance").number_in(1e-6, 0.5, "A");
   if (const auto e = root.find("emulator")) {
     e->expect_keys({}, {"watchdog_timeout", "telemetry_period"});
-    if (const auto v = e->find("watchdog_timeout")) config.emulator.watchdog_timeout = v->positive_number();
-    if (const auto v = e->find("telemetry_period")) config.emulator.telemetry_period = v->positive_number();
+    if (const auto v = e->find("watchdog_timeout")) config.emulator.watchdog_timeout = v->number_in(0.002, 60.0, "s");
+    if (const auto v = e->find("telemetry_period")) config.emulator.telemetry_period = v->number_in(0.001, 10.0, "s");
   }
   if (config.backend.kind == BackendKind::kEmulator &&
       !(config.emulator.telemetry_period < config.backend.link.link_timeout)) {

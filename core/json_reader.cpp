@@ -109,6 +109,20 @@ double JsonReader::positive_number() const {
   return v;
 }
 
+double JsonReader::number_in(double min, double max, std::string_view unit) const {
+  const double v = number();
+  if (!(v >= min && v <= max)) {
+    const auto text = [](double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
+    const std::string u = unit.empty() ? "" : " " + std::string(unit);
+    fail("expected a number from " + text(min) + " to " + text(max) + u + ", found " + text(v));
+  }
+  return v;
+}
+
 double JsonReader::non_negative_number() const {
   const double v = number();
   if (v < 0.0) fail("expected a number >= 0, found " + value_->dump());
@@ -168,19 +182,7 @@ void read_optional_int(const JsonReader& in, std::string_view key, int& value, i
 
 void read_optional_range(const JsonReader& in, std::string_view key, double& value, double min, double max,
                          std::string_view unit) {
-  const auto v = in.find(key);
-  if (!v) return;
-  const double read = v->number();
-  if (read < min || read > max) {
-    const auto text = [](double x) {
-      std::ostringstream s;
-      s << x;
-      return s.str();
-    };
-    const std::string u = unit.empty() ? "" : " " + std::string(unit);
-    v->fail("expected a number from " + text(min) + " to " + text(max) + u + ", found " + text(read));
-  }
-  value = read;
+  if (const auto v = in.find(key)) value = v->number_in(min, max, unit);
 }
 
 void read_optional_bool(const JsonReader& in, std::string_view key, bool& value) {

@@ -48,6 +48,8 @@ class JsonReader {
   double number() const;           // finite
   double positive_number() const;  // finite and > 0
   double non_negative_number() const;
+  /// A number within [min, max]; the error names the range and, when given, its unit.
+  double number_in(double min, double max, std::string_view unit = "") const;
   std::int64_t integer() const;
   int int32() const;
   bool boolean() const;

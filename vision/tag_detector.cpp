@@ -18,8 +18,9 @@ Vec2 to_opencv(const double p[2]) { return {p[0] + kAprilTagToOpenCv, p[1] + kAp
 }  // namespace
 
 std::optional<std::string> check(const DetectorParams& p) {
-  if (!(p.decimation >= 1.0)) return "decimation must be at least 1";
-  if (p.threads < 1) return "threads must be at least 1";
+  // AprilTag needs a few pixels per tag after decimation; beyond 32 it reads past its images.
+  if (!(p.decimation >= 1.0 && p.decimation <= 32.0)) return "decimation must be from 1 to 32";
+  if (p.threads < 1 || p.threads > 64) return "threads must be from 1 to 64";
   if (p.max_hamming < 0 || p.max_hamming > 2) return "max_hamming must be 0, 1 or 2";
   if (p.min_white_black_diff < 0 || p.min_white_black_diff > 255) {
     return "min_white_black_diff must be within 0..255";

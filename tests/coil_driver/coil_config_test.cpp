@@ -85,10 +85,31 @@ TEST(CoilConfig, ErrorsNameTheFileAndPath) {
               HasSubstr("/backend: missing required key \"device\""));
   EXPECT_THAT(error_of(dir, with([](auto& d) { d["pivot_elevation"] = 2.0; })), HasSubstr("/pivot_elevation: must be below pi/2"));
   EXPECT_THAT(error_of(dir, with([](auto& d) { d["watchdog_timeout"] = 0.005; })), HasSubstr("must be longer than tick_period"));
-  EXPECT_THAT(error_of(dir, with([](auto& d) { d["field_model"]["helmholtz"][2]["turns"] = 0.01; })),
+  EXPECT_THAT(error_of(dir, with([](auto& d) { d["field_model"]["helmholtz"][2] = {{"turns", 1}, {"radius", 10}}; })),
               HasSubstr("/field_model/helmholtz: the actuation matrix is ill-conditioned: condition number"));
   EXPECT_THAT(error_of(dir, with([](auto& d) { d["field_model"] = {{"calibration", "nowhere.json"}}; })),
               HasSubstr("nowhere.json"));
+}
+
+TEST(CoilConfig, SafetySettingsOutsideTheirPhysicalRangeAreErrors) {
+  mmc::testing::TempDir dir;
+  const auto with = [](const char* key, double value) {
+    nlohmann::json doc = example_json();
+    doc[key] = value;
+    return doc;
+  };
+  EXPECT_THAT(error_of(dir, with("watchdog_timeout", 1e308)),
+              HasSubstr("/watchdog_timeout: expected a number from 0.002 to 5 s, found 1e+308"));
+  EXPECT_THAT(error_of(dir, with("max_power", 1e308)), HasSubstr("/max_power: expected a number from 0.1 to 10000 W"));
+  EXPECT_THAT(error_of(dir, with("tick_period", 1e-300)), HasSubstr("/tick_period: expected a number from 0.001 to 0.1 s"));
+  EXPECT_THAT(error_of(dir, with("status_period", 1e-300)), HasSubstr("/status_period: expected a number from 0.01"));
+  EXPECT_THAT(error_of(dir, with("shutdown_timeout", 1e-300)), HasSubstr("/shutdown_timeout: expected a number from 0.1"));
+  nlohmann::json doc = example_json();
+  doc["coils"][1]["max_current"] = 1e9;
+  EXPECT_THAT(error_of(dir, doc), HasSubstr("/coils/1/max_current: expected a number from 0.001 to 100 A"));
+  doc = example_json();
+  doc["emulator"]["watchdog_timeout"] = 1e308;
+  EXPECT_THAT(error_of(dir, doc), HasSubstr("/emulator/watchdog_timeout: expected a number from 0.002 to 60 s"));
 }
 
 TEST(CoilConfig, ACalibrationFileIsFoundNextToTheConfiguration) {

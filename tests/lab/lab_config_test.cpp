@@ -121,6 +121,11 @@ TEST(LabConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(error_with([](json& j) { j["table"] = {{"kind", "real"}}; }).find(file + ": /time_scale"),
             std::string::npos);
   EXPECT_NE(error_with([](json& j) { j["vision"] = "missing.json"; }).find("missing.json"), std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["planner"] = {{"jobs", 1000000}}; })
+                .find(file + ": /planner/jobs: expected an integer from 1 to 256"),
+            std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["planner"] = {{"timeout", 1e-300}}; }).find(file + ": /planner/timeout: expected a number from 0.1"),
+            std::string::npos);
   // What the table gets wrong is bounded, and gains need currents to act on.
   EXPECT_NE(error_with([](json& j) { j["table"]["scatter"] = {{"magnet", 0.9}, {"seed", 1}}; })
                 .find(file + ": /table/scatter/magnet: expected a number from 0 to 0.5"),

@@ -80,8 +80,14 @@ TEST(VisionJson, ParameterObjectsApplyTheirKeysAndRejectOthers) {
   EXPECT_EQ(s.min_decision_margin, 50.0);
   EXPECT_EQ(s.params.min_white_black_diff, DetectorParams{}.min_white_black_diff);
   const json slow = {{"decimation", 0.5}};
-  EXPECT_NE(user_error_of([&] { detector_settings_from_json(JsonReader(slow, "v.json"), "tag36h11"); }).find("decimation must be at least 1"),
+  EXPECT_NE(user_error_of([&] { detector_settings_from_json(JsonReader(slow, "v.json"), "tag36h11"); }).find("decimation must be from 1 to 32"),
             std::string::npos);
+  for (const json& absurd : {json{{"decimation", 1000}}, json{{"threads", 1000000}}}) {
+    EXPECT_NE(user_error_of([&] { detector_settings_from_json(JsonReader(absurd, "v.json"), "tag36h11"); })
+                  .find("must be from 1 to"),
+              std::string::npos)
+        << absurd.dump();
+  }
   const json tracking = {{"max_misses", 4}, {"max_speed", 0.01}};
   const TrackerParams t = tracker_params_from_json(JsonReader(tracking, "v.json"));
   EXPECT_EQ(t.max_misses, 4);

@@ -197,11 +197,8 @@ PlannerSettings planner_from_json(const JsonReader& in) {
     if (!strategy) v->fail("unknown strategy (expected \"min-dist\", \"grow-largest\" or \"grow-smallest\")");
     p.strategy = *strategy;
   }
-  if (const auto v = in.find("timeout")) p.timeout_s = v->positive_number();
-  if (const auto v = in.find("jobs")) {
-    p.jobs = v->int32();
-    if (p.jobs < 1) v->fail("must be at least 1");
-  }
+  read_optional_range(in, "timeout", p.timeout_s, 0.1, 86400.0, "s");
+  read_optional_int(in, "jobs", p.jobs, 1, 256);
   if (const auto v = in.find("local")) p.local = planner::local_planner_options_from_json(*v);
   return p;
 }
