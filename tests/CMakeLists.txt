@@ -32,6 +32,7 @@ target_link_libraries(lcm_probe PRIVATE mmc_lcm_bridge)
 mmc_add_test_suite(mmc_lcm_tests
   SOURCES
     lcm/bridge_test.cpp
+    lcm/message_auth_test.cpp
     lcm/messages_test.cpp
     lcm/multiprocess_test.cpp
     lcm/node_loop_test.cpp

@@ -5,9 +5,9 @@ target_include_directories(mmc_cli PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_cli PUBLIC mmc_core)
 
 # Conversions between LCM messages and core types: the one place that knows both.
-add_library(mmc_lcm_bridge lcm_bridge/convert.cpp)
+add_library(mmc_lcm_bridge lcm_bridge/convert.cpp lcm_bridge/message_auth.cpp)
 target_include_directories(mmc_lcm_bridge PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_lcm_bridge PUBLIC mmc_core mmc_lcm_types)
+target_link_libraries(mmc_lcm_bridge PUBLIC mmc_core mmc_lcm_types PRIVATE PkgConfig::SODIUM)
 
 # Child processes with RAII and private network namespaces: mmcd and the integration tests.
 add_library(mmc_process process/child_process.cpp process/private_network.cpp)
@@ -31,7 +31,7 @@ target_link_libraries(mmc_vision_bridge PUBLIC mmc_lcm_bridge mmc_vision)
 # The lab configuration (mmcd and the sim node) and the lab clock.
 add_library(mmc_lab lab/lab_config.cpp)
 target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_planner mmc_sim mmc_vision)
+target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_planner mmc_sim mmc_vision)
 
 # The simulated table as an LCM node: field in, truth and camera frames out.
 add_library(mmc_sim_node sim_node/camera_errors.cpp sim_node/camera_feed.cpp sim_node/sim_node.cpp sim_node/simulated_table.cpp
@@ -46,7 +46,7 @@ target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 
 # The lab control daemon: supervision of the nodes, planning and executing goals.
 add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
-            mmcd/plan_message.cpp mmcd/tracked_state.cpp)
+            mmcd/plan_message.cpp mmcd/run_key.cpp mmcd/tracked_state.cpp)
 target_include_directories(mmc_daemon PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads)
 add_executable(mmcd mmcd/main.cpp)

@@ -16,7 +16,7 @@ packages=(
   libopencv-dev libapriltag-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libnlopt-cxx-dev
+  libnlopt-cxx-dev libsodium-dev
   ffmpeg
 )
 

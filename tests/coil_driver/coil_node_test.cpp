@@ -30,6 +30,7 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tools/lcm_bridge/message_auth.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
 
 namespace mmc::coil {
@@ -87,21 +88,29 @@ class Bus {
         statuses_(lcm_, "MMC_COIL_STATUS"),
         heartbeats_(lcm_, "MMC_HEARTBEAT") {}
 
+  /// Field commands and resets are signed with `key` from here on (none: unsigned).
+  void sign_with(std::optional<lcm_bridge::AuthKey> key) { key_ = std::move(key); }
+
   void command(const FieldCommand& c) {
-    field_cmd_t m;
-    m.utime = 0;
+    field_cmd_t m{};
+    m.utime = lcm_bridge::wall_utime();
     m.seq = seq_++;
     m.azimuth = c.azimuth;
     m.elevation = c.elevation == ElevationMode::kSouthUp ? field_cmd_t::ELEVATION_SOUTH_UP : field_cmd_t::ELEVATION_NEUTRAL;
     m.elevation_angle = 0.0;
     m.magnitude = c.magnitude;
+    if (key_) lcm_bridge::sign(m, *key_);
     lcm_.publish("MMC_FIELD_CMD", &m);
+    last_command_ = m;
   }
+  /// The last field command again, as a recording would play it.
+  void replay_last_command() { lcm_.publish("MMC_FIELD_CMD", &last_command_); }
   void reset() {
-    coil_reset_t r;
-    r.utime = 0;
-    r.seq = 0;
+    coil_reset_t r{};
+    r.utime = lcm_bridge::wall_utime();
+    r.seq = reset_seq_++;
     r.requested_by = "coil_node_test";
+    if (key_) lcm_bridge::sign(r, *key_);
     lcm_.publish("MMC_COIL_RESET", &r);
   }
   /// Handles messages, commanding `c` every 20 ms when given, until `done` or `timeout_s`.
@@ -129,6 +138,9 @@ class Bus {
   lcm_bridge::Inbox<coil_status_t> statuses_;
   lcm_bridge::Inbox<heartbeat_t> heartbeats_;
   std::int64_t seq_ = 0;
+  std::int64_t reset_seq_ = 0;
+  std::optional<lcm_bridge::AuthKey> key_;
+  field_cmd_t last_command_{};
 };
 
 double max_error(const double (&a)[3], const Vec3& b) {
@@ -244,6 +256,69 @@ int sim_backend_watchdog_reset_and_sigint() {
   bus.spin_until([] { return false; }, nullptr, 0.1);
   check.expect(max_error(bus.cmds().back().current, Vec3::Zero()) == 0.0, "last set-point not zero after SIGINT");
   return check.failures;
+}
+
+// With --auth-key: a stranger's commands and resets, and a replayed command, are refused and
+// counted; they move nothing, feed no watchdog and clear no fault. The lab's own are applied.
+int strangers_and_replays_are_refused() {
+  ChildChecks check;
+  mmc::testing::TempDir dir;
+  const auto config_path = write_config(dir.path(), {{"kind", "sim"}});
+  const CoilDriverConfig config = read_coil_driver_config(config_path);
+  const Vec3 expected = config.model.currents(field_vector(kCommand, config.controller.command));
+  const auto key_file = dir.path() / "lab.key";
+  const lcm_bridge::AuthKey lab_key = lcm_bridge::AuthKey::generate();
+  lab_key.write(key_file);
+  Bus bus;
+  mmc::testing::ChildProcess driver({MMC_BINARY, "coil-driver", "--config", config_path.string(), "--lcm-url",
+                                     mmc::testing::kTestLcmUrl, "--auth-key", key_file.string()});
+  const auto ready = [&] { return !bus.statuses().empty(); };
+  check.expect(bus.spin_until(ready, nullptr), "no coil status");
+  const auto at = [&](const Vec3& want) {
+    return [&bus, want] { return !bus.cmds().empty() && max_error(bus.cmds().back().current, want) < 1e-9; };
+  };
+  const auto rejected_more_than = [&](std::int64_t n) {
+    return [&bus, n] { return !bus.statuses().empty() && bus.statuses().back().commands_rejected > n; };
+  };
+
+  // A stranger (unsigned, then signed with another key) drives nothing.
+  check.expect(bus.spin_until(rejected_more_than(20), &kCommand), "unsigned commands were not refused");
+  bus.sign_with(lcm_bridge::AuthKey::generate());
+  check.expect(bus.spin_until(rejected_more_than(40), &kCommand), "a stranger's commands were not refused");
+  for (const coil_cmd_t& c : bus.cmds()) check.expect(max_error(c.current, Vec3::Zero()) == 0.0, "a stranger moved the coils");
+
+  // The lab's key drives the coils.
+  bus.sign_with(lab_key);
+  check.expect(bus.spin_until(at(expected), &kCommand), "the lab's signed commands were not followed");
+
+  // Only copies of the last command: refused, so the watchdog runs out and latches.
+  const std::int64_t before = bus.statuses().back().commands_rejected;
+  const double deadline = seconds_now() + 10.0;
+  bool latched = false;
+  while (!latched && seconds_now() < deadline) {
+    bus.replay_last_command();
+    bus.spin_until([] { return false; }, nullptr, 0.02);
+    latched = !bus.statuses().empty() && (bus.statuses().back().faults & coil_status_t::FAULT_WATCHDOG) && at(Vec3::Zero())();
+  }
+  check.expect(latched, "replayed commands fed the watchdog");
+  check.expect(bus.statuses().back().commands_rejected > before, "replayed commands were not counted");
+
+  // A stranger's reset leaves the fault latched; the lab's clears it.
+  bus.sign_with(lcm_bridge::AuthKey::generate());
+  const std::int64_t before_reset = bus.statuses().back().commands_rejected;
+  for (int k = 0; k < 5; ++k) bus.reset();
+  check.expect(bus.spin_until(rejected_more_than(before_reset + 4), nullptr), "a stranger's resets were not refused");
+  check.expect((bus.statuses().back().faults & coil_status_t::FAULT_WATCHDOG) != 0, "a stranger's reset cleared the fault");
+  bus.sign_with(lab_key);
+  bus.reset();
+  check.expect(bus.spin_until([&] { return (bus.statuses().back().faults & coil_status_t::FAULT_WATCHDOG) == 0; }, nullptr),
+               "the lab's reset did not clear the fault");
+  check.expect(driver.stop(SIGTERM, 10.0) == 0, "coil-driver did not stop cleanly");
+  return check.failures;
+}
+
+TEST(CoilNode, WithAKeyStrangersAndReplaysAreRefusedAndTheLabsCommandsApplied) {
+  run_namespaced(strangers_and_replays_are_refused);
 }
 
 TEST(CoilNode, SerialBackendFieldCommandsInSetPointsOutAndSigtermLeavesTheDeviceAtZero) {

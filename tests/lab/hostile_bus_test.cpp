@@ -183,8 +183,8 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
   mmcd.signal(SIGTERM);
   bus.coils.take();
   bus.until(mmcd, 60.0, [] { return false; });
-  // 1 is a goal that failed: while goals are not authenticated, a hostile goal that decodes
-  // may replace the operator's. Anything else is a crash or a lab that did not stop cleanly.
+  // 1 is a goal that failed: hostile states and clocks that decode are not authenticated and
+  // may mislead the executor. Anything else is a crash or a lab that did not stop cleanly.
   const int code = mmcd.stop(0, 10.0);
   check.expect(code == 0 || code == 1, "mmcd exit code after SIGTERM " + std::to_string(code));
   check.expect(!bus.coils.empty(), "no coil status after SIGTERM");
@@ -195,6 +195,14 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
     }
   }
   const std::string text = file_text(log);
+  // The safety channels are authenticated (tools/lcm_bridge/message_auth.hpp): none of the test's
+  // field commands, resets or goals was applied, however well it decoded.
+  for (const char* line : {"coil-driver: rejected a message on MMC_FIELD_CMD: not authenticated",
+                           "coil-driver: rejected a message on MMC_COIL_RESET: not authenticated",
+                           "mmcd: rejected a message on MMC_GOAL: not authenticated"}) {
+    check.expect(text.find(line) != std::string::npos, std::string("no \"") + line + "\"");
+  }
+  check.expect(text.find("reset by hostile_bus_test") == std::string::npos, "a stranger's reset was applied");
   for (const char* channel : {"MMC_FIELD_CMD", "MMC_COIL_RESET", "MMC_COIL_CMD", "MMC_CAMERA", "MMC_STATE",
                               "MMC_LAB_CLOCK", "MMC_GOAL"}) {
     check.expect(text.find(std::string("rejected a message on ") + channel) != std::string::npos,

@@ -160,17 +160,29 @@ class CoilDriverNode {
 
 }  // namespace
 
-int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_url, std::ostream& log) {
+int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_url, std::ostream& log,
+                  std::optional<lcm_bridge::AuthKey> key) {
   node::StopSignal stop;  // before LCM starts its threads
   lcm::LCM lcm(lcm_url);
   if (!lcm.good()) throw UserError("coil-driver: cannot open LCM at \"" + lcm_url + "\"");
   lcm_bridge::Rejections rejections(log, "coil-driver");
   CoilDriverNode driver(config, lcm, log, rejections);
   node::NodeLoop loop(lcm, stop, "coil-driver");
+  std::optional<lcm_bridge::MessageVerifier> command_verifier, reset_verifier;
+  if (key) {
+    command_verifier.emplace(*key);
+    reset_verifier.emplace(*key);
+  } else {
+    log << "coil-driver: no --auth-key: field commands and resets are NOT authenticated" << std::endl;
+  }
   lcm_bridge::Subscription<field_cmd_t> commands(
-      lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { driver.on_field_command(m); }, &rejections);
-  lcm_bridge::Subscription<coil_reset_t> resets(lcm, "MMC_COIL_RESET", [&](const coil_reset_t& m) { driver.on_reset(m); },
-                                                &rejections);
+      lcm, "MMC_FIELD_CMD",
+      lcm_bridge::authenticated<field_cmd_t>(command_verifier, [&](const field_cmd_t& m) { driver.on_field_command(m); }),
+      &rejections);
+  lcm_bridge::Subscription<coil_reset_t> resets(
+      lcm, "MMC_COIL_RESET",
+      lcm_bridge::authenticated<coil_reset_t>(reset_verifier, [&](const coil_reset_t& m) { driver.on_reset(m); }),
+      &rejections);
   bool stopping = false;
   bool confirmed = false;
   loop.every(config.tick_period, [&] {

@@ -11,16 +11,22 @@
 // and exits 0 — or 1 when a device that was reached never confirmed zero (its own watchdog
 // then takes over).
 // Further signals during the ramp are ignored: the ramp always completes.
+//
+// With a key, field commands and resets are applied only when authenticated and fresh
+// (tools/lcm_bridge/message_auth.hpp); others are refused and counted in commands_rejected.
 
+#include <optional>
 #include <ostream>
 #include <string>
 
 #include "coil_driver/coil_config.hpp"
+#include "tools/lcm_bridge/message_auth.hpp"
 
 namespace mmc::coil_node {
 
 /// Runs until stopped; `log` gets one line per event (link up or lost, faults, refusals).
 /// Throws UserError when the LCM URL or the backend cannot be opened.
-int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_url, std::ostream& log);
+int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_url, std::ostream& log,
+                  std::optional<lcm_bridge::AuthKey> key = std::nullopt);
 
 }  // namespace mmc::coil_node

@@ -1,3 +1,4 @@
+#include "tools/lcm_bridge/message_auth.hpp"
 #include "tools/lab/lab_config.hpp"
 
 #include <cstdio>
@@ -257,7 +258,7 @@ LabConfig read_lab_config(const std::filesystem::path& path) {
   const nlohmann::json doc = read_json_file(path);
   const JsonReader in(doc, path.string());
   in.expect_keys({"lcm_url", "vision", "table"},
-                 {"coils", "time_scale", "sim_params", "planner", "executor", "supervision"});
+                 {"coils", "auth_key", "time_scale", "sim_params", "planner", "executor", "supervision"});
   LabConfig lab;
   lab.file = path;
   lab.lcm_url = in.at("lcm_url").string();
@@ -265,6 +266,10 @@ LabConfig read_lab_config(const std::filesystem::path& path) {
   lab.vision_file = relative_to(path, in.at("vision"));
   lab.vision = vision::read_vision_config(lab.vision_file);
   if (lab.vision.pipeline.tags.cubes.empty()) in.at("vision").fail("the tag table of the lab has no cubes");
+  if (const auto k = in.find("auth_key")) {
+    lab.auth_key_file = relative_to(path, *k);
+    lcm_bridge::AuthKey::read(*lab.auth_key_file);  // its errors belong to the lab file's reading
+  }
   if (const auto c = in.find("coils")) {
     lab.coils_file = relative_to(path, *c);
     lab.coils = coil::read_coil_driver_config(*lab.coils_file);

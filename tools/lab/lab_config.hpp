@@ -12,6 +12,10 @@
 //                                   emulator or serial (coil_driver/coil_config.hpp); optional:
 //                                   without it no coil driver runs, and a simulated table
 //                                   must take MMC_FIELD_CMD directly
+//     "auth_key": "lab.key",        the key that authenticates field commands, coil resets and
+//                                   goals (docs/security.md), mode 0600; optional: without it
+//                                   mmcd makes a key per run, so only it can command the coils
+//                                   and goals come only from --goal
 //     "time_scale": 8,              lab seconds per wall second (optional, 1): a simulated
 //                                   table runs faster than real time; a real one needs 1
 //     "table": {"kind": "real"}     the camera of vision.json watches real cubes
@@ -179,6 +183,7 @@ struct LabConfig {
   vision::VisionConfig vision;
   std::optional<std::filesystem::path> coils_file;
   std::optional<coil::CoilDriverConfig> coils;
+  std::optional<std::filesystem::path> auth_key_file;
   double time_scale = 1.0;
   std::optional<SimTable> sim;  // empty: a real table
   sim::SimParams sim_params;    // max_angular_speed is the executor's

@@ -17,6 +17,8 @@ int run_coil_driver(const Args& args) {
                    "SIGINT/SIGTERM ramps the currents to zero before exit.");
   p.add_option("--config", "COILS.json", "coil driver configuration (see tools/examples/coils/)");
   p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
+  p.add_option("--auth-key", "KEY", "apply only field commands and resets authenticated with this key file "
+                                    "(docs/security.md); mmcd always passes one");
   p.set_epilog(
       "Safety: currents never exceed the per-coil or total power limits (a request that would\n"
       "is scaled down, keeping the field direction), change no faster than the supply allows,\n"
@@ -25,8 +27,10 @@ int run_coil_driver(const Args& args) {
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   if (!p.has("--config")) throw cli::UsageError("mmc coil-driver: --config COILS.json is required");
   const coil::CoilDriverConfig config = coil::read_coil_driver_config(p.get("--config"));
-  return coil_node::run_coil_node(config, p.get("--lcm-url"), std::cerr) == 0 ? cli::kExitOk
-                                                                             : cli::kExitFailure;
+  std::optional<lcm_bridge::AuthKey> key;
+  if (p.has("--auth-key")) key = lcm_bridge::AuthKey::read(p.get("--auth-key"));
+  return coil_node::run_coil_node(config, p.get("--lcm-url"), std::cerr, std::move(key)) == 0 ? cli::kExitOk
+                                                                                            : cli::kExitFailure;
 }
 
 }  // namespace mmc::tools

@@ -18,6 +18,7 @@ int run_sim_node(const Args& args) {
   p.add_option("--seed", "N", "random start seed, instead of the lab's");
   p.add_option("--video", "VIDEO", "record a video of the true table (.mp4 or .avi)");
   p.add_option("--video-speedup", "X", "lab seconds per second of video", "8");
+  p.add_option("--auth-key", "KEY", "with input field_cmd, apply only field commands authenticated with this key file");
   p.add_option("--reference-frame", "PNG",
                "write one camera frame of the start (for mmc calibrate-camera) and exit");
   p.set_epilog(
@@ -40,6 +41,7 @@ int run_sim_node(const Args& args) {
   options.seed = seed;
   if (p.has("--video")) options.video = p.get("--video");
   options.video_speedup = p.get_double("--video-speedup");
+  if (p.has("--auth-key")) options.auth_key = lcm_bridge::AuthKey::read(p.get("--auth-key"));
   if (!(options.video_speedup > 0.0)) throw cli::UsageError("mmc sim-node: --video-speedup must be positive");
   return sim_node::run_sim_node(lab, options, std::cerr);
 }

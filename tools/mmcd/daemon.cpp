@@ -19,26 +19,29 @@
 #include "tools/mmcd/node_supervisor.hpp"
 #include "tools/mmcd/plan_executor.hpp"
 #include "tools/mmcd/plan_message.hpp"
+#include "tools/mmcd/run_key.hpp"
 #include "tools/node/node_loop.hpp"
 
 namespace mmc::mmcd {
 namespace {
 
 // The nodes of the lab, in start order (they stop in reverse).
-std::vector<NodeSpec> lab_nodes(const lab::LabConfig& lab, const DaemonOptions& options) {
+std::vector<NodeSpec> lab_nodes(const lab::LabConfig& lab, const DaemonOptions& options, const RunKey& key) {
   const std::string mmc = options.mmc_binary.string();
   std::vector<NodeSpec> nodes;
   if (options.record_dir) {
     nodes.push_back({"record", {mmc, "record", "--out", (*options.record_dir / "lab.lcm").string(), "--lcm-url", lab.lcm_url}});
   }
   if (lab.sim) {
-    NodeSpec sim{"sim-node", {mmc, "sim-node", "--config", lab.file.string()}, false};
+    NodeSpec sim{"sim-node", {mmc, "sim-node", "--config", lab.file.string(), "--auth-key", key.file().string()}, false};
     if (options.seed) sim.argv.insert(sim.argv.end(), {"--seed", std::to_string(*options.seed)});
     if (options.record_dir) sim.argv.insert(sim.argv.end(), {"--video", (*options.record_dir / "truth.mp4").string()});
     nodes.push_back(std::move(sim));
   }
   if (lab.coils_file) {
-    nodes.push_back({"coil-driver", {mmc, "coil-driver", "--config", lab.coils_file->string(), "--lcm-url", lab.lcm_url}});
+    nodes.push_back({"coil-driver",
+                     {mmc, "coil-driver", "--config", lab.coils_file->string(), "--lcm-url", lab.lcm_url, "--auth-key",
+                      key.file().string()}});
   }
   nodes.push_back({"vision", {mmc, "vision", "--config", lab.vision_file.string(), "--lcm-url", lab.lcm_url}});
   return nodes;
@@ -133,16 +136,18 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
     std::filesystem::create_directories(*log_dir, error);
     if (error) throw UserError("mmcd: cannot make " + log_dir->string() + ": " + error.message());
   }
+  const RunKey key(lab.auth_key_file);  // outlives the nodes that read it
   node::StopSignal stop;  // before LCM starts its threads
   lcm::LCM lcm(lab.lcm_url);
   if (!lcm.good()) throw UserError("mmcd: cannot open LCM at \"" + lab.lcm_url + "\"");
   NodeSupervisor nodes(log_dir, lab.supervision.max_restarts, lab.supervision.stop_timeout, log);
-  for (NodeSpec& spec : lab_nodes(lab, options)) nodes.start(std::move(spec));
+  for (NodeSpec& spec : lab_nodes(lab, options, key)) nodes.start(std::move(spec));
 
   node::NodeLoop loop(lcm, stop, "mmcd");
   PlanExecutor executor(lab, log);
   if (options.goal) executor.set_goal(*options.goal);
   lcm_bridge::Rejections rejections(log, "mmcd");
+  std::optional<lcm_bridge::MessageVerifier> goal_verifier(key.key());
   lcm_bridge::Subscription<workspace_state_t> states(
       lcm, "MMC_STATE", [&](const workspace_state_t& m) { executor.on_state(m); }, &rejections);
   // A simulated table sets the lab's time (tools/lab/lab_clock.hpp).
@@ -153,14 +158,17 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
       },
       &rejections);
   lcm_bridge::Subscription<goal_t> goals(
-      lcm, "MMC_GOAL", [&](const goal_t& m) { executor.set_goal(goal_from_lcm(m, lab.planner)); }, &rejections);
+      lcm, "MMC_GOAL",
+      lcm_bridge::authenticated<goal_t>(goal_verifier, [&](const goal_t& m) { executor.set_goal(goal_from_lcm(m, lab.planner)); }),
+      &rejections);
 
   Ending ending;
   node::Sequence field_seq;
   node::Sequence plan_seq;
   loop.every(1.0 / lab.executor.command_rate, [&] {
     if (const std::optional<FieldState> field = executor.tick()) {
-      const field_cmd_t m = field_command(*field, lab.executor.field_magnitude, {node::now_utime(), field_seq.next()});
+      field_cmd_t m = field_command(*field, lab.executor.field_magnitude, {node::now_utime(), field_seq.next()});
+      lcm_bridge::sign(m, key.key());
       lcm.publish("MMC_FIELD_CMD", &m);
     }
     for (const PlanReport& report : executor.take_plans()) {

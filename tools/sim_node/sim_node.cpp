@@ -105,10 +105,15 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   std::optional<lcm_bridge::Subscription<coil_cmd_t>> currents;
   std::optional<lcm_bridge::Subscription<field_cmd_t>> commands;
   lcm_bridge::Rejections rejections(log, "sim-node");
+  std::optional<lcm_bridge::MessageVerifier> verifier;
+  if (options.auth_key) verifier.emplace(*options.auth_key);
   if (config.input == lab::SimInput::kCoilCommands) {
     currents.emplace(lcm, "MMC_COIL_CMD", [&](const coil_cmd_t& m) { follower.on_currents(m); }, &rejections);
   } else {
-    commands.emplace(lcm, "MMC_FIELD_CMD", [&](const field_cmd_t& m) { follower.on_command(m); }, &rejections);
+    commands.emplace(
+        lcm, "MMC_FIELD_CMD",
+        lcm_bridge::authenticated<field_cmd_t>(verifier, [&](const field_cmd_t& m) { follower.on_command(m); }),
+        &rejections);
   }
 
   const std::int64_t start_utime = node::now_utime();

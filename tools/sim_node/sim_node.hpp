@@ -20,6 +20,7 @@
 #include <ostream>
 
 #include "tools/lab/lab_config.hpp"
+#include "tools/lcm_bridge/message_auth.hpp"
 
 namespace mmc::sim_node {
 
@@ -27,6 +28,8 @@ struct SimNodeOptions {
   std::optional<std::uint64_t> seed;  // instead of the lab's random start seed
   std::optional<std::filesystem::path> video;  // a video of the true table (sim/video.hpp)
   double video_speedup = 8.0;  // lab seconds per second of video
+  /// With input field_cmd: apply only authenticated field commands (tools/lcm_bridge/message_auth.hpp).
+  std::optional<lcm_bridge::AuthKey> auth_key;
 };
 
 /// Runs until stopped; returns the exit code. Throws UserError when LCM cannot be opened or
