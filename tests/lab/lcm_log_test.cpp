@@ -7,6 +7,8 @@
 
 #include <csignal>
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -183,6 +185,78 @@ bool wait_for_node(lcm::LCM& lcm, lcm_bridge::Inbox<heartbeat_t>& beats, const s
     }
   }
   return false;
+}
+
+// A log of `count` heartbeats, as bytes.
+std::vector<std::uint8_t> heartbeat_log(const std::filesystem::path& scratch, int count, int first_seq) {
+  {
+    lcm_log::EventLogWriter log(scratch);
+    for (int k = 0; k < count; ++k) {
+      const heartbeat_t h = beat(first_seq + k, "vision");
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(h.getEncodedSize()));
+      h.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      log.write(1000 + k, "MMC_HEARTBEAT", bytes.data(), bytes.size());
+    }
+  }
+  std::ifstream in(scratch, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_bytes(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+TEST(LcmLog, TheReaderSkipsDamagedEventsToTheNextSyncWordAndCountsWhatItSkipped) {
+  const testing::TempDir dir;
+  const std::vector<std::uint8_t> good = heartbeat_log(dir.path() / "a.lcm", 100, 0);
+  const std::vector<std::uint8_t> more = heartbeat_log(dir.path() / "b.lcm", 100, 100);
+  // 100 events; one whose channel length is −1; one claiming 0x7fffffff bytes of data; 100 more;
+  // then a tail cut off mid-event.
+  std::vector<std::uint8_t> damaged = good;
+  for (const std::uint32_t channel_length : {0xffffffffu, 13u}) {
+    std::vector<std::uint8_t> event(more.begin(), more.begin() + 28 + 13 + 10);
+    for (int k = 0; k < 4; ++k) event[20 + k] = static_cast<std::uint8_t>(channel_length >> (24 - 8 * k));
+    if (channel_length == 13u) event[24] = 0x7f, event[25] = event[26] = event[27] = 0xff;
+    damaged.insert(damaged.end(), event.begin(), event.end());
+  }
+  damaged.insert(damaged.end(), more.begin(), more.end());
+  damaged.insert(damaged.end(), more.begin(), more.begin() + 40);
+  const auto path = dir.path() / "damaged.lcm";
+  write_bytes(path, damaged);
+
+  lcm_log::EventLogReader log(path);
+  std::vector<std::int64_t> seqs;
+  while (const auto e = log.next()) {
+    heartbeat_t h;
+    ASSERT_EQ(h.decode(e->data.data(), 0, static_cast<int>(e->data.size())), static_cast<int>(e->data.size()));
+    seqs.push_back(h.seq);
+  }
+  ASSERT_EQ(seqs.size(), 200u);
+  for (std::size_t k = 0; k < seqs.size(); ++k) EXPECT_EQ(seqs[k], static_cast<std::int64_t>(k));
+  EXPECT_EQ(log.skipped_bytes(), 2u * 51u + 40u);
+  EXPECT_EQ(log.skipped_places(), 2u);  // the two damaged events are one stretch, the tail another
+
+  const testing::ProcessResult summary = testing::run_process({MMC_BINARY, "log-summary", path.string()});
+  EXPECT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_NE(summary.out.find("200 messages"), std::string::npos) << summary.out;
+  EXPECT_NE(summary.out.find("142 bytes in 2 places were not events"), std::string::npos) << summary.out;
+}
+
+TEST(LcmLog, AFileThatIsNotALogIsAnError) {
+  const testing::TempDir dir;
+  write_bytes(dir.path() / "empty.lcm", {});
+  std::vector<std::uint8_t> garbage(5000);
+  for (std::size_t k = 0; k < garbage.size(); ++k) garbage[k] = static_cast<std::uint8_t>(k * 7919 % 251);
+  write_bytes(dir.path() / "garbage.lcm", garbage);
+  std::filesystem::create_directory(dir.path() / "logs");
+  for (const char* name : {"empty.lcm", "garbage.lcm", "logs"}) {
+    const std::string file = (dir.path() / name).string();
+    const testing::ProcessResult r = testing::run_process({MMC_BINARY, "log-summary", file});
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_TRUE(r.err.find("not an LCM log") != std::string::npos || r.err.find("is a directory") != std::string::npos)
+        << r.err;
+  }
 }
 
 TEST(LcmLog, LogSummaryCommandPrintsTheSummaryAndRejectsBadInput) {

@@ -1,10 +1,14 @@
 #pragma once
-// LCM log files in LCM's own event log format (the lcm_eventlog_* C API), so that
-// lcm-logplayer, lcm-spy and every other LCM tool read what `mmc record` writes, and
-// `mmc replay` / `mmc log-summary` read what lcm-logger writes.
+// LCM log files in LCM's own event log format, so that lcm-logplayer, lcm-spy and every
+// other LCM tool read what `mmc record` writes, and `mmc replay` / `mmc log-summary` read what
+// lcm-logger writes. Writing goes through liblcm's lcm_eventlog_* API; reading parses the
+// format itself (each event: sync word 0xEDA1DA01, event number, timestamp µs, channel length,
+// data length, all big-endian, then channel and data), because liblcm trusts the lengths in
+// the file — an event claiming 2 GiB of data crashes it — and stops at the first bad event.
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <regex>
 #include <string>
@@ -45,18 +49,36 @@ class EventLogWriter {
 
 class EventLogReader {
  public:
-  /// Opens `path`. Throws UserError naming the file when it cannot.
+  /// Opens `path`. Throws UserError naming the file when it cannot be read or is a directory.
   explicit EventLogReader(const std::filesystem::path& path);
-  ~EventLogReader();
   EventLogReader(const EventLogReader&) = delete;
   EventLogReader& operator=(const EventLogReader&) = delete;
 
-  /// The next event, or nullopt at the end of the file (or where it stops being a valid log:
-  /// a recording cut off mid-event ends there).
+  /// The next event, or nullopt at the end of the file. Bytes that are not a valid event (a
+  /// damaged event, lengths beyond the file, a recording cut off mid-event) are skipped up to
+  /// the next sync word and counted. Throws UserError at the end of a file that held no event
+  /// at all: it is not a log.
   std::optional<LogEvent> next();
 
+  /// Bytes skipped so far, and at how many places.
+  std::uint64_t skipped_bytes() const { return skipped_bytes_; }
+  std::uint64_t skipped_places() const { return skipped_places_; }
+
  private:
-  lcm_eventlog_t* log_;
+  void skip_to(std::uint64_t position);
+  /// Where the next sync word after `from` begins (the file's size when there is none).
+  std::uint64_t next_sync_word(std::uint64_t from);
+  void read(std::uint64_t position, void* into, std::size_t bytes);
+
+  std::filesystem::path path_;
+  std::ifstream in_;
+  std::uint64_t size_ = 0;
+  std::uint64_t at_ = 0;         // where the next event starts
+  std::uint64_t stream_at_ = 0;  // where in_ reads next
+  std::uint64_t events_ = 0;
+  std::uint64_t skipped_bytes_ = 0;
+  std::uint64_t skipped_places_ = 0;
+  bool skipping_ = false;  // the bytes just skipped continue the last skipped stretch
 };
 
 /// Channel selection of record and replay: a regular expression (ECMAScript) that must match

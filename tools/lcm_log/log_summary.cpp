@@ -127,7 +127,10 @@ LogSummary summarize_log(const std::filesystem::path& path) {
   EventLogReader log(path);
   Summarizer summarizer;
   while (const std::optional<LogEvent> event = log.next()) summarizer.add(*event);
-  return summarizer.finish();
+  LogSummary summary = summarizer.finish();
+  summary.skipped_bytes = log.skipped_bytes();
+  summary.skipped_places = log.skipped_places();
+  return summary;
 }
 
 void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_changes) {
@@ -177,6 +180,10 @@ void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_chang
     out << line;
   }
   if (s.undecodable > 0) out << "\n" << s.undecodable << " messages did not decode as their channel's type\n";
+  if (s.skipped_bytes > 0) {
+    out << "\n" << s.skipped_bytes << " bytes in " << s.skipped_places
+        << " places were not events (damaged, or cut off) and were skipped\n";
+  }
 }
 
 }  // namespace mmc::lcm_log

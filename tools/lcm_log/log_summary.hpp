@@ -66,11 +66,14 @@ struct LogSummary {
   std::map<std::string, HeartbeatRecord> nodes;  // by node name, the last heartbeat
   std::optional<std::vector<double>> last_coil_currents;  // A, measured
   std::int64_t undecodable = 0;  // MMC_* messages that did not decode as their type
+  std::uint64_t skipped_bytes = 0;  // of the file, not events (event_log.hpp)
+  std::uint64_t skipped_places = 0;
 
   double duration_s() const { return 1e-6 * static_cast<double>(last_utime - first_utime); }
 };
 
-/// Reads the whole log. Throws UserError when the file cannot be opened.
+/// Reads the whole log, skipping what is not an event. Throws UserError when the file cannot be
+/// opened or holds no event.
 LogSummary summarize_log(const std::filesystem::path& path);
 
 /// The summary as text; at most `max_changes` state changes are listed (the first and the

@@ -43,6 +43,10 @@ int run_replay(const Args& args) {
   std::fprintf(stderr, "mmc replay: %lld messages published, %lld on other channels skipped%s\n",
                static_cast<long long>(stats.published), static_cast<long long>(stats.skipped),
                stats.stopped ? " (stopped)" : "");
+  if (log.skipped_bytes() > 0) {
+    std::fprintf(stderr, "mmc replay: %llu bytes in %llu places were not events (damaged, or cut off) and were skipped\n",
+                 static_cast<unsigned long long>(log.skipped_bytes()), static_cast<unsigned long long>(log.skipped_places()));
+  }
   return cli::kExitOk;
 }
 
