@@ -10,11 +10,13 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/coil_status_t.hpp>
+#include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 #include <mmc/workspace_state_t.hpp>
@@ -26,6 +28,7 @@
 #include "tests/support/temp_dir.hpp"
 #include "tools/lcm_bridge/convert.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lcm_log/event_log.hpp"
 
 namespace mmc {
 namespace {
@@ -62,9 +65,11 @@ void print_file(const std::filesystem::path& path) {
   std::fprintf(stderr, "---- %s\n%s----\n", path.c_str(), std::string(std::istreambuf_iterator<char>(in), {}).c_str());
 }
 
-std::vector<std::string> daemon_argv(const std::filesystem::path& lab, const std::string& extra = "") {
+std::vector<std::string> daemon_argv(const std::filesystem::path& lab, const std::string& extra = "",
+                                     const std::vector<std::string>& more = {}) {
   std::vector<std::string> argv = {MMC_MMCD, "--config", lab.string(), "--goal", kDomino, "--timeout", "150"};
   if (!extra.empty()) argv.push_back(extra);
+  argv.insert(argv.end(), more.begin(), more.end());
   return argv;
 }
 
@@ -124,6 +129,82 @@ TEST(Mmcd, AJoinPulledApartIsPlannedAgainFromTheTrackedState) {
   const std::string text(std::istreambuf_iterator<char>(in), {});
   EXPECT_NE(text.find("the join has not formed: planning the join again from state"), std::string::npos);
   if (run.exit_code != kOk) print_file(log);
+}
+
+enum Restart { kKept = 0, kRestartNoLcm = 10, kNoRecorder = 11, kNotRestarted = 12, kRestartBadExit = 13, kLost = 14 };
+
+TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto record = dir.path() / "run";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kRestartNoLcm);
+    lcm_bridge::Inbox<heartbeat_t> beats(seen.lcm, "MMC_HEARTBEAT");
+    testing::ChildProcess mmcd(daemon_argv(lab, "--exit-when-done", {"--record", record.string()}), logged_to(log));
+    const auto recorder_pid = [&]() -> std::optional<int> {
+      for (auto it = beats.messages().rbegin(); it != beats.messages().rend(); ++it) {
+        if (it->node == "record") return it->pid;
+      }
+      return std::nullopt;
+    };
+    // Once the first plan is in the log, the recorder dies without a word.
+    const auto plan_recorded = [&] {
+      if (seen.plans.empty() || !recorder_pid() || !std::filesystem::exists(record / "lab.lcm")) return false;
+      try {
+        lcm_log::EventLogReader reader(record / "lab.lcm");
+        while (const auto e = reader.next()) {
+          if (e->channel == "MMC_PLAN") return true;
+        }
+      } catch (const UserError&) {  // no event yet
+      }
+      return false;
+    };
+    if (seen.follow(mmcd, 120.0, plan_recorded) || !plan_recorded()) return static_cast<int>(kNoRecorder);
+    const int first = *recorder_pid();
+    const std::int64_t first_plan_seq = seen.plans.messages().front().seq;
+    kill(first, SIGKILL);
+    if (seen.follow(mmcd, 60.0, [&] { return recorder_pid() && *recorder_pid() != first; })) {
+      return static_cast<int>(kRestartBadExit);
+    }
+    if (recorder_pid() == first) return static_cast<int>(kNotRestarted);
+    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kRestartBadExit);
+    // The log holds the first plan (recorded before the kill) and what came after the restart.
+    bool first_plan = false;
+    std::int64_t after_restart = 0;
+    lcm_log::EventLogReader reader(record / "lab.lcm");
+    while (const auto e = reader.next()) {
+      if (e->channel == "MMC_PLAN") {
+        plan_t p;
+        if (p.decode(e->data.data(), 0, static_cast<int>(e->data.size())) > 0 && p.seq == first_plan_seq) first_plan = true;
+      }
+      if (e->channel == "MMC_HEARTBEAT") {
+        heartbeat_t h;
+        if (h.decode(e->data.data(), 0, static_cast<int>(e->data.size())) > 0 && h.node == "record" && h.pid != first) {
+          ++after_restart;
+        }
+      }
+    }
+    return first_plan && after_restart > 0 ? static_cast<int>(kKept) : static_cast<int>(kLost);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kKept) << "10 no LCM, 11 no plan or recorder, 12 not restarted, 13 bad exit, 14 the log lost what came before";
+  if (run.exit_code != kKept) print_file(log);
+}
+
+TEST(Mmcd, ARecordFolderThatHoldsARunIsRefused) {
+  const testing::TempDir dir;
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), {});
+  std::filesystem::create_directories(dir.path() / "run");
+  std::ofstream(dir.path() / "run" / "lab.lcm") << "an earlier run";
+  const testing::ProcessResult r = testing::run_process(daemon_argv(lab, "", {"--record", (dir.path() / "run").string()}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("already holds a recorded run"), std::string::npos) << r.err;
+  std::ifstream in(dir.path() / "run" / "lab.lcm");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "an earlier run");
 }
 
 // Processes other than this one whose command line mentions `text`.

@@ -10,8 +10,8 @@
 
 namespace mmc::lcm_log {
 
-EventLogWriter::EventLogWriter(const std::filesystem::path& path)
-    : path_(path), log_(lcm_eventlog_create(path.c_str(), "w")) {
+EventLogWriter::EventLogWriter(const std::filesystem::path& path, Mode mode)
+    : path_(path), log_(lcm_eventlog_create(path.c_str(), mode == Mode::kAppend ? "a" : "w")) {
   if (log_ == nullptr) throw UserError(path.string() + ": cannot create the log file: " + std::strerror(errno));
 }
 

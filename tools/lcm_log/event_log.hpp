@@ -29,8 +29,10 @@ struct LogEvent {
 
 class EventLogWriter {
  public:
-  /// Creates (or truncates) `path`. Throws UserError naming the file when it cannot.
-  explicit EventLogWriter(const std::filesystem::path& path);
+  enum class Mode { kReplace, kAppend };
+  /// Creates `path`, replacing it or appending to it if it exists. Throws UserError naming the
+  /// file when it cannot.
+  explicit EventLogWriter(const std::filesystem::path& path, Mode mode = Mode::kReplace);
   ~EventLogWriter();  // flushes and closes
   EventLogWriter(const EventLogWriter&) = delete;
   EventLogWriter& operator=(const EventLogWriter&) = delete;

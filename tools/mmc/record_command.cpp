@@ -17,7 +17,8 @@ namespace mmc::tools {
 int run_record(const Args& args) {
   cli::ArgParser p("mmc record", "Record every LCM message (or those of the chosen channels) into a log file in "
                                  "LCM's event log format, until SIGINT/SIGTERM or the duration.");
-  p.add_option("--out", "LOG.lcm", "the log file to write (replaced if it exists)");
+  p.add_option("--out", "LOG.lcm", "the log file to write (replaced if it exists, unless --append)");
+  p.add_flag("--append", "append to the log file instead of replacing it: a restarted recorder keeps what came before");
   p.add_option("--channels", "REGEX", "record only channels matching this regular expression (whole name)");
   p.add_option("--duration", "S", "stop after S seconds");
   p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
@@ -35,16 +36,16 @@ int run_record(const Args& args) {
   node::StopSignal stop;  // before LCM starts its threads
   lcm::LCM lcm(p.get("--lcm-url"));
   if (!lcm.good()) throw UserError("mmc record: cannot open LCM at \"" + p.get("--lcm-url") + "\"");
-  lcm_log::LogRecorder recorder(lcm, p.get("--out"), channels);
+  lcm_log::LogRecorder recorder(lcm, p.get("--out"), channels,
+                                p.flag("--append") ? lcm_log::EventLogWriter::Mode::kAppend
+                                                  : lcm_log::EventLogWriter::Mode::kReplace);
   node::NodeLoop loop(lcm, stop, "record");
   const auto began = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
-  loop.every(1.0, [&] { recorder.flush(); });
   loop.every(0.02, [&] {
     if (recorder.error() || (duration && elapsed() >= *duration)) loop.request_stop();
   });
   loop.run();
-  recorder.flush();
   if (recorder.error()) throw UserError("mmc record: " + *recorder.error());
   std::fprintf(stderr, "mmc record: %lld messages on %zu channels in %.1f s -> %s\n",
                static_cast<long long>(recorder.events()), recorder.channels(), elapsed(), p.get("--out").c_str());

@@ -30,7 +30,9 @@ std::vector<NodeSpec> lab_nodes(const lab::LabConfig& lab, const DaemonOptions& 
   const std::string mmc = options.mmc_binary.string();
   std::vector<NodeSpec> nodes;
   if (options.record_dir) {
-    nodes.push_back({"record", {mmc, "record", "--out", (*options.record_dir / "lab.lcm").string(), "--lcm-url", lab.lcm_url}});
+    // Appending: a recorder restarted by the supervisor continues the run's log.
+    nodes.push_back({"record",
+                     {mmc, "record", "--out", (*options.record_dir / "lab.lcm").string(), "--append", "--lcm-url", lab.lcm_url}});
   }
   if (lab.sim) {
     NodeSpec sim{"sim-node", {mmc, "sim-node", "--config", lab.file.string(), "--auth-key", key.file().string()}, false};
@@ -131,6 +133,9 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   const double started = lab::LabClock::wall_seconds();
   std::optional<std::filesystem::path> log_dir;
   if (options.record_dir) {
+    if (std::filesystem::exists(*options.record_dir / "lab.lcm")) {
+      throw UserError("mmcd: " + options.record_dir->string() + " already holds a recorded run (lab.lcm); choose another --record folder");
+    }
     log_dir = *options.record_dir / "logs";
     std::error_code error;
     std::filesystem::create_directories(*log_dir, error);
