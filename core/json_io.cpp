@@ -10,7 +10,19 @@
 #include "core/overloaded.hpp"
 
 namespace mmc {
+
+// Physical ranges of what files may say (docs/formats.md): beyond them the simulator's Box2D world
+// asserts or a single motion runs for hours.
 namespace {
+constexpr double kMinCubeRadius = 1e-5;  // m
+constexpr double kMaxCubeRadius = 0.1;   // m
+constexpr double kMaxWorkspace = 1e4;    // cube radii
+constexpr double kMaxAngle = 1e4;        // rad (headings, azimuths, one rotation)
+constexpr double kMaxSpeed = 1e3;        // cube radii per second
+constexpr double kMaxTurnRate = 1e3;     // rad/s
+constexpr std::size_t kMaxCubes = 1000;
+constexpr double kMaxWait = 3600.0;      // s
+constexpr int kMaxCycles = 1000;
 
 CubeType read_cube_type(const JsonReader& in) {
   const std::string text = in.string();
@@ -128,27 +140,31 @@ Configuration configuration_from_json(const JsonReader& in) {
   Configuration config;
   const JsonReader ws = in.at("workspace");
   ws.expect_keys({"width", "height"});
-  config.workspace = {ws.at("width").positive_number(), ws.at("height").positive_number()};
-  config.cube_radius = in.at("cube_radius").positive_number();
+  config.cube_radius = in.at("cube_radius").number_in(kMinCubeRadius, kMaxCubeRadius, "m");
+  const double r = config.cube_radius;
+  config.workspace = {ws.at("width").number_in(0.0, kMaxWorkspace * r, "m (10^4 cube radii)"),
+                      ws.at("height").number_in(0.0, kMaxWorkspace * r, "m (10^4 cube radii)")};
   const JsonReader field = in.at("field");
   field.expect_keys({"azimuth", "elevation"});
-  config.field = {field.at("azimuth").number(), read_elevation(field.at("elevation"))};
-  const double r = config.cube_radius;
+  config.field = {field.at("azimuth").number_in(-kMaxAngle, kMaxAngle, "rad"), read_elevation(field.at("elevation"))};
   if (2.0 * r >= config.workspace.width || 2.0 * r >= config.workspace.height) {
     ws.fail("workspace is smaller than one cube (cube_radius " + std::to_string(r) + " m)");
   }
   const std::vector<JsonReader> cubes = in.at("cubes").elements();
+  if (cubes.size() > kMaxCubes) in.at("cubes").fail("more than " + std::to_string(kMaxCubes) + " cubes");
   for (const JsonReader& cube : cubes) {
     cube.expect_keys({"type", "x", "y", "theta"}, {"vx", "vy", "omega"});
     CubeState c;
     c.type = read_cube_type(cube.at("type"));
-    c.pose = {{cube.at("x").number(), cube.at("y").number()}, cube.at("theta").number()};
+    c.pose = {{cube.at("x").number(), cube.at("y").number()}, cube.at("theta").number_in(-kMaxAngle, kMaxAngle, "rad")};
     const auto vx = cube.find("vx");
     const auto vy = cube.find("vy");
     const auto omega = cube.find("omega");
+    const double max_speed = kMaxSpeed * r;
     if (vx || vy || omega) {
-      c.velocity = Twist2{{vx ? vx->number() : 0.0, vy ? vy->number() : 0.0},
-                          omega ? omega->number() : 0.0};
+      c.velocity = Twist2{{vx ? vx->number_in(-max_speed, max_speed, "m/s (1000 cube radii per second)") : 0.0,
+                           vy ? vy->number_in(-max_speed, max_speed, "m/s (1000 cube radii per second)") : 0.0},
+                          omega ? omega->number_in(-kMaxTurnRate, kMaxTurnRate, "rad/s") : 0.0};
     }
     const Vec2& p = c.pose.position;
     const double m = kWallMargin * r;
@@ -198,15 +214,15 @@ Configuration configuration_from_json(const JsonReader& in) {
 Motion motion_from_json(const JsonReader& in) {
   in.expect_keys({}, {"rotate", "pivot_walk", "wait", "elevation"});
   if (in.json().size() != 1) in.fail("a motion is an object with exactly one key");
-  if (const auto r = in.find("rotate")) return Rotate{r->number()};
-  if (const auto w = in.find("wait")) return Wait{w->non_negative_number()};
+  if (const auto r = in.find("rotate")) return Rotate{r->number_in(-kMaxAngle, kMaxAngle, "rad")};
+  if (const auto w = in.find("wait")) return Wait{w->number_in(0.0, kMaxWait, "s")};
   if (const auto e = in.find("elevation")) return SetElevation{read_elevation(*e)};
   const JsonReader walk = in.at("pivot_walk");
   walk.expect_keys({"alpha", "cycles"});
   const double alpha = walk.at("alpha").number();
   if (alpha == 0.0 || std::abs(alpha) >= kPi) walk.at("alpha").fail("alpha must be non-zero and within (-pi, pi)");
   const int cycles = walk.at("cycles").int32();
-  if (cycles < 1) walk.at("cycles").fail("cycles must be at least 1");
+  if (cycles < 1 || cycles > kMaxCycles) walk.at("cycles").fail("cycles must be from 1 to " + std::to_string(kMaxCycles));
   return PivotWalk{alpha, cycles};
 }
 

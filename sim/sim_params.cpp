@@ -9,10 +9,10 @@ SimParams sim_params_from_json(const JsonReader& in) {
   in.expect_keys({}, {"time_step", "velocity_iterations", "position_iterations",
                       "max_angular_speed", "magnet", "alignment", "friction", "bonds", "settle",
                       "connection", "per_cube"});
-  read_optional_positive(in, "time_step", p.time_step);
+  read_optional_range(in, "time_step", p.time_step, 1e-4, 0.1, "s");  // shorter never ends a motion
   read_optional_int(in, "velocity_iterations", p.velocity_iterations, 1, 100);
   read_optional_int(in, "position_iterations", p.position_iterations, 1, 100);
-  read_optional_positive(in, "max_angular_speed", p.max_angular_speed);
+  read_optional_range(in, "max_angular_speed", p.max_angular_speed, 1e-3, 100.0, "rad/s");
   if (const auto m = in.find("magnet")) {
     m->expect_keys({}, {"strength", "offset", "critical_distance", "nearest_pairs", "min_separation"});
     read_optional_non_negative(*m, "strength", p.magnet.strength);

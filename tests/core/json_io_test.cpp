@@ -86,7 +86,7 @@ TEST_F(JsonIo, ConfigurationErrors) {
               HasSubstr("unknown key \"spin\""));
   EXPECT_THAT(config_error(R"({"workspace": {"width": -1, "height": 0.05}, "cube_radius": 0.001,
       "field": {"azimuth": 0, "elevation": "neutral"}, "cubes": []})"),
-              AllOf(HasSubstr("/workspace/width: "), HasSubstr("positive")));
+              HasSubstr("/workspace/width: expected a number from 0 to 10 m (10^4 cube radii), found -1"));
   EXPECT_THAT(config_error(R"({"workspace": {"width": 0.05, "height": 0.05}, "cube_radius": 0.001,
       "field": {"azimuth": 0, "elevation": "up"}, "cubes": []})"),
               AllOf(HasSubstr("/field/elevation: "), HasSubstr("unknown elevation \"up\"")));
@@ -97,7 +97,7 @@ TEST_F(JsonIo, ConfigurationErrors) {
 TEST_F(JsonIo, MotionErrors) {
   EXPECT_THAT(motions_error(R"({"motions": [{"rotate": 1, "wait": 2}]})"), HasSubstr("/motions/0: "));
   EXPECT_THAT(motions_error(R"({"motions": [{"pivot_walk": {"alpha": 0.3, "cycles": 0}}]})"),
-              HasSubstr("/motions/0/pivot_walk/cycles: cycles must be at least 1"));
+              HasSubstr("/motions/0/pivot_walk/cycles: cycles must be from 1 to 1000"));
   EXPECT_THAT(motions_error(R"({"motions": [{"spin": 1}]})"), HasSubstr("unknown key \"spin\""));
   EXPECT_THAT(motions_error(R"({"motions": [{"wait": -1}]})"), HasSubstr("/motions/0/wait: "));
   EXPECT_THAT(motions_error(R"({"motions": [{"elevation": "sideways"}]})"), HasSubstr("unknown elevation"));

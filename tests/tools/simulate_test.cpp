@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -61,6 +62,47 @@ TEST(MmcSimulate, BadMotionsAndParamsAreUsageErrors) {
   EXPECT_EQ(q.exit_code, 2);
   EXPECT_THAT(q.err, HasSubstr("p.json: /friction/rate"));
   EXPECT_EQ(mmc({"simulate", "--motions", motions.string()}).exit_code, 2);  // --config missing
+}
+
+// Finite but absurd values once reached Box2D's assertions (exit 134) or ran for hours; each is
+// now refused by the reader with its range, exit 2.
+TEST(MmcSimulate, AbsurdValuesAreRefusedWithTheirRangeNotCrashedOn) {
+  testing::TempDir dir;
+  const nlohmann::json two = nlohmann::json::parse(std::ifstream(kExamples / "configurations/two_cubes.json"));
+  const auto with = [&](const char* name, const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json doc = two;
+    edit(doc);
+    const auto path = dir.path() / name;
+    std::ofstream(path) << doc.dump();
+    return path.string();
+  };
+  const std::string walk = (kExamples / "motions/walk_and_turn.json").string();
+  const std::vector<std::pair<std::string, std::string>> configs = {
+      {with("theta.json", [](auto& d) { d["cubes"][0]["theta"] = 1e308; }), "/cubes/0/theta: expected a number from"},
+      {with("vx.json", [](auto& d) { d["cubes"][0]["vx"] = 1e308; }), "/cubes/0/vx: expected a number from"},
+      {with("radius.json", [](auto& d) { d["cube_radius"] = 1e-300; }), "/cube_radius: expected a number from 1e-05 to 0.1 m"},
+  };
+  for (const auto& [config, error] : configs) {
+    const auto r = mmc({"simulate", "--config", config, "--motions", walk});
+    EXPECT_EQ(r.exit_code, 2) << config;
+    EXPECT_THAT(r.err, HasSubstr(error));
+  }
+  const std::string config = (kExamples / "configurations/two_cubes.json").string();
+  for (const auto& [motion, error] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"wait": 1e6})", "/motions/0/wait: expected a number from 0 to 3600 s"},
+           {R"({"rotate": 1e6})", "/motions/0/rotate: expected a number from -10000 to 10000 rad"},
+           {R"({"pivot_walk": {"alpha": 0.5, "cycles": 2147483647}})", "cycles must be from 1 to 1000"}}) {
+    const auto motions = dir.path() / "m.json";
+    std::ofstream(motions) << R"({"motions": [)" << motion << "]}";
+    const auto r = mmc({"simulate", "--config", config, "--motions", motions.string()});
+    EXPECT_EQ(r.exit_code, 2) << motion;
+    EXPECT_THAT(r.err, HasSubstr(error));
+  }
+  const auto params = dir.path() / "p.json";
+  std::ofstream(params) << R"({"time_step": 1e-300})";
+  const auto q = mmc({"simulate", "--config", config, "--motions", walk, "--params", params.string()});
+  EXPECT_EQ(q.exit_code, 2);
+  EXPECT_THAT(q.err, HasSubstr("/time_step: expected a number from 0.0001 to 0.1 s"));
 }
 
 // A plan file replays as the coils play it: from the plan's start, every step exact, the
