@@ -7,12 +7,14 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <algorithm>
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/camera_frame_t.hpp>
 #include <mmc/coil_cmd_t.hpp>
 #include <mmc/field_cmd_t.hpp>
+#include <mmc/lab_clock_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 
 #include "coil_driver/coil_config.hpp"
@@ -138,6 +140,48 @@ TEST(SimNode, FieldCommandsTurnAndWalkTheCubesAndFramesDecode) {
   });
   MMC_REQUIRE_PRIVATE_NETWORK(run);
   EXPECT_EQ(run.exit_code, kOk) << "10 no LCM, 11 no truth, 12 no turn, 13 no walk, 14 no frames, 15 bad exit";
+}
+
+enum HoldRun { kHeld = 0, kHoldNoLcm = 10, kHoldNoClock = 11, kRanAhead = 12, kNeverReleased = 13 };
+
+// Commands that say the lab time they are for hold the table near it: a commander slower than
+// the table's time scale slows the table; a commander that stops no longer holds it.
+TEST(SimNode, TheTableDoesNotRunAheadOfTheLabTimeItsCommandsAreFor) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.input = "field_cmd";
+  o.coil_backend = "";
+  const std::filesystem::path lab_file = testing::write_test_lab(dir.path(), o);
+  const lab::LabConfig lab = lab::read_lab_config(lab_file);
+  const auto run = testing::run_in_private_network([&] {
+    lcm::LCM lcm(testing::kTestLcmUrl);
+    if (!lcm.good()) return static_cast<int>(kHoldNoLcm);
+    lcm_bridge::Inbox<lab_clock_t> clocks(lcm, "MMC_LAB_CLOCK");
+    testing::ChildProcess node({MMC_BINARY, "sim-node", "--config", lab_file.string()});
+    for (int k = 0; k < 1500 && clocks.empty(); ++k) lcm.handleTimeout(20);
+    if (clocks.empty()) return static_cast<int>(kHoldNoClock);
+    // A commander at a fifth of the lab's time scale, starting where the table is.
+    const double start = clocks.messages().back().lab_time;
+    const double wall_start = lab::LabClock::wall_seconds();
+    const auto commanded = [&] { return start + 0.2 * lab.time_scale * (lab::LabClock::wall_seconds() - wall_start); };
+    double furthest_ahead = 0.0;
+    run_for(lcm, 1.5, 0.01, [&] {
+      field_cmd_t m = command(FieldState{0.0, Elevation::kNeutral});
+      m.lab_time = commanded();
+      lcm.publish("MMC_FIELD_CMD", &m);
+      if (!clocks.empty()) furthest_ahead = std::max(furthest_ahead, clocks.messages().back().lab_time - m.lab_time);
+    });
+    std::fprintf(stderr, "the table ran at most %.3f lab s ahead of its commands (%.2f s of commands)\n", furthest_ahead,
+                 commanded() - start);
+    if (furthest_ahead > 0.1 + 2.0 * lab.sim_params.time_step) return static_cast<int>(kRanAhead);
+    // Commands stop: after a moment the table runs at its own pace again.
+    const double held_at = clocks.messages().back().lab_time;
+    run_for(lcm, 1.5, 0.01, [] {});
+    if (clocks.messages().back().lab_time < held_at + 0.5 * lab.time_scale) return static_cast<int>(kNeverReleased);
+    return node.stop(SIGTERM, 10.0) == 0 ? static_cast<int>(kHeld) : static_cast<int>(kRanAhead);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kHeld) << "10 no LCM, 11 no lab clock, 12 ran ahead of its commands, 13 never released";
 }
 
 enum CoilRun { kCoilOk = 0, kCoilNoLcm = 10, kCoilNoTruth = 11, kWrongField = 12, kMovedByNothing = 13, kCoilBadExit = 14 };

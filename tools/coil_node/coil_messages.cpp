@@ -30,11 +30,13 @@ std::variant<coil::FieldCommand, std::string> field_command_from_lcm(const field
   return c;
 }
 
-coil_cmd_t to_lcm(const coil::CoilOutput& output, std::int64_t field_cmd_seq, lcm_bridge::Stamp stamp) {
+coil_cmd_t to_lcm(const coil::CoilOutput& output, std::int64_t field_cmd_seq, double field_cmd_lab_time,
+                  lcm_bridge::Stamp stamp) {
   coil_cmd_t m;
   m.utime = stamp.utime;
   m.seq = stamp.seq;
   m.field_cmd_seq = field_cmd_seq;
+  m.field_cmd_lab_time = field_cmd_lab_time;
   for (int k = 0; k < coil::kChannels; ++k) {
     m.current[k] = output.current(k);
     m.field[k] = output.field(k);

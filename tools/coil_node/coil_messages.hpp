@@ -19,6 +19,7 @@ namespace mmc::coil_node {
 std::variant<coil::FieldCommand, std::string> field_command_from_lcm(const field_cmd_t& message);
 
 /// The set-point message of a controller output answering field command `field_cmd_seq`.
-coil_cmd_t to_lcm(const coil::CoilOutput& output, std::int64_t field_cmd_seq, lcm_bridge::Stamp stamp);
+coil_cmd_t to_lcm(const coil::CoilOutput& output, std::int64_t field_cmd_seq, double field_cmd_lab_time,
+                  lcm_bridge::Stamp stamp);
 
 }  // namespace mmc::coil_node

@@ -49,6 +49,7 @@ class CoilDriverNode {
     }
     if (!refusal) {
       field_cmd_seq_ = message.seq;
+      field_cmd_lab_time_ = std::isfinite(message.lab_time) ? message.lab_time : 0.0;
       refusal_.clear();
       return;
     }
@@ -86,7 +87,7 @@ class CoilDriverNode {
       log_ << "coil-driver: faults " << coil::fault::describe(out.faults) << std::endl;
       faults_logged_ = out.faults;
     }
-    const coil_cmd_t setpoints = to_lcm(out, field_cmd_seq_, {node::now_utime(), cmd_seq_.next()});
+    const coil_cmd_t setpoints = to_lcm(out, field_cmd_seq_, field_cmd_lab_time_, {node::now_utime(), cmd_seq_.next()});
     lcm_.publish("MMC_COIL_CMD", &setpoints);
   }
 
@@ -149,6 +150,7 @@ class CoilDriverNode {
   node::Sequence cmd_seq_;
   node::Sequence status_seq_;
   std::int64_t field_cmd_seq_ = -1;
+  double field_cmd_lab_time_ = 0.0;
   std::int64_t rejected_ = 0;
   std::string refusal_;         // why the latest field command was refused (empty: accepted)
   std::string logged_refusal_;

@@ -173,6 +173,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   loop.every(1.0 / lab.executor.command_rate, [&] {
     if (const std::optional<FieldState> field = executor.tick()) {
       field_cmd_t m = field_command(*field, lab.executor.field_magnitude, {node::now_utime(), field_seq.next()});
+      m.lab_time = executor.lab_time();
       lcm_bridge::sign(m, key.key());
       lcm.publish("MMC_FIELD_CMD", &m);
     }

@@ -88,6 +88,8 @@ class PlanExecutor {
   void on_state(const workspace_state_t& message);
   /// A simulated table reports its lab time: the executor's clock follows it from now on.
   void follow_table_clock(double lab_time) { clock_.follow(lab_time); }
+  /// The lab time now, which the field of tick() is for.
+  double lab_time() const { return clock_.now(); }
   /// Advances the executor; returns the field to command now, or nullopt before the cubes
   /// have been seen (nothing to hold yet).
   std::optional<FieldState> tick();

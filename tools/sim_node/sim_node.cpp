@@ -53,13 +53,35 @@ class FieldFollower {
   void on_currents(const coil_cmd_t& m) {
     apply(field_from_currents(*true_model_, lab_.coils->controller.command,
                               coil::Vec3(m.current[0], m.current[1], m.current[2]), lab_.sim->min_field));
+    commanded_for(m.field_cmd_lab_time);
   }
-  void on_command(const field_cmd_t& m) { apply(field_from_command(m, command_settings(lab_), lab_.sim->min_field)); }
+  void on_command(const field_cmd_t& m) {
+    apply(field_from_command(m, command_settings(lab_), lab_.sim->min_field));
+    commanded_for(m.lab_time);
+  }
+
+  /// How far the table may run: a little past the lab time the latest command was for, so that
+  /// a commander the machine slows down slows the table too, instead of the table running on
+  /// with a stale field. Nothing holds it when commands carry no lab time or have stopped
+  /// advancing for a while (an idle or stopped commander).
+  std::optional<double> hold_until(double wall_now) const {
+    if (commanded_lab_time_ <= 0.0 || wall_now - commanded_wall_ > kReleaseAfterWall) return std::nullopt;
+    return commanded_lab_time_ + kCommandLead;
+  }
 
   std::int64_t applied() const { return applied_; }
   std::int64_t ignored() const { return ignored_; }
 
  private:
+  static constexpr double kCommandLead = 0.1;       // lab s
+  static constexpr double kReleaseAfterWall = 0.5;  // wall s
+
+  void commanded_for(double lab_time) {
+    if (!(std::isfinite(lab_time) && lab_time > commanded_lab_time_)) return;
+    commanded_lab_time_ = lab_time;
+    commanded_wall_ = lab::LabClock::wall_seconds();
+  }
+
   void apply(std::optional<FieldState> field) {
     if (!field) {
       ++ignored_;
@@ -75,6 +97,8 @@ class FieldFollower {
   std::optional<coil::FieldModel> true_model_;
   std::int64_t applied_ = 0;
   std::int64_t ignored_ = 0;
+  double commanded_lab_time_ = 0.0;  // the latest lab time a command was for
+  double commanded_wall_ = 0.0;      // wall s when it advanced
 };
 
 }  // namespace
@@ -130,10 +154,12 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
     if (behind > kMaxLagWall * lab.time_scale) {
       clock.reset_to(table.time() + kMaxLagWall * lab.time_scale);
       if (!slipped) log << "sim-node: the simulator cannot keep up with time_scale " << lab.time_scale
-                        << ": the lab clock slips, and the lab follows it" << std::endl;
+                        << ", or the lab's commands come late: the lab clock slips, and the lab follows it" << std::endl;
       slipped = true;
     }
-    table.advance_to(clock.now(), on_step);
+    double target = clock.now();
+    if (const std::optional<double> hold = follower.hold_until(lab::LabClock::wall_seconds())) target = std::min(target, *hold);
+    table.advance_to(target, on_step);
     lab_clock_t tick;
     tick.utime = node::now_utime();
     tick.seq = clock_seq.next();
