@@ -33,6 +33,7 @@ mmc_add_test_suite(mmc_lcm_tests
   SOURCES
     lcm/bridge_test.cpp
     lcm/message_auth_test.cpp
+    lcm/rejections_test.cpp
     lcm/messages_test.cpp
     lcm/multiprocess_test.cpp
     lcm/node_loop_test.cpp

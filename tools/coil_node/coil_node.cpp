@@ -31,11 +31,11 @@ double monotonic_seconds() {
 class CoilDriverNode {
  public:
   CoilDriverNode(const coil::CoilDriverConfig& config, lcm::LCM& lcm, std::ostream& log,
-                 const lcm_bridge::Rejections& bus_rejections)
+                 lcm_bridge::Rejections& rejections)
       : config_(config),
         lcm_(lcm),
         log_(log),
-        bus_rejections_(bus_rejections),
+        rejections_(rejections),
         controller_(config.model, config.controller, monotonic_seconds()),
         backend_(coil::make_backend(config, monotonic_seconds())) {}
 
@@ -53,18 +53,14 @@ class CoilDriverNode {
       refusal_.clear();
       return;
     }
-    ++rejected_;
     refusal_ = *refusal;
-    if (refusal_ == logged_refusal_) return;  // one line per reason, not one per message
-    log_ << "coil-driver: field command " << message.seq << " refused: " << refusal_ << std::endl;
-    logged_refusal_ = refusal_;
+    rejections_.add("MMC_FIELD_CMD", "field command refused: " + refusal_);  // counted, logged per reason
   }
 
   void on_reset(const coil_reset_t& message) {
     const bool clear = controller_.reset();
     backend_->reset_faults();
     refusal_.clear();
-    logged_refusal_.clear();
     log_ << "coil-driver: reset by " << (message.requested_by.empty() ? "?" : lcm_bridge::printable(message.requested_by))
          << (clear ? ": faults cleared" : ": coils still hot, overtemp stays latched") << std::endl;
   }
@@ -119,7 +115,7 @@ class CoilDriverNode {
     s.faults = static_cast<std::int32_t>(out.faults | (reading_.link_ok ? 0 : coil::fault::kLink));
     s.last_seq_seen = reading_.last_seq_seen;
     s.device_faults = static_cast<std::int32_t>(reading_.device_faults);
-    s.commands_rejected = rejected_ + static_cast<std::int64_t>(bus_rejections_.total());
+    s.commands_rejected = static_cast<std::int64_t>(rejections_.total());
     s.message = reading_.link_ok ? refusal_ : reading_.problem;
     lcm_.publish("MMC_COIL_STATUS", &s);
   }
@@ -143,7 +139,7 @@ class CoilDriverNode {
   const coil::CoilDriverConfig& config_;
   lcm::LCM& lcm_;
   std::ostream& log_;
-  const lcm_bridge::Rejections& bus_rejections_;  // messages that never reached a handler's checks
+  lcm_bridge::Rejections& rejections_;  // every refused message, from the bus or the controller
   coil::CoilController controller_;
   std::unique_ptr<coil::CoilBackend> backend_;
   coil::BackendReading reading_;
@@ -151,9 +147,7 @@ class CoilDriverNode {
   node::Sequence status_seq_;
   std::int64_t field_cmd_seq_ = -1;
   double field_cmd_lab_time_ = 0.0;
-  std::int64_t rejected_ = 0;
-  std::string refusal_;         // why the latest field command was refused (empty: accepted)
-  std::string logged_refusal_;
+  std::string refusal_;  // why the latest field command was refused (empty: accepted)
   bool link_was_ok_ = false;
   bool ever_connected_ = false;
   std::uint32_t faults_logged_ = 0;

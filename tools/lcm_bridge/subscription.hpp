@@ -30,7 +30,11 @@ namespace mmc::lcm_bridge {
 /// Messages a node refused, by reason, logged without flooding the log.
 class Rejections {
  public:
-  explicit Rejections(std::ostream& log = std::cerr, std::string node = "node") : log_(log), node_(std::move(node)) {}
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
+  /// `now` is the clock of the rate limit (steady_clock by default).
+  explicit Rejections(std::ostream& log = std::cerr, std::string node = "node", Clock now = &std::chrono::steady_clock::now)
+      : log_(log), node_(std::move(node)), now_(std::move(now)) {}
 
   void add(const std::string& channel, const std::string& reason) {
     ++total_;
@@ -39,7 +43,7 @@ class Rejections {
     if (counts_.size() >= kMaxReasons && !counts_.contains(key)) key = channel + ": other reasons";
     Count& c = counts_[key];
     ++c.total;
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = now_();
     if (c.total == 1 || now - c.logged >= std::chrono::seconds(10)) {
       log_ << node_ << ": rejected a message on " << key;
       if (c.total > 1) log_ << " (" << c.total << " so far)";
@@ -57,6 +61,7 @@ class Rejections {
   };
   std::ostream& log_;
   std::string node_;
+  Clock now_;
   std::map<std::string, Count> counts_;
   std::size_t total_ = 0;
 };
