@@ -4,8 +4,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -190,12 +192,27 @@ void read_optional_bool(const JsonReader& in, std::string_view key, bool& value)
 }
 
 nlohmann::json read_json_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw UserError(path.string() + ": is a directory, not a JSON file");
   std::ifstream in(path);
   if (!in) {
     throw UserError(path.string() + ": cannot open (" + std::generic_category().message(errno) + ")");
   }
+  // JSON allows an object to repeat a key and nlohmann keeps the last; a file that says two
+  // things is refused instead.
+  std::vector<std::set<std::string>> keys;  // of each open object
+  const auto no_duplicates = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) keys.emplace_back();
+    if (event == Event::object_end && !keys.empty()) keys.pop_back();
+    if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second) {
+      throw UserError(path.string() + ": invalid JSON: the key \"" + parsed.get<std::string>() +
+                      "\" appears twice in one object");
+    }
+    return true;
+  };
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(in, no_duplicates);
   } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
     // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..."
     std::string what = e.what();

@@ -68,6 +68,10 @@ TEST_F(JsonIo, TargetErrorsNameFilePathAndProblem) {
   EXPECT_THAT(target_error(R"({"cubes": [)"), AllOf(HasSubstr("t.json: invalid JSON"), HasSubstr("line")));
   EXPECT_THAT(error_of([&] { read_target_file(dir_.path() / "missing.json"); }),
               AllOf(HasSubstr("missing.json: cannot open"), HasSubstr("No such file")));
+  // A file that says two things, and a folder given for a file, are bad input, not internal errors.
+  EXPECT_THAT(target_error(R"({"cubes": [{"x": 0, "y": 0, "type": "red", "type": "blue"}]})"),
+              HasSubstr("t.json: invalid JSON: the key \"type\" appears twice in one object"));
+  EXPECT_THAT(error_of([&] { read_target_file(dir_.path()); }), HasSubstr(": is a directory, not a JSON file"));
 }
 
 TEST_F(JsonIo, ConfigurationErrors) {
