@@ -20,6 +20,7 @@
 #include <mmc/plan_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 #include <mmc/workspace_state_t.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
 #include "tests/lab/test_lab.hpp"
@@ -27,6 +28,7 @@
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/message_auth.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
 #include "tools/lcm_log/event_log.hpp"
 
@@ -193,6 +195,55 @@ TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
   MMC_REQUIRE_PRIVATE_NETWORK(run);
   EXPECT_EQ(run.exit_code, kKept) << "10 no LCM, 11 no plan or recorder, 12 not restarted, 13 bad exit, 14 the log lost what came before";
   if (run.exit_code != kKept) print_file(log);
+}
+
+enum GoalRun { kGoalTaken = 0, kGoalNoLcm = 10, kNotReady = 11, kGoalNotSent = 12, kStrangerTaken = 13, kNoPlan2 = 14 };
+
+// With a lab key, `mmc goal` sets mmcd's goal; the same goal signed with another key is refused.
+TEST(Mmcd, TakesTheOperatorsSignedGoalAndRefusesAStrangers) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  nlohmann::json doc = read_json_file(lab);
+  doc["auth_key"] = "lab.key";
+  write_json_file(lab, doc);
+  lcm_bridge::AuthKey::generate().write(dir.path() / "lab.key");
+  const auto stranger_lab = dir.path() / "stranger_lab.json";
+  doc["auth_key"] = "stranger.key";
+  write_json_file(stranger_lab, doc);
+  lcm_bridge::AuthKey::generate().write(dir.path() / "stranger.key");
+  const auto log = dir.path() / "mmcd.log";
+  const auto log_text = [&] {
+    std::ifstream in(log);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kGoalNoLcm);
+    lcm_bridge::Inbox<heartbeat_t> beats(seen.lcm, "MMC_HEARTBEAT");
+    testing::ChildProcess mmcd({MMC_MMCD, "--config", lab.string(), "--timeout", "150"}, logged_to(log));
+    const auto daemon_beats = [&] {
+      for (const heartbeat_t& h : beats.messages()) {
+        if (h.node == "mmcd") return true;
+      }
+      return false;
+    };
+    if (seen.follow(mmcd, 60.0, daemon_beats) || !daemon_beats()) return static_cast<int>(kNotReady);
+    const testing::ProcessResult stranger = testing::run_process({MMC_BINARY, "goal", "--lab", stranger_lab.string(), kDomino});
+    if (stranger.exit_code != 0) return static_cast<int>(kGoalNotSent);
+    const auto refused = [&] { return log_text().find("MMC_GOAL: not authenticated") != std::string::npos; };
+    if (seen.follow(mmcd, 30.0, refused) || !refused()) return static_cast<int>(kStrangerTaken);
+    if (log_text().find("goal \"vertical domino\"") != std::string::npos) return static_cast<int>(kStrangerTaken);
+    const testing::ProcessResult operator_goal = testing::run_process({MMC_BINARY, "goal", "--lab", lab.string(), kDomino});
+    if (operator_goal.exit_code != 0) return static_cast<int>(kGoalNotSent);
+    if (seen.follow(mmcd, 120.0, [&] { return !seen.plans.empty(); }) || seen.plans.empty()) return static_cast<int>(kNoPlan2);
+    mmcd.stop(SIGTERM, 60.0);
+    return static_cast<int>(kGoalTaken);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kGoalTaken) << "10 no LCM, 11 mmcd not ready, 12 mmc goal failed, 13 a stranger's goal was taken, 14 no plan for the operator's goal";
+  if (run.exit_code != kGoalTaken) print_file(log);
 }
 
 TEST(Mmcd, ARecordFolderThatHoldsARunIsRefused) {

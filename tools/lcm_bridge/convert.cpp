@@ -105,7 +105,7 @@ PolyominoMultiset shapes_from_lcm(const workspace_state_t& state) {
 }
 
 goal_t to_lcm(const Target& target, Stamp stamp) {
-  goal_t g;
+  goal_t g{};
   g.utime = stamp.utime;
   g.seq = stamp.seq;
   g.name = target.name;

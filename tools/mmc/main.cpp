@@ -38,6 +38,7 @@ constexpr Command kCommands[] = {
     {"experiment", "plan the instances of an experiment suite into a JSON Lines file", mmc::tools::run_experiment},
     {"report", "tables and charts (markdown, PNG) of experiment results", mmc::tools::run_report},
     {"sim-node", "LCM node: the simulated table, its cubes and its camera", mmc::tools::run_sim_node},
+    {"goal", "ask the lab's running mmcd to assemble a target (signed with the lab's key)", mmc::tools::run_goal},
     {"record", "record LCM messages into an LCM event log", mmc::tools::run_record},
     {"replay", "publish an LCM event log again", mmc::tools::run_replay},
     {"log-summary", "channels, plans and tracked states of an LCM event log", mmc::tools::run_log_summary},
