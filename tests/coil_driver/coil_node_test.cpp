@@ -27,6 +27,7 @@
 #include "coil_driver/field_command.hpp"
 #include "coil_driver/firmware_link.hpp"
 #include "tests/coil_driver/link_helpers.hpp"
+#include "tests/support/child_checks.hpp"
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -40,16 +41,7 @@ using coil::testing::seconds_now;
 
 const std::filesystem::path kExample = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/coils/coils.json";
 
-// Checks inside the namespaced child, where gtest assertions would be lost: each failure is
-// printed and counted, and the count is the child's exit code.
-struct ChildChecks {
-  int failures = 0;
-  void expect(bool ok, const std::string& what) {
-    if (ok) return;
-    ++failures;
-    std::fprintf(stderr, "check failed: %s\n", what.c_str());
-  }
-};
+using mmc::testing::ChildChecks;
 
 void run_namespaced(const std::function<int()>& body) {
   const auto run = mmc::testing::run_in_private_network([&] {

@@ -33,6 +33,7 @@
 #include "core/json_io.hpp"
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/hostile_datagrams.hpp"
+#include "tests/support/child_checks.hpp"
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -48,14 +49,7 @@ using testing::encoded;
 const std::string kDomino = std::string(MMC_SOURCE_DIR) + "/tools/examples/targets/domino.json";
 const std::set<std::string> kNodes = {"mmcd", "sim", "vision", "coil-driver"};
 
-struct ChildChecks {
-  int failures = 0;
-  void expect(bool ok, const std::string& what) {
-    if (ok) return;
-    ++failures;
-    std::fprintf(stderr, "check failed: %s\n", what.c_str());
-  }
-};
+using mmc::testing::ChildChecks;
 
 struct Bus {
   lcm::LCM lcm{testing::kTestLcmUrl};
