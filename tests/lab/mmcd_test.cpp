@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
@@ -244,6 +245,40 @@ TEST(Mmcd, TakesTheOperatorsSignedGoalAndRefusesAStrangers) {
   MMC_REQUIRE_PRIVATE_NETWORK(run);
   EXPECT_EQ(run.exit_code, kGoalTaken) << "10 no LCM, 11 mmcd not ready, 12 mmc goal failed, 13 a stranger's goal was taken, 14 no plan for the operator's goal";
   if (run.exit_code != kGoalTaken) print_file(log);
+}
+
+enum Fault { kFailedFast = 0, kFaultNoLcm = 10, kFaultNeverMoving = 11, kFaultExit = 12, kFaultNotSaid = 13 };
+
+// A daemon stalled past the coil watchdog finds the coils latched off when it resumes: the goal
+// fails at once, saying so, instead of re-planning against a table that cannot move.
+TEST(Mmcd, ALatchedCoilFaultEndsTheGoalWithItsReason) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kFaultNoLcm);
+    testing::ChildProcess mmcd(daemon_argv(lab, "--exit-when-done"), logged_to(log));
+    const auto moving = [&] {
+      return !seen.plans.empty() && !seen.coils.empty() && seen.coils.messages().back().link_ok &&
+             std::hypot(seen.coils.messages().back().current[0], seen.coils.messages().back().current[1]) > 0.5;
+    };
+    if (seen.follow(mmcd, 120.0, moving) || !moving()) return static_cast<int>(kFaultNeverMoving);
+    // Stalled for four times the example coils' 0.5 s watchdog.
+    mmcd.signal(SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    mmcd.signal(SIGCONT);
+    if (seen.follow(mmcd, 60.0, [] { return false; }) != 1) return static_cast<int>(kFaultExit);
+    std::ifstream in(log);
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    return text.find("failed: the coil driver latched a fault (watchdog") != std::string::npos ? static_cast<int>(kFailedFast)
+                                                                                              : static_cast<int>(kFaultNotSaid);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kFailedFast) << "10 no LCM, 11 never moving, 12 did not exit 1, 13 the fault was not the reason";
+  if (run.exit_code != kFailedFast) print_file(log);
 }
 
 TEST(Mmcd, ARecordFolderThatHoldsARunIsRefused) {

@@ -203,18 +203,29 @@ TEST(SimNode, CoilCurrentsMakeTheFieldThroughTheCoilModel) {
       for (int k = 0; k < 3; ++k) m.current[k] = current(k);
       lcm.publish("MMC_COIL_CMD", &m);
     };
-    const auto field_after = [&](const coil::Vec3& current) -> std::optional<FieldState> {
-      run_for(lcm, 0.5, 0.01, [&] { publish(current); });
+    const auto field_now = [&]() -> std::optional<FieldState> {
       truth.take();
       for (int k = 0; k < 1500 && truth.empty(); ++k) lcm.handleTimeout(20);
       if (truth.empty()) return std::nullopt;
       const workspace_state_t& s = truth.messages().back().state;
       return FieldState{s.field_azimuth, lcm_bridge::elevation_from_lcm(s.elevation)};
     };
+    // Ready: the node publishes its truth only once it has subscribed to the set-points.
+    if (!field_now()) return static_cast<int>(kCoilNoTruth);
     const double phi = 2.1;
     const coil::Vec3 south_up = coils.model.currents(
         coil::field_vector({phi, coil::ElevationMode::kSouthUp, 0.0, 0.003}, coils.controller.command));
-    const std::optional<FieldState> field = field_after(south_up);
+    // Set-points until the truth shows their field (or a generous deadline on a loaded machine).
+    std::optional<FieldState> field;
+    const double deadline = lab::LabClock::wall_seconds() + 60.0;
+    do {
+      run_for(lcm, 0.1, 0.01, [&] { publish(south_up); });
+      field = field_now();
+    } while (field && std::abs(field->azimuth - phi) > 1e-9 && lab::LabClock::wall_seconds() < deadline);
+    const auto field_after = [&](const coil::Vec3& current) {
+      run_for(lcm, 0.5, 0.01, [&] { publish(current); });
+      return field_now();
+    };
     if (!field) return static_cast<int>(kCoilNoTruth);
     if (std::abs(field->azimuth - phi) > 1e-9 || field->elevation != Elevation::kSouthUp) {
       std::fprintf(stderr, "field %.9f %s\n", field->azimuth, std::string(to_string(field->elevation)).c_str());

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <lcm/lcm-cpp.hpp>
+#include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/goal_t.hpp>
 #include <mmc/heartbeat_t.hpp>
@@ -12,6 +13,7 @@
 #include <mmc/workspace_state_t.hpp>
 #include <nlohmann/json.hpp>
 
+#include "coil_driver/faults.hpp"
 #include "core/json_reader.hpp"
 #include "tools/lab/lab_clock.hpp"
 #include "tools/lcm_bridge/convert.hpp"
@@ -160,6 +162,15 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
       lcm, "MMC_LAB_CLOCK",
       [&](const lab_clock_t& m) {
         if (lab.sim && std::isfinite(m.lab_time)) executor.follow_table_clock(m.lab_time);
+      },
+      &rejections);
+  // A latched fault stops the coils; faults of the link are left out, as the status shows them
+  // until the link first comes up.
+  lcm_bridge::Subscription<coil_status_t> coil_status(
+      lcm, "MMC_COIL_STATUS",
+      [&](const coil_status_t& m) {
+        const auto latched = static_cast<std::uint32_t>(m.faults) & (coil::fault::kLatching & ~coil::fault::kLink);
+        if (latched != 0) executor.on_coil_fault(coil::fault::describe(latched));
       },
       &rejections);
   lcm_bridge::Subscription<goal_t> goals(

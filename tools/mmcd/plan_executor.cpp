@@ -357,6 +357,12 @@ void PlanExecutor::replan(const std::string& why, const TrackedState* stable) {
   }
 }
 
+void PlanExecutor::on_coil_fault(const std::string& what) {
+  if (!goal_ || result_.finished) return;
+  finish(false, "the coil driver latched a fault (" + what + "): the coils stay off until an operator resets them",
+         latest_shapes_);
+}
+
 void PlanExecutor::finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes) {
   result_.finished = true;
   result_.assembled = assembled;

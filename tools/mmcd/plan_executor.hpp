@@ -86,6 +86,9 @@ class PlanExecutor {
   void set_goal(Goal goal);
   /// The next MMC_STATE message.
   void on_state(const workspace_state_t& message);
+  /// The coil driver reports a latched fault (`what` describes it): a goal in progress fails at
+  /// once with it, since no field reaches the cubes until an operator resets the coils.
+  void on_coil_fault(const std::string& what);
   /// A simulated table reports its lab time: the executor's clock follows it from now on.
   void follow_table_clock(double lab_time) { clock_.follow(lab_time); }
   /// The lab time now, which the field of tick() is for.
