@@ -12,6 +12,12 @@ namespace {
 // Below this frame interval (s) residuals say nothing about velocity.
 constexpr double kMinVelocityDt = 1e-4;
 
+// Frame stamps come from outside (a camera, the bus): their difference is taken in floating
+// point, where no stamp can overflow it.
+double seconds_between(std::int64_t later_utime, std::int64_t earlier_utime) {
+  return (static_cast<double>(later_utime) - static_cast<double>(earlier_utime)) * 1e-6;
+}
+
 }  // namespace
 
 std::optional<std::string> check(const TrackerParams& p) {
@@ -52,7 +58,7 @@ void CubeTracker::correct(CubeTrack& track, const CubeObservation& seen, double 
 
 TrackerUpdate CubeTracker::update(std::int64_t utime, const std::vector<CubeObservation>& observations) {
   // A clock that steps back (a video restarting) predicts nothing.
-  const double dt = last_utime_ ? std::max<double>(0.0, static_cast<double>(utime - *last_utime_) * 1e-6) : 0.0;
+  const double dt = last_utime_ ? std::max(0.0, seconds_between(utime, *last_utime_)) : 0.0;
   last_utime_ = utime;
   std::map<int, const CubeObservation*> seen;
   for (const CubeObservation& o : observations) seen[o.cube] = &o;
@@ -67,7 +73,7 @@ TrackerUpdate CubeTracker::update(std::int64_t utime, const std::vector<CubeObse
     const auto it = seen.find(track.cube);
     bool hit = false;
     if (it != seen.end()) {
-      const double unseen_s = std::max(0.0, static_cast<double>(utime - track.last_seen_utime) * 1e-6);
+      const double unseen_s = std::max(0.0, seconds_between(utime, track.last_seen_utime));
       hit = accepts(track, *it->second, unseen_s);
       if (hit) {
         correct(track, *it->second, unseen_s);

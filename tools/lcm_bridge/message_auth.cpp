@@ -99,7 +99,7 @@ std::optional<std::string> MessageVerifier::check(const std::array<std::uint8_t,
   if (sodium_memcmp(expected.data(), got.data(), expected.size()) != 0) {
     return "not authenticated (no MAC, or one made without the lab's key)";
   }
-  const double age_s = static_cast<double>(now_utime - utime) * 1e-6;
+  const double age_s = (static_cast<double>(now_utime) - static_cast<double>(utime)) * 1e-6;  // no overflow
   if (!(std::abs(age_s) <= max_age_s_)) {
     std::ostringstream why;
     why << "authenticated but stale: stamped " << age_s << " s from this clock (at most " << max_age_s_ << " s)";

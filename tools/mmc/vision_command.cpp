@@ -41,7 +41,8 @@ class VisionNode {
     detect_ms_ += report.detect_ms;
     tally_ += report.observations.tally;
     if (overlay_ && (!last_overlay_utime_ ||
-                     frame.utime - *last_overlay_utime_ >= static_cast<std::int64_t>(overlay_->period_s * 1e6))) {
+                     static_cast<double>(frame.utime) - static_cast<double>(*last_overlay_utime_) >=
+                         overlay_->period_s * 1e6)) {
       vision::write_image_file(overlay_->path, vision::draw_overlay(image, report, pipeline_.config()));
       last_overlay_utime_ = frame.utime;
     }
