@@ -4,6 +4,7 @@
 #include "vision/cube_tracker.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,19 @@ TEST(CubeTracker, LearnsAConstantVelocityAndPredictsThroughMisses) {
   EXPECT_NEAR((coasting.pose.position - (Vec2(0.01, 0.02) + v * 3.4)).norm(), 0.0, 1e-6);
   tracker.update(35 * kFrame, {seen(0, Vec2(0.01, 0.02) + v * 3.5)});
   EXPECT_EQ(track_of(tracker, 0).misses, 0);
+}
+
+// Stamps come from outside: the extremes of int64 must neither overflow (UBSan) nor leave a
+// track at a position that is not a number.
+TEST(CubeTracker, StampsAtTheEndsOfTheirRangeLeaveTheTracksFinite) {
+  CubeTracker tracker{TrackerParams{}};
+  for (const std::int64_t utime : {std::int64_t{1'700'000'000'000'000}, std::numeric_limits<std::int64_t>::min(),
+                                   std::numeric_limits<std::int64_t>::max(), std::int64_t{0}}) {
+    tracker.update(utime, {seen(0, Vec2(0.01, 0.02))});
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_TRUE(std::isfinite(track_of(tracker, 0).pose.position.x())) << utime;
+    EXPECT_TRUE(std::isfinite(track_of(tracker, 0).velocity.linear.norm())) << utime;
+  }
 }
 
 TEST(CubeTracker, DropsATrackAfterMaxMissesAndStartsAFreshOne) {
