@@ -12,6 +12,7 @@
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/hil/hil_runner.hpp"
+#include "tools/hil/hil_suite.hpp"
 #include "planner/tcsa_graph.hpp"
 #include "sim/simulator.hpp"
 #include "tools/lab/lab_config.hpp"

@@ -200,7 +200,8 @@ TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
 
 enum GoalRun { kGoalTaken = 0, kGoalNoLcm = 10, kNotReady = 11, kGoalNotSent = 12, kStrangerTaken = 13, kNoPlan2 = 14 };
 
-// With a lab key, `mmc goal` sets mmcd's goal; the same goal signed with another key is refused.
+// With a lab key, `mmc goal` (tools/mmc/goal_command.cpp) sets mmcd's goal; the same goal signed
+// with another key is refused.
 TEST(Mmcd, TakesTheOperatorsSignedGoalAndRefusesAStrangers) {
   const testing::TempDir dir;
   testing::TestLabOptions o;

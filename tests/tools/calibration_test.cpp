@@ -1,5 +1,7 @@
 // Fitting the simulator to a recorded run: known physics recovered from a synthetic log, and
-// mmc calibrate-sim end to end with bad input.
+// mmc calibrate-sim (tools/mmc/calibrate_sim_command.cpp) end to end with bad input. How well
+// every parameter is recovered is measured by a benchmark, not here:
+// tools/calibration/bench/calibration_bench.cpp (build/tools/mmc_calibration_bench).
 
 #include <fstream>
 
