@@ -4,7 +4,6 @@
 #include <chrono>
 
 #include "core/structures.hpp"
-#include "planner/start_perturbation.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 #include "planner/fork_join.hpp"
@@ -50,38 +49,6 @@ bool worth_keeping(const LocalPlan& plan, const TcsaGraph& graph, TcsaNodeId fro
     case LocalOutcome::kBudget: return *to != from && graph.part_count(*to) < graph.part_count(from);
     default: return false;
   }
-}
-
-// The structures as sets of cubes with their shapes: what the next joins' requests rely on.
-std::vector<std::pair<std::vector<int>, Polyomino>> partition(const Configuration& config, const ConnectionTolerance& t) {
-  std::vector<std::pair<std::vector<int>, Polyomino>> parts;
-  for (Structure& s : find_structures(config, t)) {
-    std::sort(s.cubes.begin(), s.cubes.end());
-    parts.emplace_back(std::move(s.cubes), std::move(s.shape));
-  }
-  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  return parts;
-}
-
-// Replays `plan` from perturbed copies of `from` (seeded by `seed`): does each end with the
-// structures the plan ends with?
-bool survives_perturbation(const Configuration& from, const LocalPlan& plan, const RobustnessOptions& robustness,
-                           std::uint64_t seed, const sim::SimParams& sim_params) {
-  const auto expected = partition(plan.final_state, sim_params.connection);
-  const double r = from.cube_radius;
-  for (int k = 0; k < robustness.replays; ++k) {
-    const Configuration moved =
-        perturb_state(from, robustness.perturbation_rc * r, seed * 7919 + static_cast<std::uint64_t>(k), sim_params.connection);
-    sim::Simulator sim(moved, sim_params);
-    sim::replay(sim, plan.motions);
-    const Configuration end = sim.snapshot();
-    if (partition(end, sim_params.connection) != expected) return false;
-    for (std::size_t i = 0; i < end.cubes.size(); ++i) {
-      const double deviation = (end.cubes[i].pose.position - plan.final_state.cubes[i].pose.position).norm();
-      if (deviation > robustness.max_deviation_rc * r) return false;
-    }
-  }
-  return true;
 }
 
 std::string count_text(std::size_t red, std::size_t blue) {
@@ -198,7 +165,7 @@ class GlobalSearch {
     // Seeded by the frame and the option, so the check is the same whatever the threads.
     const std::uint64_t seed = (static_cast<std::uint64_t>(f.id) << 16) ^ k;
     c.keep = options_.robustness.replays <= 0 ||
-             survives_perturbation(f.config, c.plan, options_.robustness, seed, sim_params_);
+             survives_perturbation(f.config, c.plan.motions, c.plan.final_state, options_.robustness, seed, sim_params_);
     c.fragile = !c.keep;
     return c;
   }

@@ -32,6 +32,7 @@
 #include "core/polyomino.hpp"
 #include "planner/connection_options.hpp"
 #include "planner/local_planner.hpp"
+#include "planner/plan_robustness.hpp"
 #include "sim/sim_params.hpp"
 
 namespace mmc::planner {
@@ -44,20 +45,6 @@ struct SearchEvent {
   const ConnectionOption* connection = nullptr;
   const LocalPlan* plan = nullptr;
   bool kept = false;          // pushed on the stack
-};
-
-/// Open-loop plans must survive a table that is not exactly the model. A local plan is kept only
-/// when its motions, replayed from `replays` copies of its start with every structure moved by
-/// at most `perturbation_rc` (planner/start_perturbation.hpp), end with the same structures
-/// (the same cubes in the same shapes) as the plan itself and with no cube farther than
-/// `max_deviation_rc` from its place in the plan — a plan that turns a small error into a large
-/// one leaves the next joins to chance; otherwise it counts as "fragile" and the next option is
-/// tried. Robustness is a preference, not a condition: when no plan of robust local plans
-/// exists, the search runs again without the check in the time left (GlobalPlan::robust false).
-struct RobustnessOptions {
-  int replays = 4;                // 0: keep plans without checking
-  double perturbation_rc = 0.1;   // r_C
-  double max_deviation_rc = 0.3;  // r_C
 };
 
 struct GlobalPlannerOptions {
@@ -74,6 +61,10 @@ struct GlobalPlannerOptions {
   /// 12-cube instances it cut the mean planning CPU from 5.2 s to 4.6 s, all still solved.
   int dead_end_rejections = 8;
   LocalPlannerOptions local;
+  /// A local plan is kept only when it survives perturbation (planner/plan_robustness.hpp);
+  /// otherwise it counts as "fragile" and the next option is tried. Robustness is a
+  /// preference, not a condition: when no plan of robust local plans exists, the search runs
+  /// again without the check in the time left (GlobalPlan::robust false).
   RobustnessOptions robustness;
   /// Options planned at once on threads; the plan does not depend on it. With more than one,
   /// each local plan runs its variants one after another.

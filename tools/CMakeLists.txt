@@ -45,7 +45,7 @@ target_include_directories(mmc_lcm_log PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 
 # The lab control daemon: supervision of the nodes, planning and executing goals.
-add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
+add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/join_guard.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
             mmcd/plan_message.cpp mmcd/run_key.cpp mmcd/tracked_state.cpp)
 target_include_directories(mmc_daemon PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads)

@@ -59,7 +59,7 @@ PlanExecutor::PlanExecutor(const lab::LabConfig& lab, std::ostream& log)
 PlanExecutor::~PlanExecutor() {
   planning_stop_.request_stop();
   if (planning_.valid()) planning_.wait();
-  if (local_planning_.valid()) local_planning_.wait();
+  if (join_check_.valid()) join_check_.wait();
 }
 
 void PlanExecutor::enter(Phase phase) {
@@ -80,7 +80,7 @@ void PlanExecutor::set_goal(Goal goal) {
   log_ << "mmcd: goal \"" << goal.target.name << "\": " << goal.target.shape.size() << " cubes, strategy "
        << planner::to_string(goal.planner.strategy) << std::endl;
   goal_ = std::move(goal);
-  if (phase_ == Phase::kPlanning || phase_ == Phase::kReplanningJoin) {
+  if (phase_ == Phase::kPlanning || phase_ == Phase::kCheckingJoin) {
     planning_stale_ = true;  // begins once the running plan has stopped
     planning_stop_.request_stop();
     return;
@@ -138,7 +138,15 @@ void PlanExecutor::check_chunk(const TrackedState& state) {
       ++segment_;
       chunk_ = 0;
       local_replans_here_ = 0;
-      start_chunk();
+      last_local_start_.reset();
+      const Segment& next = segments_[segment_];
+      if (!next.join) {
+        start_chunk();
+        return;
+      }
+      std::vector<Motion> all;
+      for (const Chunk& c : next.chunks) all.insert(all.end(), c.motions.begin(), c.motions.end());
+      start_join_check(state, std::move(all), "");
     } else {
       replan("the plan is done, but the target is not tracked", &state);
     }
@@ -150,18 +158,21 @@ void PlanExecutor::check_chunk(const TrackedState& state) {
            &state);
     return;
   }
-  // The join is still ahead: go on while the table is where the model has it.
+  // The join is still ahead: its rest, if the table is still where the model has it.
+  std::vector<Motion> rest;
+  std::string why = "its motions are done, the join has not formed";
   if (chunk_ + 1 < s.chunks.size()) {
     const double off = drift(state, s, s.chunks[chunk_].predicted);
     if (off <= lab_.executor.drift * lab_.cube_radius()) {
-      ++chunk_;
-      start_chunk();
-      return;
+      for (std::size_t k = chunk_ + 1; k < s.chunks.size(); ++k) {
+        rest.insert(rest.end(), s.chunks[k].motions.begin(), s.chunks[k].motions.end());
+      }
+      why.clear();
+    } else {
+      why = format("the two structures are %.2f r_C from the model's prediction", off / lab_.cube_radius());
     }
-    start_local_replan(state, format("the two structures are %.2f r_C from the model's prediction", off / lab_.cube_radius()));
-    return;
   }
-  start_local_replan(state, "its motions are done, the join has not formed");
+  start_join_check(state, std::move(rest), why);
 }
 
 double PlanExecutor::drift(const TrackedState& state, const Segment& segment, const Configuration& predicted) const {
@@ -266,58 +277,61 @@ void PlanExecutor::take_plan(planner::GlobalPlan plan) {
   }
 }
 
-void PlanExecutor::start_local_replan(const TrackedState& state, const std::string& why) {
+void PlanExecutor::start_join_check(const TrackedState& state, std::vector<Motion> rest, const std::string& why) {
   const Segment& s = segments_[segment_];
-  if (local_replans_here_ >= lab_.executor.max_local_replans) {
-    replan("after " + std::to_string(local_replans_here_) + " local replans " + s.label + " still has not joined", &state);
-    return;
-  }
-  // The table has not moved since the join was last planned again: the model believes in a
-  // plan the table does not follow (an unstable contact, say). Plan the goal again instead,
-  // with the global planner's robustness check.
-  if (local_replans_here_ > 0 && max_displacement(state.config, last_local_start_) <=
-                                     lab_.executor.stable_distance * lab_.cube_radius()) {
-    replan(s.label + ": the table did not move under the join planned again", &state);
-    return;
-  }
-  last_local_start_ = state.config;
-  ++local_replans_here_;
-  ++result_.local_replans;
-  log_ << "mmcd: " << s.label << ": " << why << ": planning the join again from state " << state.seq << std::endl;
+  if (!why.empty()) log_ << "mmcd: " << s.label << ": " << why << std::endl;
   Configuration start = state.config;
   start.field = {hold_->azimuth, Elevation::kNeutral};
-  for (CubeState& c : start.cubes) c.velocity.reset();
-  const planner::LocalRequest request = *s.join;
-  const planner::LocalPlannerOptions options = goal_->planner.local;
+  for (CubeState& c : start.cubes) c.velocity.reset();  // at rest: vision velocities are noise here
+  const JoinTask task{*s.join, s.before, s.expected};
+  const JoinGuardOptions options{goal_->planner.local, planner::RobustnessOptions{},
+                           static_cast<std::uint64_t>(state.seq) * 64 + segment_};
   const sim::SimParams params = lab_.sim_params;
-  // While it joins, the workspace may only hold the structures it had, or the join's result.
-  const PolyominoMultiset before = s.before;
-  const PolyominoMultiset after = s.expected;
   planning_stop_ = std::stop_source();
   const planner::PlanningLimits limits{std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                            std::chrono::duration<double>(goal_->planner.timeout_s)),
                                        planning_stop_.get_token()};
   planned_from_ = start;
+  join_check_from_ = state.seq;
   planning_stale_ = false;
-  local_planning_ = std::async(std::launch::async, [start, request, options, params, before, after, limits] {
-    const planner::MultisetFilter accept = [&](const PolyominoMultiset& m) { return m == before || m == after; };
-    return planner::plan_local(start, request, options, params, accept, limits);
+  join_check_ = std::async(std::launch::async, [start, rest = std::move(rest), task, options, params, limits] {
+    return decide_join(start, rest, task, options, params, limits);
   });
-  enter(Phase::kReplanningJoin);
+  enter(Phase::kCheckingJoin);
 }
 
-void PlanExecutor::take_local_plan(planner::LocalPlan plan) {
+void PlanExecutor::take_join_decision(JoinDecision decision) {
   if (planning_stale_) {
     log_ << "mmcd: plan dropped: the goal changed" << std::endl;
     begin_goal();
     return;
   }
   Segment& s = segments_[segment_];
-  log_ << "mmcd: " << s.label << ": " << (plan.success() ? "success" : plan.failure_reason())
-       << format(", cost %.1f rad, planned in %.2f s", plan.cost, plan.stats.wall_time_s) << std::endl;
-  if (!plan.success()) {
-    replan("the join could not be planned again from the tracked state (" + plan.failure_reason() + ")", nullptr);
+  if (decision.failed) {
+    replan("the join could not be planned again from the tracked state (" + decision.failed->failure_reason() + ")",
+           nullptr);
     return;
+  }
+  if (decision.replanned) {
+    if (local_replans_here_ >= lab_.executor.max_local_replans) {
+      replan("after " + std::to_string(local_replans_here_) + " local replans " + s.label + " still has not joined",
+             nullptr);
+      return;
+    }
+    // The table has not moved since the join was last planned again: the model believes in a
+    // plan the table does not follow (an unstable contact, say). Plan the goal again instead,
+    // with the global planner's robustness check.
+    if (last_local_start_ &&
+        max_displacement(planned_from_, *last_local_start_) <= lab_.executor.stable_distance * lab_.cube_radius()) {
+      replan(s.label + ": the table did not move under the join planned again", nullptr);
+      return;
+    }
+    last_local_start_ = planned_from_;
+    ++local_replans_here_;
+    ++result_.local_replans;
+    log_ << "mmcd: " << s.label << ": " << (decision.why.empty() ? "" : decision.why + ": ")
+         << "planned again from state " << join_check_from_ << (decision.robust ? "" : ", not robust")
+         << format(", cost %.1f rad", total_cost(decision.motions)) << std::endl;
   }
   if (!still_there(planned_from_)) {
     checking_ = true;
@@ -325,7 +339,7 @@ void PlanExecutor::take_local_plan(planner::LocalPlan plan) {
     return;
   }
   sim::Simulator model(planned_from_, lab_.sim_params);
-  s.chunks = predicted_chunks(model, plan.motions);
+  s.chunks = predicted_chunks(model, decision.motions);
   chunk_ = 0;
   start_chunk();
 }
@@ -401,8 +415,8 @@ std::optional<FieldState> PlanExecutor::tick() {
     case Phase::kPlanning:
       if (ready(planning_)) take_plan(planning_.get());
       break;
-    case Phase::kReplanningJoin:
-      if (ready(local_planning_)) take_local_plan(local_planning_.get());
+    case Phase::kCheckingJoin:
+      if (ready(join_check_)) take_join_decision(join_check_.get());
       break;
     case Phase::kExecuting: {
       const double t = clock_.now() - chunk_lab_;
@@ -432,7 +446,7 @@ std::string PlanExecutor::status() const {
       return (checking_ ? "checking after " + segments_[segment_].label : std::string("settling before planning")) +
              ": " + watch_.waiting_for();
     case Phase::kPlanning: return "planning (plan " + std::to_string(result_.plans) + ")";
-    case Phase::kReplanningJoin: return "planning " + segments_[segment_].label + " again";
+    case Phase::kCheckingJoin: return "checking " + segments_[segment_].label + " from the tracked state";
     case Phase::kExecuting:
       return "executing " + segments_[segment_].label +
              format(" (%.0f of %.0f s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());

@@ -11,18 +11,23 @@
 //              target tracked                  → done (assembled)
 //              the segment's structures formed → next segment
 //              other structures (a departure)  → global replan, at most max_replans
-//              the join still ahead, the two structures where the model has them
-//                                              → next chunk
-//              the join still ahead, but they drifted more than `drift` from the model, or
-//              the segment's motions are spent → local replan of the join from the tracked
-//                                                state (plan_local on a worker thread)
+//              the join still ahead            → the join checked from the tracked state
+//                                                (tools/mmcd/join_guard.hpp, on a worker
+//                                                thread): the rest of the join kept when,
+//                                                replayed from there and from perturbed
+//                                                copies, it still joins — and the two
+//                                                structures are within `drift` of where the
+//                                                model had them —, otherwise the join planned
+//                                                again from the tracked state (a local replan)
 //
 // A plan's segments are its settling wait (if any) and then its steps, one local plan each; a
 // chunk of a step ends before each of its rotations (and before a walk once it has run for
-// executor.check_every lab seconds), so every chunk is one realignment and the walk after it — the literature's "align, walk, realign", closed over the camera like
-// a model-predictive controller. The predictions are the model's own: the plan replayed in one
-// simulated world from the state it was made for. A plan is used only for the state it was
-// made for: if the table moved while it was computed, it is made again. Every tick returns the
+// executor.check_every lab seconds), so every chunk is one realignment and the walk after it
+// — the literature's "align, walk, realign", closed over the camera like a model-predictive
+// controller. Every chunk of a join but a plan's first is streamed only after the check from
+// the tracked state. The predictions are the model's own: the motions replayed in one
+// simulated world from the state they were checked or planned for. A plan is used only for
+// the state it was made for: if the table moved while it was computed, it is made again. Every tick returns the
 // field to command now — also while holding and planning, because the coil driver's watchdog
 // ramps the coils down when commands stop. Plans in flight are stopped when the goal changes or
 // the executor is destroyed. Nothing here knows LCM: the daemon feeds states and goals in and
@@ -47,6 +52,7 @@
 #include "tools/lab/lab_clock.hpp"
 #include "tools/lab/lab_config.hpp"
 #include "tools/mmcd/goal.hpp"
+#include "tools/mmcd/join_guard.hpp"
 #include "tools/mmcd/tracked_state.hpp"
 
 namespace mmc::mmcd {
@@ -66,7 +72,7 @@ struct GoalResult {
   std::string failure;        // why not, once finished without assembling
   int plans = 0;              // global plans made
   int replans = 0;            // global plans after departures
-  int local_replans = 0;      // joins planned again from the tracked state after a drift
+  int local_replans = 0;      // joins planned again from the tracked state
   int stale_plans = 0;        // plans dropped because the table moved while they were made
   double executed_cost = 0.0;  // rad: the motions streamed to the end
   double wall_time_s = 0.0;   // from the goal to its end
@@ -104,7 +110,7 @@ class PlanExecutor {
   std::string status() const;
 
  private:
-  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kReplanningJoin, kExecuting, kDone };
+  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kCheckingJoin, kExecuting, kDone };
   struct Chunk {
     std::vector<Motion> motions;
     Configuration predicted;  // the model's state after the chunk
@@ -123,8 +129,10 @@ class PlanExecutor {
   void check_chunk(const TrackedState& state);
   void start_planning(const TrackedState& state);
   void take_plan(planner::GlobalPlan plan);
-  void start_local_replan(const TrackedState& state, const std::string& why);
-  void take_local_plan(planner::LocalPlan plan);
+  /// Checks the rest of the current join (`rest`, empty when it must be planned again) from
+  /// `state` on a worker thread; `why` says why the rest was dropped, when it was.
+  void start_join_check(const TrackedState& state, std::vector<Motion> rest, const std::string& why);
+  void take_join_decision(JoinDecision decision);
   /// Whether the table still holds `planned_from` (same structures, no cube moved further
   /// than twice the stable distance); counts and logs a stale plan when not.
   bool still_there(const Configuration& planned_from);
@@ -153,7 +161,7 @@ class PlanExecutor {
   std::optional<TrackedState> latest_;  // the latest complete state
   PolyominoMultiset latest_shapes_;     // of the latest state
   std::future<planner::GlobalPlan> planning_;
-  std::future<planner::LocalPlan> local_planning_;
+  std::future<JoinDecision> join_check_;
   std::stop_source planning_stop_;  // asks the plan being computed to stop
   std::int64_t planning_from_ = -1;
   Configuration planned_from_;   // the state the plan in flight was made for
@@ -163,7 +171,8 @@ class PlanExecutor {
   std::size_t chunk_ = 0;    // of the segment
   bool checking_ = false;    // settling after a chunk, not before planning
   int local_replans_here_ = 0;  // of the current segment
-  Configuration last_local_start_;  // the tracked state the join was last planned again from
+  std::optional<Configuration> last_local_start_;  // the tracked state the join was last planned again from
+  std::int64_t join_check_from_ = -1;  // the tracked state the join is checked from
   FieldTrajectory trajectory_;
   double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
