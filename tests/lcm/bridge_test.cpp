@@ -38,5 +38,26 @@ TEST(LcmBridge, TargetAndMotionsRoundTrip) {
   EXPECT_THROW(lcm_bridge::motion_from_lcm(bad), std::invalid_argument);
 }
 
+TEST(LcmBridge, CodesThatNameNothingAreErrorsNotDefaults) {
+  for (const CubeType type : {CubeType::kRed, CubeType::kBlue}) {
+    EXPECT_EQ(lcm_bridge::cube_type_from_lcm(lcm_bridge::to_lcm(type)), type);
+  }
+  for (const Elevation e : {Elevation::kNeutral, Elevation::kSouthUp, Elevation::kNorthUp}) {
+    EXPECT_EQ(lcm_bridge::elevation_from_lcm(lcm_bridge::to_lcm(e)), e);
+  }
+  EXPECT_THROW(lcm_bridge::cube_type_from_lcm(7), std::invalid_argument);
+  EXPECT_THROW(lcm_bridge::elevation_from_lcm(-3), std::invalid_argument);
+  EXPECT_THROW(lcm_bridge::elevation_from_lcm(field_cmd_t::ELEVATION_EXPLICIT), std::invalid_argument);
+  // A state or a goal holding such a code is refused whole.
+  workspace_state_t state{};
+  state.num_cubes = 1;
+  state.cubes.resize(1);
+  state.cubes[0].type = 5;
+  EXPECT_THROW(lcm_bridge::configuration_from_lcm(state), std::invalid_argument);
+  goal_t goal = lcm_bridge::to_lcm(Target{testing::shape_from_rows({"RB"}), "pair"}, {1, 2});
+  goal.cells[1].type = -1;
+  EXPECT_THROW(lcm_bridge::target_from_lcm(goal), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mmc

@@ -23,7 +23,9 @@ std::int8_t to_lcm(CubeType type) {
 }
 
 CubeType cube_type_from_lcm(std::int8_t type) {
-  return type == cube_state_t::TYPE_BLUE ? CubeType::kBlue : CubeType::kRed;
+  if (type == cube_state_t::TYPE_RED) return CubeType::kRed;
+  if (type == cube_state_t::TYPE_BLUE) return CubeType::kBlue;
+  throw std::invalid_argument("unknown cube type code " + std::to_string(type));
 }
 
 std::int8_t to_lcm(Elevation elevation) {
@@ -36,9 +38,14 @@ std::int8_t to_lcm(Elevation elevation) {
 }
 
 Elevation elevation_from_lcm(std::int8_t elevation) {
-  if (elevation == field_cmd_t::ELEVATION_SOUTH_UP) return Elevation::kSouthUp;
-  if (elevation == field_cmd_t::ELEVATION_NORTH_UP) return Elevation::kNorthUp;
-  return Elevation::kNeutral;
+  switch (elevation) {
+    case field_cmd_t::ELEVATION_NEUTRAL: return Elevation::kNeutral;
+    case field_cmd_t::ELEVATION_SOUTH_UP: return Elevation::kSouthUp;
+    case field_cmd_t::ELEVATION_NORTH_UP: return Elevation::kNorthUp;
+    case field_cmd_t::ELEVATION_EXPLICIT:
+      throw std::invalid_argument("elevation code ELEVATION_EXPLICIT names no pivot posture");
+  }
+  throw std::invalid_argument("unknown elevation code " + std::to_string(elevation));
 }
 
 workspace_state_t to_lcm(const Configuration& config, const std::vector<Structure>& structures,

@@ -24,10 +24,12 @@ struct Stamp {
   std::int64_t seq = 0;
 };
 
+// The readers are strict: a code from the bus that names nothing is an error
+// (std::invalid_argument, a rejected message), never a silent default.
 std::int8_t to_lcm(CubeType type);
 CubeType cube_type_from_lcm(std::int8_t type);
 std::int8_t to_lcm(Elevation elevation);
-/// ELEVATION_EXPLICIT has no core counterpart and reads as neutral.
+/// ELEVATION_EXPLICIT (an elevation angle) has no core counterpart: an error too.
 Elevation elevation_from_lcm(std::int8_t elevation);
 
 /// A workspace state with its structures (cube ids are configuration indices).
