@@ -126,6 +126,7 @@ mmc_add_test_suite(mmc_vision_tests
 mmc_add_test_suite(mmc_lab_tests
   SOURCES
     lab/camera_errors_test.cpp
+    lab/field_playout_test.cpp
     lab/goal_test.cpp
     lab/hil_test.cpp
     lab/hostile_bus_test.cpp

@@ -34,8 +34,8 @@ target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_planner mmc_sim mmc_vision)
 
 # The simulated table as an LCM node: field in, truth and camera frames out.
-add_library(mmc_sim_node sim_node/camera_errors.cpp sim_node/camera_feed.cpp sim_node/sim_node.cpp sim_node/simulated_table.cpp
-            sim_node/table_camera.cpp sim_node/table_field.cpp)
+add_library(mmc_sim_node sim_node/camera_errors.cpp sim_node/camera_feed.cpp sim_node/field_playout.cpp sim_node/sim_node.cpp
+            sim_node/simulated_table.cpp sim_node/table_camera.cpp sim_node/table_field.cpp)
 target_include_directories(mmc_sim_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_sim_node PUBLIC mmc_lab mmc_vision_bridge mmc_node Threads::Threads)
 

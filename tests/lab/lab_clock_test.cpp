@@ -1,5 +1,5 @@
-// The lab clock: free-running at its time scale, or following a simulated table and never
-// running more than its lead ahead of it.
+// The lab clock: free-running at its time scale, or following a simulated table, never
+// running more than its lead ahead of it and never backwards.
 
 #include "tools/lab/lab_clock.hpp"
 
@@ -19,9 +19,16 @@ TEST(LabClock, FollowsTheTableAndNeverRunsMoreThanItsLeadAhead) {
     ASSERT_GE(t, 10.0);
     ASSERT_LE(t, 10.05);
   }
-  // A table that slipped back (it could not keep up) takes the clock back with it.
+  // A reading behind the time the clock gave (it raced ahead of a late report) does not take
+  // it back: commands for lab times must not repeat.
+  const double reached = clock.now();
   clock.follow(9.0);
-  EXPECT_LE(clock.now(), 9.05);
+  EXPECT_GE(clock.now(), reached);
+  EXPECT_LE(clock.now(), 10.05);
+  // The table moving on takes the clock on.
+  clock.follow(12.0);
+  EXPECT_GE(clock.now(), 12.0);
+  EXPECT_LE(clock.now(), 12.05);
 }
 
 TEST(LabClock, ResetMovesAFreeClock) {

@@ -5,8 +5,10 @@
 //
 // A clock that follows a simulated table (MMC_LAB_CLOCK) runs from the table's last reported
 // time at the time scale, but never more than `max_lead` lab seconds past it: when the table
-// slows down (a loaded machine), the lab's time slows with it, and commands meant for a lab
-// time are never sent before the table gets there.
+// slows down (a loaded machine), the lab's time slows with it. Commands for a lab time the
+// table has not reached wait at the table until it gets there (tools/sim_node), so the lead
+// only keeps the table fed. The clock never runs backwards, also when a reading comes in
+// behind the time it had already reached.
 
 #include <algorithm>
 #include <chrono>
@@ -17,16 +19,20 @@ namespace mmc::lab {
 class LabClock {
  public:
   /// Starts at lab time 0.
-  explicit LabClock(double time_scale, double max_lead = 0.05) : scale_(time_scale), max_lead_(max_lead), start_(wall_seconds()) {}
+  explicit LabClock(double time_scale, double max_lead = 0.1) : scale_(time_scale), max_lead_(max_lead), start_(wall_seconds()) {}
 
   double time_scale() const { return scale_; }
   /// Lab seconds since the start.
   double now() const {
     if (!table_) return scale_ * (wall_seconds() - start_);
-    return table_->time + std::clamp(scale_ * (wall_seconds() - table_->wall), 0.0, max_lead_);
+    latest_ = std::max(latest_, table_->time + std::clamp(scale_ * (wall_seconds() - table_->wall), 0.0, max_lead_));
+    return latest_;
   }
   /// Sets the clock so that now() is `lab_time`: to slip behind when the lab cannot keep up.
-  void reset_to(double lab_time) { start_ = wall_seconds() - lab_time / scale_; }
+  void reset_to(double lab_time) {
+    start_ = wall_seconds() - lab_time / scale_;
+    latest_ = lab_time;
+  }
   /// The table reports it is at `lab_time`: from now on the clock follows the table.
   void follow(double lab_time) { table_ = Reading{lab_time, wall_seconds()}; }
 
@@ -43,6 +49,7 @@ class LabClock {
   double max_lead_;
   double start_;  // wall seconds at lab time 0
   std::optional<Reading> table_;
+  mutable double latest_ = 0.0;  // the latest time now() gave while following: it never goes below
 };
 
 }  // namespace mmc::lab

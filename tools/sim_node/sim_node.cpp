@@ -20,6 +20,7 @@
 #include "tools/node/node_loop.hpp"
 #include "tools/sim_node/camera_errors.hpp"
 #include "tools/sim_node/camera_feed.hpp"
+#include "tools/sim_node/field_playout.hpp"
 #include "tools/sim_node/simulated_table.hpp"
 #include "tools/sim_node/table_field.hpp"
 
@@ -44,42 +45,35 @@ TableCamera table_camera(const lab::LabConfig& lab) {
 }
 
 // Turns what the lab sends into the table's field — through the coils' true field, which
-// differs from the coil driver's model as the lab file says — and counts what it ignored.
+// differs from the coil driver's model as the lab file says —, at the lab time each command is
+// for (tools/sim_node/field_playout.hpp), and counts what it ignored.
 class FieldFollower {
  public:
   FieldFollower(const lab::LabConfig& lab, SimulatedTable& table)
       : lab_(lab), table_(table), true_model_(lab.coils ? std::optional(lab::true_field_model(lab)) : std::nullopt) {}
 
   void on_currents(const coil_cmd_t& m) {
-    apply(field_from_currents(*true_model_, lab_.coils->controller.command,
-                              coil::Vec3(m.current[0], m.current[1], m.current[2]), lab_.sim->min_field));
-    commanded_for(m.field_cmd_lab_time);
+    receive(field_from_currents(*true_model_, lab_.coils->controller.command,
+                                coil::Vec3(m.current[0], m.current[1], m.current[2]), lab_.sim->min_field),
+            m.field_cmd_lab_time);
   }
   void on_command(const field_cmd_t& m) {
-    apply(field_from_command(m, command_settings(lab_), lab_.sim->min_field));
-    commanded_for(m.lab_time);
+    receive(field_from_command(m, command_settings(lab_), lab_.sim->min_field), m.lab_time);
   }
 
-  /// How far the table may run: a little past the lab time the latest command was for, so that
-  /// a commander the machine slows down slows the table too, instead of the table running on
-  /// with a stale field. Nothing holds it when commands carry no lab time or have stopped
-  /// advancing for a while (an idle or stopped commander).
-  std::optional<double> hold_until(double wall_now) const {
-    if (commanded_lab_time_ <= 0.0 || wall_now - commanded_wall_ > kReleaseAfterWall) return std::nullopt;
-    return commanded_lab_time_ + kCommandLead;
+  /// Applies the commands due by the table's time.
+  void play() {
+    for (const FieldPlayout::Field& field : playout_.take_due(table_.time())) apply(field);
   }
+  std::optional<double> next_due() const { return playout_.next_due(); }
+  std::optional<double> hold_until(double wall_now) const { return playout_.hold_until(wall_now); }
 
   std::int64_t applied() const { return applied_; }
   std::int64_t ignored() const { return ignored_; }
 
  private:
-  static constexpr double kCommandLead = 0.1;       // lab s
-  static constexpr double kReleaseAfterWall = 0.5;  // wall s
-
-  void commanded_for(double lab_time) {
-    if (!(std::isfinite(lab_time) && lab_time > commanded_lab_time_)) return;
-    commanded_lab_time_ = lab_time;
-    commanded_wall_ = lab::LabClock::wall_seconds();
+  void receive(FieldPlayout::Field field, double lab_time) {
+    if (const auto now = playout_.receive(field, lab_time, table_.time(), lab::LabClock::wall_seconds())) apply(*now);
   }
 
   void apply(std::optional<FieldState> field) {
@@ -95,10 +89,9 @@ class FieldFollower {
   const lab::LabConfig& lab_;
   SimulatedTable& table_;
   std::optional<coil::FieldModel> true_model_;
+  FieldPlayout playout_;
   std::int64_t applied_ = 0;
   std::int64_t ignored_ = 0;
-  double commanded_lab_time_ = 0.0;  // the latest lab time a command was for
-  double commanded_wall_ = 0.0;      // wall s when it advanced
 };
 
 }  // namespace
@@ -159,7 +152,11 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
     }
     double target = clock.now();
     if (const std::optional<double> hold = follower.hold_until(lab::LabClock::wall_seconds())) target = std::min(target, *hold);
-    table.advance_to(target, on_step);
+    do {
+      follower.play();
+      table.advance_to(std::min(target, follower.next_due().value_or(target)), on_step);
+    } while (table.time() < target);
+    follower.play();
     lab_clock_t tick;
     tick.utime = node::now_utime();
     tick.seq = clock_seq.next();
