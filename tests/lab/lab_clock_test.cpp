@@ -1,5 +1,5 @@
-// The lab clock: free-running at its time scale, or following a simulated table, never
-// running more than its lead ahead of it and never backwards.
+// The lab clock: free-running at its time scale, or following a simulated table its lead
+// ahead of it, never backwards.
 
 #include "tools/lab/lab_clock.hpp"
 
@@ -8,27 +8,20 @@
 namespace mmc::lab {
 namespace {
 
-TEST(LabClock, FollowsTheTableAndNeverRunsMoreThanItsLeadAhead) {
+TEST(LabClock, FollowsTheTableItsLeadAheadAndNeverBackwards) {
   LabClock clock(3.0, 0.05);
   const double free = clock.now();
   EXPECT_GE(free, 0.0);
   clock.follow(10.0);
-  // However long the table stays silent, the lab waits for it within the lead.
-  for (int k = 0; k < 100000; ++k) {
-    const double t = clock.now();
-    ASSERT_GE(t, 10.0);
-    ASSERT_LE(t, 10.05);
-  }
-  // A reading behind the time the clock gave (it raced ahead of a late report) does not take
-  // it back: commands for lab times must not repeat.
-  const double reached = clock.now();
+  // However long the table stays silent, the lab stays its lead ahead of it.
+  for (int k = 0; k < 100000; ++k) ASSERT_EQ(clock.now(), 10.05);
+  // A report behind the time the clock gave does not take it back: commands for lab times
+  // must not repeat.
   clock.follow(9.0);
-  EXPECT_GE(clock.now(), reached);
-  EXPECT_LE(clock.now(), 10.05);
+  EXPECT_EQ(clock.now(), 10.05);
   // The table moving on takes the clock on.
   clock.follow(12.0);
-  EXPECT_GE(clock.now(), 12.0);
-  EXPECT_LE(clock.now(), 12.05);
+  EXPECT_EQ(clock.now(), 12.05);
 }
 
 TEST(LabClock, ResetMovesAFreeClock) {

@@ -130,7 +130,7 @@ TEST(Mmcd, AJoinPulledApartIsPlannedAgainFromTheTrackedState) {
   EXPECT_EQ(run.exit_code, kOk) << kAssemblyCodes;
   std::ifstream in(log);
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  EXPECT_NE(text.find("the join has not formed: planning the join again from state"), std::string::npos);
+  EXPECT_NE(text.find("the join has not formed: planned again from state"), std::string::npos);
   if (run.exit_code != kOk) print_file(log);
 }
 

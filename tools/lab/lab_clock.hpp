@@ -3,12 +3,14 @@
 // simulated table and the daemon that drives it can agree to run a plan faster than real
 // time. With a real table the scale is 1 and lab time is wall time.
 //
-// A clock that follows a simulated table (MMC_LAB_CLOCK) runs from the table's last reported
-// time at the time scale, but never more than `max_lead` lab seconds past it: when the table
-// slows down (a loaded machine), the lab's time slows with it. Commands for a lab time the
-// table has not reached wait at the table until it gets there (tools/sim_node), so the lead
-// only keeps the table fed. The clock never runs backwards, also when a reading comes in
-// behind the time it had already reached.
+// A clock that follows a simulated table (MMC_LAB_CLOCK) is `lead` lab seconds ahead of the
+// table's last report. Commands for a lab time the table has not reached wait at the table
+// until it gets there, and the table runs no further than the latest (tools/sim_node/
+// field_playout.hpp): so the table feels each command at the lab time it is for, a commander
+// `lead` ahead keeps it fed at its own pace, and when the table slows down (a loaded machine)
+// the lab's time slows with it. (A clock that ran from the table's report at the time scale
+// would lead by only the bus's latency, and the table, waiting for it, would crawl.) The clock
+// never runs backwards, also when a report comes in behind the time it had already reached.
 
 #include <algorithm>
 #include <chrono>
@@ -19,13 +21,13 @@ namespace mmc::lab {
 class LabClock {
  public:
   /// Starts at lab time 0.
-  explicit LabClock(double time_scale, double max_lead = 0.1) : scale_(time_scale), max_lead_(max_lead), start_(wall_seconds()) {}
+  explicit LabClock(double time_scale, double lead = 0.1) : scale_(time_scale), lead_(lead), start_(wall_seconds()) {}
 
   double time_scale() const { return scale_; }
   /// Lab seconds since the start.
   double now() const {
     if (!table_) return scale_ * (wall_seconds() - start_);
-    latest_ = std::max(latest_, table_->time + std::clamp(scale_ * (wall_seconds() - table_->wall), 0.0, max_lead_));
+    latest_ = std::max(latest_, *table_ + lead_);
     return latest_;
   }
   /// Sets the clock so that now() is `lab_time`: to slip behind when the lab cannot keep up.
@@ -34,21 +36,17 @@ class LabClock {
     latest_ = lab_time;
   }
   /// The table reports it is at `lab_time`: from now on the clock follows the table.
-  void follow(double lab_time) { table_ = Reading{lab_time, wall_seconds()}; }
+  void follow(double lab_time) { table_ = lab_time; }
 
   static double wall_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
 
  private:
-  struct Reading {
-    double time = 0.0;  // lab s
-    double wall = 0.0;  // wall s when it came
-  };
   double scale_;
-  double max_lead_;
+  double lead_;
   double start_;  // wall seconds at lab time 0
-  std::optional<Reading> table_;
+  std::optional<double> table_;  // the table's last reported lab time
   mutable double latest_ = 0.0;  // the latest time now() gave while following: it never goes below
 };
 

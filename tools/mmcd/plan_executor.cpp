@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <limits>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include "core/structures.hpp"
 #include "planner/plan_replay.hpp"
 #include "sim/motion_executor.hpp"
@@ -13,6 +16,11 @@
 
 namespace mmc::mmcd {
 namespace {
+
+// Planning runs beside the nodes that keep the table fed — the coil driver, the simulated
+// table, this daemon's own tick —, which must not wait for it: a worker thread (and the threads
+// it starts, which inherit it) gives way to them. On Linux the nice value is per thread.
+void give_way() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
 
 std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
   char text[160];
@@ -204,8 +212,12 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   planning_from_ = state.seq;
   planned_from_ = start;
   planning_stale_ = false;
-  planning_ = std::async(std::launch::async,
-                         [start, target, options, params] { return planner::plan_global(start, target, options, params); });
+  planning_ = std::async(std::launch::async, [this, start, target, options, params] {
+    give_way();
+    PlannedGoal planned{planner::plan_global(start, target, options, params), {}};
+    if (planned.plan.success) planned.segments = segments_of(planned.plan, start);
+    return planned;
+  });
   ++result_.plans;
   log_ << "mmcd: plan " << result_.plans << ": planning from state " << state.seq << " (" << state.shapes.to_string()
        << ")" << std::endl;
@@ -232,36 +244,41 @@ bool PlanExecutor::still_there(const Configuration& planned_from) {
   return same;
 }
 
-void PlanExecutor::take_plan(planner::GlobalPlan plan) {
+std::vector<PlanExecutor::Segment> PlanExecutor::segments_of(const planner::GlobalPlan& plan,
+                                                             const Configuration& from) const {
+  // The model's predictions: the plan replayed in one world from the state it was made for.
+  const ConnectionTolerance& tolerance = lab_.sim_params.connection;
+  sim::Simulator model(from, lab_.sim_params);
+  PolyominoMultiset before = shapes_of(find_structures(from, tolerance));
+  const std::vector<planner::PlanSegment> parts = planner::plan_segments(plan);
+  std::vector<Segment> segments;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    Segment s;
+    s.label = parts[k].label;
+    const std::size_t step = plan.settle.empty() ? k : k - 1;
+    if (plan.settle.empty() || k > 0) s.join = plan.steps[step].option.request;
+    s.chunks = predicted_chunks(model, parts[k].motions);
+    s.before = before;
+    s.expected = shapes_of(find_structures(*parts[k].expected, tolerance));
+    before = s.expected;
+    segments.push_back(std::move(s));
+  }
+  return segments;
+}
+
+void PlanExecutor::take_plan(PlannedGoal planned) {
   if (planning_stale_) {
     log_ << "mmcd: plan dropped: the goal changed" << std::endl;
     begin_goal();
     return;
   }
+  planner::GlobalPlan& plan = planned.plan;
   log_ << "mmcd: plan " << result_.plans << ": " << (plan.success ? "success" : "failure: " + plan.failure)
        << format(", cost %.1f rad, planned in %.2f s", plan.cost, plan.planning_time_s) << ", " << plan.steps.size()
        << " steps, n_local " << plan.n_local << (plan.robust ? "" : ", not robust") << std::endl;
   const bool success = plan.success;
   const std::string failure = plan.failure;
-  segments_.clear();
-  if (success) {
-    // The model's predictions: the plan replayed in one world from the state it was made for.
-    const ConnectionTolerance& tolerance = lab_.sim_params.connection;
-    sim::Simulator model(planned_from_, lab_.sim_params);
-    PolyominoMultiset before = shapes_of(find_structures(planned_from_, tolerance));
-    const std::vector<planner::PlanSegment> parts = planner::plan_segments(plan);
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      Segment s;
-      s.label = parts[k].label;
-      const std::size_t step = plan.settle.empty() ? k : k - 1;
-      if (plan.settle.empty() || k > 0) s.join = plan.steps[step].option.request;
-      s.chunks = predicted_chunks(model, parts[k].motions);
-      s.before = before;
-      s.expected = shapes_of(find_structures(*parts[k].expected, tolerance));
-      before = s.expected;
-      segments_.push_back(std::move(s));
-    }
-  }
+  segments_ = std::move(planned.segments);
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
   if (!success) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
@@ -294,19 +311,24 @@ void PlanExecutor::start_join_check(const TrackedState& state, std::vector<Motio
   planned_from_ = start;
   join_check_from_ = state.seq;
   planning_stale_ = false;
-  join_check_ = std::async(std::launch::async, [start, rest = std::move(rest), task, options, params, limits] {
-    return decide_join(start, rest, task, options, params, limits);
+  join_check_ = std::async(std::launch::async, [this, start, rest = std::move(rest), task, options, params, limits] {
+    give_way();
+    CheckedJoin checked{decide_join(start, rest, task, options, params, limits), {}};
+    sim::Simulator model(start, params);
+    checked.chunks = predicted_chunks(model, checked.decision.motions);
+    return checked;
   });
   enter(Phase::kCheckingJoin);
 }
 
-void PlanExecutor::take_join_decision(JoinDecision decision) {
+void PlanExecutor::take_join_decision(CheckedJoin checked) {
   if (planning_stale_) {
     log_ << "mmcd: plan dropped: the goal changed" << std::endl;
     begin_goal();
     return;
   }
   Segment& s = segments_[segment_];
+  const JoinDecision& decision = checked.decision;
   if (decision.failed) {
     replan("the join could not be planned again from the tracked state (" + decision.failed->failure_reason() + ")",
            nullptr);
@@ -338,8 +360,7 @@ void PlanExecutor::take_join_decision(JoinDecision decision) {
     enter(Phase::kSettling);  // the next stable state is checked again, and planned from
     return;
   }
-  sim::Simulator model(planned_from_, lab_.sim_params);
-  s.chunks = predicted_chunks(model, decision.motions);
+  s.chunks = std::move(checked.chunks);
   chunk_ = 0;
   start_chunk();
 }

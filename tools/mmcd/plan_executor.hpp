@@ -122,17 +122,27 @@ class PlanExecutor {
     PolyominoMultiset before;    // the tracked shapes it starts from
     PolyominoMultiset expected;  // the tracked shapes when it went as planned
   };
+  // What the worker threads return: the plan with the model's predictions for it, computed
+  // there too, since replaying a plan may take longer than the coil watchdog waits.
+  struct PlannedGoal {
+    planner::GlobalPlan plan;
+    std::vector<Segment> segments;  // empty unless the plan succeeded
+  };
+  struct CheckedJoin {
+    JoinDecision decision;
+    std::vector<Chunk> chunks;  // of decision.motions
+  };
 
   void enter(Phase phase);
   void begin_goal();
   void on_stable(const TrackedState& state);
   void check_chunk(const TrackedState& state);
   void start_planning(const TrackedState& state);
-  void take_plan(planner::GlobalPlan plan);
+  void take_plan(PlannedGoal planned);
   /// Checks the rest of the current join (`rest`, empty when it must be planned again) from
   /// `state` on a worker thread; `why` says why the rest was dropped, when it was.
   void start_join_check(const TrackedState& state, std::vector<Motion> rest, const std::string& why);
-  void take_join_decision(JoinDecision decision);
+  void take_join_decision(CheckedJoin checked);
   /// Whether the table still holds `planned_from` (same structures, no cube moved further
   /// than twice the stable distance); counts and logs a stale plan when not.
   bool still_there(const Configuration& planned_from);
@@ -142,6 +152,8 @@ class PlanExecutor {
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
   /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
   std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
+  /// The segments of a successful plan made from `from`, with the model's predictions.
+  std::vector<Segment> segments_of(const planner::GlobalPlan& plan, const Configuration& from) const;
   /// The largest distance (m) between a cube of `a` and the same cube of `b`.
   static double max_displacement(const Configuration& a, const Configuration& b);
   /// How far (m) the cubes of the join's two structures are from where the model has them.
@@ -160,8 +172,8 @@ class PlanExecutor {
   StabilityWatch watch_;
   std::optional<TrackedState> latest_;  // the latest complete state
   PolyominoMultiset latest_shapes_;     // of the latest state
-  std::future<planner::GlobalPlan> planning_;
-  std::future<JoinDecision> join_check_;
+  std::future<PlannedGoal> planning_;
+  std::future<CheckedJoin> join_check_;
   std::stop_source planning_stop_;  // asks the plan being computed to stop
   std::int64_t planning_from_ = -1;
   Configuration planned_from_;   // the state the plan in flight was made for
