@@ -135,6 +135,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp
     lab/mmcd_test.cpp
+    lab/reader_fuzz_test.cpp
     lab/run_key_test.cpp
     lab/sim_node_test.cpp
     lab/table_field_test.cpp
