@@ -19,7 +19,7 @@ JoinDecision decide_join(const Configuration& tracked, const std::vector<Motion>
                          const planner::PlanningLimits& limits) {
   JoinDecision decision;
   if (rest.empty()) {
-    decision.why = "its motions are done, the join has not formed";
+    decision.why = "no motions of the join left to keep";
   } else {
     sim::Simulator model(tracked, sim_params);
     sim::replay(model, rest);

@@ -296,7 +296,7 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
 
 void PlanExecutor::start_join_check(const TrackedState& state, std::vector<Motion> rest, const std::string& why) {
   const Segment& s = segments_[segment_];
-  if (!why.empty()) log_ << "mmcd: " << s.label << ": " << why << std::endl;
+  join_check_why_ = why;
   Configuration start = state.config;
   start.field = {hold_->azimuth, Elevation::kNeutral};
   for (CubeState& c : start.cubes) c.velocity.reset();  // at rest: vision velocities are noise here
@@ -351,8 +351,8 @@ void PlanExecutor::take_join_decision(CheckedJoin checked) {
     last_local_start_ = planned_from_;
     ++local_replans_here_;
     ++result_.local_replans;
-    log_ << "mmcd: " << s.label << ": " << (decision.why.empty() ? "" : decision.why + ": ")
-         << "planned again from state " << join_check_from_ << (decision.robust ? "" : ", not robust")
+    const std::string& why = join_check_why_.empty() ? decision.why : join_check_why_;
+    log_ << "mmcd: " << s.label << ": " << why << ": planned again from state " << join_check_from_ << (decision.robust ? "" : ", not robust")
          << format(", cost %.1f rad", total_cost(decision.motions)) << std::endl;
   }
   if (!still_there(planned_from_)) {

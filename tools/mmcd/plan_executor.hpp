@@ -185,6 +185,7 @@ class PlanExecutor {
   int local_replans_here_ = 0;  // of the current segment
   std::optional<Configuration> last_local_start_;  // the tracked state the join was last planned again from
   std::int64_t join_check_from_ = -1;  // the tracked state the join is checked from
+  std::string join_check_why_;         // why its rest was dropped before the check, if it was
   FieldTrajectory trajectory_;
   double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
