@@ -49,6 +49,10 @@ void NodeLoop::publish_heartbeat() {
   lcm_.publish("MMC_HEARTBEAT", &hb);
 }
 
+namespace {
+constexpr int kMaxMessagesPerTurn = 256;
+}  // namespace
+
 int NodeLoop::run() {
   while (!stop_requested_) {
     const double now = steady_seconds();
@@ -68,7 +72,13 @@ int NodeLoop::run() {
     if (fds[1].revents & POLLIN) {
       if (const int signal = stop_.poll()) return signal;
     }
-    if (fds[0].revents & POLLIN) lcm_.handle();
+    if (fds[0].revents & POLLIN) {
+      // Everything waiting, not one message a turn: a node the machine slows down catches up
+      // on its messages instead of falling ever further behind them. Bounded, so timers run.
+      lcm_.handle();
+      for (int k = 1; k < kMaxMessagesPerTurn && lcm_.handleTimeout(0) > 0; ++k) {
+      }
+    }
   }
   return 0;
 }
