@@ -36,6 +36,7 @@ std::vector<std::string_view> split(std::string_view line) {
 }  // namespace
 
 std::vector<CalibrationSample> read_calibration_csv(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path)) throw UserError(path.string() + ": a directory, not a samples file");
   std::ifstream in(path);
   if (!in) throw UserError(path.string() + ": cannot open the samples file");
   const auto fail = [&](int line, const std::string& what) -> UserError {

@@ -1,6 +1,8 @@
 #include "vision/tag_detector.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <tuple>
 
 #include <opencv2/imgproc.hpp>
@@ -29,6 +31,10 @@ std::optional<std::string> check(const DetectorParams& p) {
   return std::nullopt;
 }
 
+int min_image_side(const DetectorParams& params) {
+  return static_cast<int>(std::ceil(kMinQuadImageSide * params.decimation));
+}
+
 TagDetector::TagDetector(const DetectorParams& params)
     : params_(params), family_(params.family), detector_(apriltag_detector_create(), apriltag_detector_destroy) {
   if (const auto problem = check(params)) throw UserError("AprilTag detector: " + *problem);
@@ -43,12 +49,20 @@ TagDetector::TagDetector(const DetectorParams& params)
 }
 
 std::vector<TagDetection> TagDetector::detect(const cv::Mat& image) {
+  if (image.type() != CV_8UC1 && image.type() != CV_8UC3) {
+    throw UserError("AprilTag detector: frames must be 8-bit grey or BGR images");
+  }
+  if (const int side = min_image_side(params_); image.cols < side || image.rows < side) {
+    std::ostringstream what;
+    what << "AprilTag detector: the image is " << image.cols << "x" << image.rows << " px; it must be at least "
+         << side << " px a side (" << kMinQuadImageSide << " px after decimation by " << params_.decimation
+         << ") to show a tag";
+    throw UserError(what.str());
+  }
   if (image.type() == CV_8UC1) {
     image.copyTo(grey_);
-  } else if (image.type() == CV_8UC3) {
-    cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
   } else {
-    throw UserError("AprilTag detector: frames must be 8-bit grey or BGR images");
+    cv::cvtColor(image, grey_, cv::COLOR_BGR2GRAY);
   }
   image_u8_t view{grey_.cols, grey_.rows, static_cast<int32_t>(grey_.step[0]), grey_.data};
   using Detections = std::unique_ptr<zarray_t, void (*)(zarray_t*)>;

@@ -45,6 +45,17 @@ struct DetectorParams {
 /// What is wrong with `params`, if anything.
 std::optional<std::string> check(const DetectorParams& params);
 
+/// The smallest side, in pixels of the image quads are searched in (the image over
+/// `decimation`), of an image the detector takes. A tag spans 8 cells inside its white border
+/// and the quad search needs about 2 px a cell, so a smaller image cannot show a tag it would
+/// find; and AprilTag 3.3 reads outside its buffers when that image is 2 px or less a side (a
+/// 1x1 frame crashed `mmc calibrate-camera`).
+inline constexpr int kMinQuadImageSide = 16;
+
+/// The smallest width and height (px) of an image the detector takes with `params`:
+/// kMinQuadImageSide times the decimation, rounded up.
+int min_image_side(const DetectorParams& params);
+
 struct TagDetection {
   int id = 0;
   int hamming = 0;               // bits corrected
@@ -60,7 +71,8 @@ class TagDetector {
   /// Throws mmc::UserError for invalid parameters or an unknown family.
   explicit TagDetector(const DetectorParams& params);
 
-  /// Tags in `image` (CV_8UC1 grey or CV_8UC3 BGR), sorted by id and then position.
+  /// Tags in `image` (CV_8UC1 grey or CV_8UC3 BGR), sorted by id and then position. Throws
+  /// mmc::UserError for another image type or an image smaller than min_image_side(params()).
   std::vector<TagDetection> detect(const cv::Mat& image);
 
   const DetectorParams& params() const { return params_; }

@@ -63,6 +63,20 @@ TEST(MmcCalibrateCoils, BadSamplesExitTwoNamingTheLine) {
   EXPECT_THAT(r.err, HasSubstr(csv.string() + ":3: expected 6 values, found 3"));
 }
 
+// Samples that read but cannot be fitted, and a folder given as the samples file: the error
+// names the file.
+TEST(MmcCalibrateCoils, UnfittableSamplesAndAFolderExitTwoNamingTheFile) {
+  mmc::testing::TempDir dir;
+  const auto csv = dir.path() / "few.csv";
+  std::ofstream(csv) << "ix,iy,iz,bx,by,bz\n1,0,0,1e-3,0,0\n0,1,0,0,1e-3,0\n";
+  const auto few = mmc({"calibrate-coils", csv.string()});
+  EXPECT_EQ(few.exit_code, 2);
+  EXPECT_THAT(few.err, HasSubstr(csv.string() + ": calibration: 2 samples cannot determine M and b0"));
+  const auto folder = mmc({"calibrate-coils", dir.path().string()});
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_THAT(folder.err, HasSubstr(dir.path().string() + ": a directory, not a samples file"));
+}
+
 TEST(MmcCoilDriver, MissingOrBadConfigurationExitsTwo) {
   EXPECT_EQ(mmc({"coil-driver"}).exit_code, 2);
   mmc::testing::TempDir dir;

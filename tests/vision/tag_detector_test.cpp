@@ -164,5 +164,26 @@ TEST(TagDetector, BadParametersAndFamiliesAreUserErrors) {
   EXPECT_THROW(d.detect(wrong_type), UserError);
 }
 
+// A 1x1 frame crashed AprilTag (SIGSEGV): images too small for the quad search are refused,
+// whatever the decimation, and the smallest one taken is searched without harm.
+TEST(TagDetector, RefusesImagesTooSmallForTheQuadSearch) {
+  TagDetector halving{DetectorParams{}};  // decimation 2: at least 32 px a side
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(4, 4), cv::Size(31, 500), cv::Size(500, 31)}) {
+    const cv::Mat image(size, CV_8UC1, cv::Scalar(128));
+    const std::string error = testing::user_error_of([&] { halving.detect(image); });
+    EXPECT_NE(error.find("the image is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                         " px; it must be at least 32 px a side"),
+              std::string::npos)
+        << error;
+  }
+  EXPECT_TRUE(halving.detect(cv::Mat(32, 32, CV_8UC3, cv::Scalar(0, 128, 255))).empty());
+  DetectorParams coarse;
+  coarse.decimation = 8.0;
+  TagDetector eighth(coarse);
+  EXPECT_EQ(min_image_side(coarse), 128);
+  EXPECT_THROW(eighth.detect(cv::Mat(127, 127, CV_8UC1, cv::Scalar(128))), UserError);
+  EXPECT_TRUE(eighth.detect(cv::Mat(128, 128, CV_8UC1, cv::Scalar(128))).empty());
+}
+
 }  // namespace
 }  // namespace mmc::vision

@@ -85,7 +85,44 @@ TEST(CalibrateCameraCommand, FitsAndWritesTheCalibrationFromAFrame) {
                             "--frame", (dir.path() / "reference.png").string(), "--out", out.string()});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("missing: 500, 501, 502"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find((dir.path() / "reference.png").string() + ": camera calibration: 3 reference tags"),
+            std::string::npos)
+      << bad.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A 1x1 frame crashed the AprilTag detector (SIGSEGV); frames too small to show 4 reference
+// tags are refused, naming the file and the minimum, exit 2.
+TEST(CalibrateCameraCommand, RefusesAFrameTooSmallNamingIt) {
+  const testing::TempDir dir;
+  const SyntheticLab lab(LabOptions{.cubes = 2, .seed = 74});
+  write(dir.path() / "setup.json", {{"family", "tag36h11"}, {"reference_tags", vision::to_json(lab.references())}});
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(63, 480)}) {
+    const auto frame = dir.path() / ("tiny" + std::to_string(size.width) + ".png");
+    cv::imwrite(frame.string(), cv::Mat(size, CV_8UC1, cv::Scalar(200)));
+    const testing::ProcessResult run =
+        testing::run_process({MMC_BINARY, "calibrate-camera", "--setup", (dir.path() / "setup.json").string(),
+                              "--frame", frame.string(), "--out", (dir.path() / "calibration.json").string()});
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_NE(run.err.find(frame.string() + ": the frame is " + std::to_string(size.width) + "x" +
+                           std::to_string(size.height) + " px; a calibration frame must be at least 64 px a side"),
+              std::string::npos)
+        << run.err;
+  }
+  // Larger than that but too small for the detector's decimation: refused by the detector.
+  write(dir.path() / "coarse.json", {{"family", "tag36h11"},
+                                     {"reference_tags", vision::to_json(lab.references())},
+                                     {"detector", {{"decimation", 32}}}});
+  const auto frame = dir.path() / "small.png";
+  cv::imwrite(frame.string(), cv::Mat(100, 100, CV_8UC1, cv::Scalar(200)));
+  const testing::ProcessResult coarse =
+      testing::run_process({MMC_BINARY, "calibrate-camera", "--setup", (dir.path() / "coarse.json").string(),
+                            "--frame", frame.string(), "--out", (dir.path() / "calibration.json").string()});
+  EXPECT_EQ(coarse.exit_code, 2) << coarse.err;
+  EXPECT_NE(coarse.err.find(frame.string() + ": AprilTag detector: the image is 100x100 px; it must be at least 512 px"),
+            std::string::npos)
+      << coarse.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "calibration.json"));
 }
 
 TEST(VisionCommand, ProcessesADirectoryOfFramesAndDrawsTheOverlay) {

@@ -3,10 +3,13 @@
 
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/error.hpp"
 #include "core/json_reader.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/mmc/commands.hpp"
@@ -16,6 +19,14 @@
 #include "vision/vision_config.hpp"
 
 namespace mmc::tools {
+namespace {
+
+// The smallest frame taken, px a side: a fit needs 4 reference tags, and the detector finds a
+// tag only from about 16 px across (vision/tag_detector.hpp), so with their white borders and
+// the gaps between them 4 tags need at least this. Real cameras give 1000 px or more.
+constexpr int kMinFrameSide = 64;
+
+}  // namespace
 
 int run_calibrate_camera(const Args& args) {
   cli::ArgParser p("mmc calibrate-camera",
@@ -35,11 +46,21 @@ int run_calibrate_camera(const Args& args) {
   const std::string frame_path = p.get("--frame");
   const cv::Mat frame = cv::imread(frame_path, cv::IMREAD_GRAYSCALE);
   if (frame.empty()) throw UserError(frame_path + ": cannot read it as an image");
+  if (frame.cols < kMinFrameSide || frame.rows < kMinFrameSide) {
+    throw UserError(frame_path + ": the frame is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
+                    " px; a calibration frame must be at least " + std::to_string(kMinFrameSide) +
+                    " px a side to show the 4 reference tags a fit needs");
+  }
 
   vision::TagDetector detector(setup.detector.params);
-  const std::vector<vision::TagDetection> detections = detector.detect(frame);
-  const vision::CalibrationFit fit =
-      vision::fit_table_calibration(detections, setup.references, setup.lens, setup.camera_center);
+  std::vector<vision::TagDetection> detections;
+  vision::CalibrationFit fit;
+  try {
+    detections = detector.detect(frame);
+    fit = vision::fit_table_calibration(detections, setup.references, setup.lens, setup.camera_center);
+  } catch (const UserError& e) {
+    throw UserError(frame_path + ": " + e.what());  // say which frame the tags were missing from
+  }
   if (p.has("--overlay")) {
     vision::write_image_file(p.get("--overlay"), vision::draw_calibration_overlay(frame, detections, fit, setup.references));
   }

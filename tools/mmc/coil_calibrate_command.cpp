@@ -8,6 +8,7 @@
 
 #include "coil_driver/calibration_file.hpp"
 #include "coil_driver/calibration_fit.hpp"
+#include "core/error.hpp"
 #include "core/json_reader.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/mmc/commands.hpp"
@@ -52,7 +53,15 @@ int run_calibrate_coils(const Args& args) {
   p.add_option("--out", "CALIBRATION.json", "write the fit as a calibration file for coils.json");
   p.add_flag("--json", "print the calibration JSON instead of text");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
-  const coil::CalibrationFit fit = coil::fit_calibration(coil::read_calibration_csv(p.positional("SAMPLES.csv")));
+  const std::string samples = p.positional("SAMPLES.csv");
+  const coil::CalibrationFit fit = [&] {
+    const std::vector<coil::CalibrationSample> read = coil::read_calibration_csv(samples);
+    try {
+      return coil::fit_calibration(read);
+    } catch (const UserError& e) {
+      throw UserError(samples + ": " + e.what());  // say which samples cannot be fitted
+    }
+  }();
   const nlohmann::json out = coil::calibration_json(fit);
   if (p.has("--out")) write_json_file(p.get("--out"), out);
   if (p.flag("--json")) {
