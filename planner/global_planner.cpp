@@ -17,6 +17,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kNothingLeft = "no connection option left to try";
 constexpr const char* kCancelled = "cancelled";
+constexpr const char* kTimeLimit = "time limit";
 
 // A local plan of an option, with what the search needs to decide on it.
 struct Candidate {
@@ -55,6 +56,18 @@ std::string count_text(std::size_t red, std::size_t blue) {
   return std::to_string(red) + " red and " + std::to_string(blue) + " blue";
 }
 
+// The target's graph within the planner's deadline and stop token, or nothing when one of them
+// came first (`stopped` says which, and how far the build got).
+std::optional<TcsaGraph> build_graph(const Polyomino& target, const TcsaBuildLimits& limits,
+                                     std::optional<TcsaBuildStopped>& stopped) {
+  try {
+    return TcsaGraph(target, limits);
+  } catch (const TcsaBuildStopped& e) {
+    stopped = e;
+    return std::nullopt;
+  }
+}
+
 // The depth-first search of one plan_global call.
 class GlobalSearch {
  public:
@@ -64,17 +77,18 @@ class GlobalSearch {
         began_(Clock::now()),
         deadline_(began_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s))),
         cpu_start_(thread_cpu_seconds()),
-        graph_(target),
-        in_graph_([this](const PolyominoMultiset& m) { return graph_.contains(m); }),
+        graph_(build_graph(target, {kDefaultMaxTcsaEdges, deadline_, options.stop}, graph_stopped_)),
+        in_graph_([this](const PolyominoMultiset& m) { return graph_->contains(m); }),
         jobs_(static_cast<std::size_t>(std::max(1, options.jobs))),
         local_(options.local) {
     if (jobs_ > 1) local_.parallel = false;  // the cores are busy with options already
-    result_.tcsa_nodes = graph_.node_count();
-    result_.tcsa_edges = graph_.edge_count();
+    result_.tcsa_nodes = graph_ ? graph_->node_count() : graph_stopped_->nodes();
+    result_.tcsa_edges = graph_ ? graph_->edge_count() : graph_stopped_->edges();
   }
 
   GlobalPlan run(const Configuration& start) {
     result_.final_state = start;
+    if (!graph_) return done(graph_stopped_->cancelled() ? kCancelled : kTimeLimit);
     if (!node_of(start)) return done("the initial structures are not a node of the assembly graph");
     // Let the joins the magnets make anyway happen first.
     Configuration settled = start;
@@ -94,9 +108,9 @@ class GlobalSearch {
     push(settled, *start_node, std::nullopt);
     while (!stack_.empty()) {
       Frame& top = stack_.back();
-      if (top.node == graph_.target_node()) return finish_plan();
+      if (top.node == graph_->target_node()) return finish_plan();
       if (options_.stop.stop_requested()) return done(kCancelled);
-      if (Clock::now() > deadline_) return done("time limit");
+      if (Clock::now() > deadline_) return done(kTimeLimit);
       const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
                             top.rejections_in_a_row >= options_.dead_end_rejections;
       if (top.next >= top.options.size() || dead_end) {
@@ -109,7 +123,7 @@ class GlobalSearch {
       top.ready.erase(top.next++);
       if (c.plan.stats.sim_steps_total > 0) ++result_.n_local;
       ++result_.local_outcomes[c.fragile ? "fragile" : c.plan.success() ? "success" : c.plan.failure_reason()];
-      if (c.plan.outcome == LocalOutcome::kTimeout) return done("time limit");
+      if (c.plan.outcome == LocalOutcome::kTimeout) return done(kTimeLimit);
       if (c.plan.outcome == LocalOutcome::kCancelled) return done(kCancelled);
       const bool left_graph =
           c.plan.outcome == LocalOutcome::kRejected || c.plan.outcome == LocalOutcome::kInvalidPolyomino;
@@ -126,12 +140,12 @@ class GlobalSearch {
 
  private:
   std::optional<TcsaNodeId> node_of(const Configuration& c) const {
-    return graph_.find(shapes_of(find_structures(c, sim_params_.connection)));
+    return graph_->find(shapes_of(find_structures(c, sim_params_.connection)));
   }
 
   void push(Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params_.connection);
-    std::vector<ConnectionOption> choices = connection_options(graph_, node, config, structures, options_.strategy);
+    std::vector<ConnectionOption> choices = connection_options(*graph_, node, config, structures, options_.strategy);
     stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}});
     ++result_.n_config;
   }
@@ -161,7 +175,7 @@ class GlobalSearch {
     Candidate c;
     c.plan = plan_local(f.config, f.options[k].request, local_, sim_params_, in_graph_, {deadline_, options_.stop});
     c.reached = node_of(c.plan.final_state);
-    if (!worth_keeping(c.plan, graph_, f.node, c.reached)) return c;
+    if (!worth_keeping(c.plan, *graph_, f.node, c.reached)) return c;
     // Seeded by the frame and the option, so the check is the same whatever the threads.
     const std::uint64_t seed = (static_cast<std::uint64_t>(f.id) << 16) ^ k;
     c.keep = options_.robustness.replays <= 0 ||
@@ -196,7 +210,8 @@ class GlobalSearch {
   const Clock::time_point began_;
   const Clock::time_point deadline_;
   const double cpu_start_;
-  const TcsaGraph graph_;
+  std::optional<TcsaBuildStopped> graph_stopped_;  // set before graph_ is, when its build stopped
+  const std::optional<TcsaGraph> graph_;
   const MultisetFilter in_graph_;
   const std::size_t jobs_;
   LocalPlannerOptions local_;

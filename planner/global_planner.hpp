@@ -49,7 +49,7 @@ struct SearchEvent {
 
 struct GlobalPlannerOptions {
   Strategy strategy = Strategy::kMinDist;
-  double timeout_s = 600.0;  // wall clock
+  double timeout_s = 600.0;  // wall clock, building the target's TCSA graph included
   /// Hold the field this long (s) before planning, so that cubes already within magnet reach
   /// of each other join first: every option would otherwise share those joins, and when they
   /// leave the assembly graph, every option would fail the same way.
@@ -69,8 +69,9 @@ struct GlobalPlannerOptions {
   /// Options planned at once on threads; the plan does not depend on it. With more than one,
   /// each local plan runs its variants one after another.
   int jobs = 2;
-  /// Asks a running plan to stop: it returns within one simulated motion, failing with
-  /// "cancelled" (a goal change or SIGTERM in mmcd).
+  /// Asks a running plan to stop: it returns within one simulated motion (or kTcsaCheckWork
+  /// joins and edges while the graph is built), failing with "cancelled" (a goal change or SIGTERM
+  /// in mmcd).
   std::stop_token stop;
   /// Called after every local plan (on the planning thread).
   std::function<void(const SearchEvent&)> on_local_plan;
@@ -97,7 +98,7 @@ struct GlobalPlan {
   std::vector<PlanStep> steps;  // the plan stack, first join first
   std::vector<Motion> motions;  // everything in order: the settling wait, then each step's motions
   Configuration final_state;
-  std::size_t tcsa_nodes = 0;
+  std::size_t tcsa_nodes = 0;  // of the target's graph; how far its build got when time ran out
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;  // how the local plans tried ended, by reason
 };

@@ -38,11 +38,18 @@ std::uint64_t hash_parts(std::span<const std::uint32_t> parts) {
 
 }  // namespace
 
-TcsaGraph::TcsaGraph(const Polyomino& target, std::size_t max_edges) {
+TcsaBuildStopped::TcsaBuildStopped(bool cancelled, std::size_t nodes, std::size_t edges)
+    : std::runtime_error(std::string("the two-cut sub-assembly graph was not finished: ") +
+                         (cancelled ? "cancelled" : "time limit") + " after " + std::to_string(nodes) + " nodes"),
+      cancelled_(cancelled),
+      nodes_(nodes),
+      edges_(edges) {}
+
+TcsaGraph::TcsaGraph(const Polyomino& target, const TcsaBuildLimits& limits) {
   if (target.empty()) throw std::invalid_argument("TcsaGraph: the target is empty");
   if (!target.is_connected()) throw std::invalid_argument("TcsaGraph: the target is not connected");
   intern(target);
-  build(max_edges);
+  build(limits);
 }
 
 TcsaGraph::ShapeId TcsaGraph::intern(const Polyomino& shape) {
@@ -54,7 +61,7 @@ TcsaGraph::ShapeId TcsaGraph::intern(const Polyomino& shape) {
   return it->second;
 }
 
-std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id) {
+std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id, const std::function<void()>& look) {
   if (shape_joins_[id].first != kNotComputed) return shape_joins_[id];
   const Polyomino shape = shapes_[id];  // interning the pieces may move shapes_
   const auto begin = static_cast<std::uint32_t>(joins_.size());
@@ -68,6 +75,7 @@ std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id) {
     joins_.push_back(std::move(join));
     join_parts_.push_back(intern(p.shape));
     join_parts_.push_back(intern(q.shape));
+    look();
   }
   shape_joins_[id] = {begin, static_cast<std::uint32_t>(joins_.size())};
   return shape_joins_[id];
@@ -113,7 +121,7 @@ TcsaNodeId TcsaGraph::find_or_add(const std::vector<ShapeId>& parts) {
   return id;
 }
 
-void TcsaGraph::build(std::size_t max_edges) {
+void TcsaGraph::build(const TcsaBuildLimits& limits) {
   node_begin_ = {0};
   table_.assign(64, kFreeSlot);
   find_or_add({0});
@@ -121,13 +129,25 @@ void TcsaGraph::build(std::size_t max_edges) {
   // the nodes with one more part than the level before, and node ids follow the levels.
   std::vector<ShapeId> current;
   std::vector<ShapeId> child;
+  // The work done so far is the joins made (one per cut of a shape) and the edges made; the
+  // limits are looked at after every kTcsaCheckWork of it.
+  std::size_t next_look = kTcsaCheckWork;
+  const std::function<void()> look_at_limits = [&] {
+    const std::size_t work = joins_.size() + edges_.size();
+    if (work < next_look) return;
+    next_look = work + kTcsaCheckWork;
+    if (limits.stop.stop_requested()) throw TcsaBuildStopped(true, node_count(), edges_.size());
+    if (limits.deadline && std::chrono::steady_clock::now() > *limits.deadline) {
+      throw TcsaBuildStopped(false, node_count(), edges_.size());
+    }
+  };
   for (TcsaNodeId node = 0; node < node_count(); ++node) {
     const auto node_parts = parts(node);
     current.assign(node_parts.begin(), node_parts.end());  // adding nodes may move node_parts_
     const auto first_edge = static_cast<std::ptrdiff_t>(edges_.size());
     for (std::size_t k = 0; k < current.size(); ++k) {
       if (k > 0 && current[k] == current[k - 1]) continue;  // each distinct shape once
-      const auto [begin, end] = joins_making(current[k]);
+      const auto [begin, end] = joins_making(current[k], look_at_limits);
       for (std::uint32_t j = begin; j < end; ++j) {
         child.assign(current.begin(), current.end());
         child.erase(child.begin() + static_cast<std::ptrdiff_t>(k));
@@ -135,11 +155,12 @@ void TcsaGraph::build(std::size_t max_edges) {
           child.insert(std::upper_bound(child.begin(), child.end(), part), part);
         }
         edges_.push_back({find_or_add(child), node, j});
+        look_at_limits();
       }
     }
-    if (edges_.size() > max_edges) {
+    if (edges_.size() > limits.max_edges) {
       throw UserError("the two-cut sub-assembly graph of this " + std::to_string(target().size()) +
-                      "-cube target has more than " + std::to_string(max_edges) +
+                      "-cube target has more than " + std::to_string(limits.max_edges) +
                       " edges, the limit: the target is too large to plan by two-cuts");
     }
     std::sort(edges_.begin() + first_edge, edges_.end());  // the same `to`: by (from, join)

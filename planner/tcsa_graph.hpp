@@ -25,11 +25,21 @@
 // Node and join identities are indices, stable for the life of the graph and the same for equal
 // targets (the build is deterministic). A built graph is never changed, so its const functions
 // may be called from several threads at once.
+//
+// Large targets take long to build (a 5x5 checkerboard square reaches the edge cap after 15 s
+// and 1.4 GB; an 8x8 one runs out of memory first), so a build can be given a deadline and a
+// stop token, as the global planner does with its time limit: looked at every kTcsaCheckWork
+// joins and edges made, they end the build by throwing TcsaBuildStopped. A build either
+// completes, the same every time, or gives no graph.
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <stop_token>
 #include <unordered_map>
 #include <vector>
 
@@ -66,13 +76,43 @@ struct TcsaEdge {
 /// 4x4 square has 7.0 million (about 250 MB, 1.5 s); an 18-cube 3x6 rectangle has 36 million.
 inline constexpr std::size_t kDefaultMaxTcsaEdges = 20'000'000;
 
+/// Joins and edges made between two looks at the deadline and the stop token. The work of a
+/// build goes with them (each cut of a shape is a join; a node of a large target has thousands
+/// of edges), and 4096 take 10-30 ms, so a build stops soon after its deadline (at worst
+/// after finding the cuts of one more shape: 0.2 s for 64 cubes) and the clock costs nothing.
+inline constexpr std::size_t kTcsaCheckWork = 4096;
+
+/// What bounds one build.
+struct TcsaBuildLimits {
+  std::size_t max_edges = kDefaultMaxTcsaEdges;
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // none: no time limit
+  std::stop_token stop;
+};
+
+/// A build ended by its deadline or its stop token, with the size it had reached.
+class TcsaBuildStopped : public std::runtime_error {
+ public:
+  TcsaBuildStopped(bool cancelled, std::size_t nodes, std::size_t edges);
+  bool cancelled() const { return cancelled_; }  // false: the deadline passed
+  std::size_t nodes() const { return nodes_; }   // nodes found when it stopped
+  std::size_t edges() const { return edges_; }
+
+ private:
+  bool cancelled_;
+  std::size_t nodes_;
+  std::size_t edges_;
+};
+
 class TcsaGraph {
  public:
   /// Builds the whole graph. `target` must be non-empty and connected (throws
   /// std::invalid_argument otherwise); validity (same-type east–west neighbours) is not checked.
-  /// Throws UserError when the graph would have more than `max_edges` edges (the target is too
-  /// large to plan by two-cuts within that memory).
-  explicit TcsaGraph(const Polyomino& target, std::size_t max_edges = kDefaultMaxTcsaEdges);
+  /// Throws UserError when the graph would have more than `limits.max_edges` edges (the target
+  /// is too large to plan by two-cuts within that memory), and TcsaBuildStopped when the
+  /// deadline passes or a stop is requested before the build is done.
+  TcsaGraph(const Polyomino& target, const TcsaBuildLimits& limits);
+  explicit TcsaGraph(const Polyomino& target, std::size_t max_edges = kDefaultMaxTcsaEdges)
+      : TcsaGraph(target, TcsaBuildLimits{max_edges, std::nullopt, {}}) {}
 
   const Polyomino& target() const { return shapes_[0]; }
   std::size_t node_count() const { return node_begin_.size() - 1; }
@@ -107,13 +147,14 @@ class TcsaGraph {
   using ShapeId = std::uint32_t;
 
   ShapeId intern(const Polyomino& shape);
-  // The joins that make shape `id`, one per monotone two-cut, computed on first use.
-  std::pair<std::uint32_t, std::uint32_t> joins_making(ShapeId id);
+  // The joins that make shape `id`, one per monotone two-cut, computed on first use; `look`
+  // is called after each join made (cutting a large shape takes long).
+  std::pair<std::uint32_t, std::uint32_t> joins_making(ShapeId id, const std::function<void()>& look);
   std::span<const ShapeId> parts(TcsaNodeId id) const;
   std::optional<TcsaNodeId> find_parts(std::span<const ShapeId> parts) const;
   TcsaNodeId find_or_add(const std::vector<ShapeId>& parts);
   void place(TcsaNodeId id);  // into table_, which must have room
-  void build(std::size_t max_edges);
+  void build(const TcsaBuildLimits& limits);
 
   std::vector<Polyomino> shapes_;  // shapes_[0] is the target
   std::unordered_map<Polyomino, ShapeId> shape_ids_;

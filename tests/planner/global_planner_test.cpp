@@ -7,6 +7,7 @@
 
 #include "planner/instance_generators.hpp"
 #include "planner/plan_replay.hpp"
+#include "planner/shape_library.hpp"
 #include "planner/tcsa_graph.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
@@ -119,6 +120,38 @@ TEST(GlobalPlanner, HonoursTheTimeLimit) {
   EXPECT_EQ(plan.failure, "time limit");
   // A local plan in flight stops at the deadline too; allow one simulator motion of slack.
   EXPECT_LT(plan.planning_time_s, options.timeout_s + 0.5);
+}
+
+// The time limit covers building the target's graph: an 8x8 checkerboard's ran for minutes,
+// until memory ran out, before the search ever looked at the clock (a 5x5 one's reaches the
+// edge cap after 15 s). Past its deadline the build stops at its first look, after
+// kTcsaCheckWork joins and edges, and the plan fails with "time limit", saying how far the
+// graph got.
+TEST(GlobalPlanner, TheTimeLimitCoversBuildingTheAssemblyGraph) {
+  const Polyomino board = named_shape("5x5", Colouring::kCheckerboard).shape;
+  RandomConfigurationOptions o;
+  o.workspace = {60 * kR, 60 * kR};
+  o.cube_radius = kR;
+  o.allow_contacts = false;
+  const Configuration start = random_configuration(board, o, 1);
+  GlobalPlannerOptions options;
+  options.timeout_s = 0.0;  // over before the build's first look at the clock
+  const GlobalPlan plan = plan_global(start, board, options);
+  EXPECT_FALSE(plan.success);
+  EXPECT_EQ(plan.failure, "time limit");
+  EXPECT_GT(plan.tcsa_edges, 0u);
+  EXPECT_LT(plan.tcsa_edges, kTcsaCheckWork);
+  EXPECT_LE(plan.tcsa_nodes, plan.tcsa_edges + 1);
+  EXPECT_EQ(plan.n_local, 0);
+  EXPECT_EQ(plan.final_state, start);
+  // Asked to stop, the build stops as soon: "cancelled".
+  std::stop_source stop;
+  stop.request_stop();
+  GlobalPlannerOptions stopped;
+  stopped.stop = stop.get_token();
+  const GlobalPlan cancelled = plan_global(start, board, stopped);
+  EXPECT_EQ(cancelled.failure, "cancelled");
+  EXPECT_EQ(cancelled.tcsa_edges, plan.tcsa_edges);
 }
 
 TEST(GlobalPlanner, StopsWhenAsked) {

@@ -3,6 +3,7 @@
 #include "planner/tcsa_graph.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <map>
 #include <set>
@@ -222,6 +223,38 @@ TEST(TcsaGraph, TooLargeGraphsAreUserErrors) {
   } catch (const UserError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("4-cube target has more than 21 edges"));
   }
+}
+
+// An 8x8 checkerboard's build ran for minutes, whatever the planner's time limit, until memory
+// ran out; a 5x5 one reaches the edge cap after 15 s. Past its deadline a build stops at its
+// first look at the clock, after kTcsaCheckWork joins and edges, far short of the whole graph;
+// a stop request likewise. Smaller builds never look.
+TEST(TcsaGraph, ABuildStopsAtItsDeadlineOrWhenAskedSoonAfterItsStart) {
+  const Polyomino board = named_shape("5x5", Colouring::kCheckerboard).shape;
+  const auto past = std::chrono::steady_clock::now();
+  std::size_t edges_at_deadline = 0;
+  try {
+    TcsaGraph(board, TcsaBuildLimits{kDefaultMaxTcsaEdges, past, {}});
+    ADD_FAILURE() << "the deadline was not applied";
+  } catch (const TcsaBuildStopped& e) {
+    EXPECT_FALSE(e.cancelled());
+    EXPECT_GT(e.edges(), 0u);
+    EXPECT_LT(e.edges(), kTcsaCheckWork);
+    EXPECT_LE(e.nodes(), e.edges() + 1);  // each edge finds at most one node
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("time limit after " + std::to_string(e.nodes()) + " nodes"));
+    edges_at_deadline = e.edges();
+  }
+  std::stop_source stop;
+  stop.request_stop();
+  try {
+    TcsaGraph(board, TcsaBuildLimits{kDefaultMaxTcsaEdges, std::nullopt, stop.get_token()});
+    ADD_FAILURE() << "the stop request was not applied";
+  } catch (const TcsaBuildStopped& e) {
+    EXPECT_TRUE(e.cancelled());
+    EXPECT_EQ(e.edges(), edges_at_deadline);  // where a build looks does not depend on time
+  }
+  const TcsaGraph square(shape_from_rows({"BR", "RB"}), TcsaBuildLimits{kDefaultMaxTcsaEdges, past, stop.get_token()});
+  EXPECT_EQ(square.node_count(), 12u);
 }
 
 TEST(TcsaGraph, RandomTargetsReachTheSingleCubesInNMinusOneJoins) {

@@ -84,6 +84,23 @@ TEST(MmcPlan, AssemblesTheReadmeExampleEndToEnd) {
   EXPECT_FALSE(plan["motions"].empty());
 }
 
+// --timeout covers building the target's assembly graph: an 8x8 checkerboard's ran on past
+// --timeout 2 until memory ran out (a 5x5 one's reaches the edge cap after 15 s). Past the
+// deadline (1 ns: over before the build's first look at the clock) the plan fails with "time
+// limit", exit 1 as any unsolved instance, and the plan file says how far the graph got.
+TEST(MmcPlan, TheTimeoutCoversBuildingTheAssemblyGraph) {
+  testing::TempDir dir;
+  const auto target = dir.path() / "board.json";
+  ASSERT_EQ(run_mmc({"generate", "shape", "5x5", "--colouring", "checkerboard", "--out", target.string()}).exit_code, 0);
+  const auto r = run_mmc({"plan", "--target", target.string(), "--random-config", "1", "--workspace", "60x60",
+                          "--timeout", "1e-9", "--out", (dir.path() / "plan.json").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("failure: time limit  25 cubes"));
+  const nlohmann::json plan = read_json(dir.path() / "plan.json");
+  EXPECT_EQ(plan["failure"], "time limit");
+  EXPECT_LT(plan["tcsa"]["edges"].get<long long>(), 4096);  // the whole graph has over 20 million
+}
+
 TEST(MmcPlan, UsageErrors) {
   const auto target = (kExamples / "targets/l_tetromino.json").string();
   EXPECT_EQ(run_mmc({"plan", "--target", target}).exit_code, 2);  // neither --config nor --random-config
