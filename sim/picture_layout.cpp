@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/image_size.hpp"
+
 namespace mmc::sim {
 namespace {
 
@@ -64,12 +66,15 @@ PictureLayout layout_picture(const Workspace& workspace, int width) {
   const double left = std::round(kMarginLeft * s) + l.wall;
   const double top = std::round(kMarginTop * s) + l.wall;
   const double room_x = width - panel_width - left - std::round(kMarginRight * s) - l.wall;
-  const double pixels_per_metre = std::min(room_x / workspace.width,
-                                           kMaxHeightPerWidth * width / workspace.height);
+  // A tall workspace is drawn at most kMaxHeightPerWidth × width high, and the whole picture
+  // stays within mmc's image limit.
+  const double bottom = l.wall + std::round(kMarginBottom * s);
+  const double room_y = std::min(kMaxHeightPerWidth * width, kMaxImageSide - top - bottom);
+  const double pixels_per_metre = std::min(room_x / workspace.width, room_y / workspace.height);
   const double ws_width = pixels_per_metre * workspace.width;
   const double ws_height = pixels_per_metre * workspace.height;
 
-  const double content_height = top + ws_height + l.wall + std::round(kMarginBottom * s);
+  const double content_height = top + ws_height + bottom;
   const double panel_height = kPanelRows * l.row + 2.0 * kPanelPadding * s;
   // Even, because MPEG-4 video needs even frame sizes.
   int height = static_cast<int>(std::ceil(std::max(content_height, panel_height)));

@@ -24,7 +24,7 @@
 
 namespace mmc::sim {
 
-/// Picture widths the layout supports, px.
+/// Picture widths the layout supports, px (the largest within kMaxImageSide).
 inline constexpr int kMinPictureWidth = 640;
 inline constexpr int kMaxPictureWidth = 8000;
 
@@ -45,8 +45,9 @@ struct PictureLayout {
 };
 
 /// The layout of a picture `width` pixels wide of `workspace`. Very tall workspaces are
-/// scaled down so the image stays at most 1.5 × `width` high. Throws std::invalid_argument
-/// for a width outside [kMinPictureWidth, kMaxPictureWidth] or an empty workspace.
+/// scaled down so the image stays about 1.5 × `width` high at most, and never higher than
+/// kMaxImageSide (core/image_size.hpp). Throws std::invalid_argument for a width outside
+/// [kMinPictureWidth, kMaxPictureWidth] or an empty workspace.
 PictureLayout layout_picture(const Workspace& workspace, int width);
 
 /// The "nice" length 1, 2 or 5 × 10^k (in the unit of `at_least`) that is ≥ `at_least` > 0.

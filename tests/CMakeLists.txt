@@ -115,6 +115,7 @@ mmc_add_test_suite(mmc_vision_tests
     vision/cube_poses_test.cpp
     vision/cube_tracker_test.cpp
     vision/frame_source_test.cpp
+    vision/image_file_test.cpp
     vision/table_calibration_test.cpp
     vision/tag_detector_test.cpp
     vision/vision_json_test.cpp

@@ -8,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
+#include "core/image_size.hpp"
 #include "core/overloaded.hpp"
+#include "vision/image_file.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -27,6 +29,7 @@ class CaptureSource : public FrameSource {
   std::optional<Frame> next() override {
     Frame frame;
     if (!capture_.read(frame.image) || frame.image.empty()) return std::nullopt;
+    if (const auto problem = image_size_problem(frame.image.cols, frame.image.rows)) throw UserError(name_ + ": " + *problem);
     // A live camera stamps frames with the wall clock; a file with its own timeline.
     frame.utime = live_ ? wall_utime()
                         : static_cast<std::int64_t>(std::llround(capture_.get(cv::CAP_PROP_POS_MSEC) * 1000.0));
@@ -55,9 +58,8 @@ class ImageDirectorySource : public FrameSource {
     if (seq_ >= files_.size()) return std::nullopt;
     const std::filesystem::path& file = files_[seq_];
     Frame frame;
-    frame.image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (frame.image.empty() || frame.image.depth() != CV_8U ||
-        (frame.image.channels() != 1 && frame.image.channels() != 3)) {
+    frame.image = read_image_file(file, cv::IMREAD_UNCHANGED);
+    if (frame.image.depth() != CV_8U || (frame.image.channels() != 1 && frame.image.channels() != 3)) {
       throw UserError(file.string() + ": not an 8-bit grey or colour image");
     }
     frame.seq = static_cast<std::int64_t>(seq_);

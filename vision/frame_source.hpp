@@ -28,7 +28,9 @@ struct Frame {
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
-  /// The next frame, or nothing at the end of a file or directory.
+  /// The next frame, or nothing at the end of a file or directory. Throws mmc::UserError naming
+  /// the file or source for a frame that is not an 8-bit image of at most kMaxImageSide a side
+  /// (core/image_size.hpp).
   virtual std::optional<Frame> next() = 0;
   /// Names the source in messages and in camera_frame_t.camera.
   virtual std::string name() const = 0;

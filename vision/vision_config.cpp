@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/image_size.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -26,7 +27,9 @@ VisionSourceSpec source_from_json(const JsonReader& in, const std::filesystem::p
     if (const auto v = camera->find("width")) spec.width = v->int32();
     if (const auto v = camera->find("height")) spec.height = v->int32();
     if (const auto v = camera->find("fps")) spec.fps = v->positive_number();
-    if (spec.width < 0 || spec.height < 0) camera->fail("width and height must be positive");
+    if (spec.width < 0 || spec.height < 0 || spec.width > kMaxImageSide || spec.height > kMaxImageSide) {
+      camera->fail("width and height must be from 1 to " + std::to_string(kMaxImageSide) + " px (or left out)");
+    }
     return FrameSourceSpec{spec};
   }
   if (const auto video = in.find("video")) return FrameSourceSpec{VideoFileSpec{relative_to(file, video->string())}};

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/image_size.hpp"
 #include "vision/tag_family.hpp"
 
 namespace mmc::vision {
@@ -175,7 +176,7 @@ CalibrationRecord calibration_from_json(const JsonReader& in) {
   if (const auto c = in.find("camera_center")) center = camera_center_from_json(*c);
   const int width = in.at("image_width").int32();
   const int height = in.at("image_height").int32();
-  if (width <= 0 || height <= 0) in.fail("image_width and image_height must be positive");
+  if (const auto problem = image_size_problem(width, height)) in.fail("image_width and image_height: " + *problem);
   return {TableCalibration(h, std::move(lens), center), width, height,
           reference_tags_from_json(in.at("reference_tags"))};
 }

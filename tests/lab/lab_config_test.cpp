@@ -116,6 +116,9 @@ TEST(LabConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(error_with([](json& j) { j["table"]["camera"]["width"] = 640; })
                 .find(file + ": /table/camera: 640×768 pixels, but the calibration of"),
             std::string::npos);
+  EXPECT_NE(error_with([](json& j) { j["table"]["camera"]["width"] = 16000; })
+                .find(file + ": /table/camera: width and height: the image is 16000x768 px; mmc takes images of 1 to 8192"),
+            std::string::npos);
   EXPECT_NE(error_with([](json& j) { j.erase("coils"); }).find(file + ": /table: a table moved by coil set-points"),
             std::string::npos);
   EXPECT_NE(error_with([](json& j) { j["table"] = {{"kind", "real"}}; }).find(file + ": /time_scale"),

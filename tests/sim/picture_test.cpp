@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/image_size.hpp"
 #include "tests/sim/picture_probe.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -67,6 +68,16 @@ TEST(PictureLayout, TallWorkspacesAreCappedAndBadWidthsRejected) {
   EXPECT_THROW(layout_picture({0.01, 0.01}, kMinPictureWidth - 1), std::invalid_argument);
   EXPECT_THROW(layout_picture({0.01, 0.01}, kMaxPictureWidth + 1), std::invalid_argument);
   EXPECT_THROW(layout_picture({0.0, 0.01}, 1000), std::invalid_argument);
+}
+
+// At the widest, a tall workspace once gave a 8000x12000 picture; it stays within mmc's image
+// limit.
+TEST(PictureLayout, TheWidestPictureOfATallWorkspaceStaysWithinTheImageLimit) {
+  const PictureLayout tall = layout_picture({0.01, 1.0}, kMaxPictureWidth);
+  EXPECT_EQ(tall.size.width, kMaxPictureWidth);
+  EXPECT_LE(tall.size.height, kMaxImageSide);
+  EXPECT_GT(tall.size.height, kMaxImageSide - 2);
+  EXPECT_LE(tall.scale.y + tall.scale.height, tall.size.height);
 }
 
 TEST(PictureLayout, NiceLengthsAreOneTwoOrFiveTimesAPowerOfTen) {

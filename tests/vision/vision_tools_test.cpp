@@ -125,6 +125,26 @@ TEST(CalibrateCameraCommand, RefusesAFrameTooSmallNamingIt) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "calibration.json"));
 }
 
+// A frame over OpenCV's pixel limit made OpenCV throw (exit 70), and a 16000x16000 PNG took
+// 2.3 GB: frames over mmc's limit are user errors naming the file, exit 2.
+TEST(CalibrateCameraCommand, RefusesFramesOverTheImageLimitWithExitTwo) {
+  const testing::TempDir dir;
+  const SyntheticLab lab(LabOptions{.cubes = 2, .seed = 75});
+  write(dir.path() / "setup.json", {{"family", "tag36h11"}, {"reference_tags", vision::to_json(lab.references())}});
+  const auto giant = dir.path() / "giant.pgm";
+  std::ofstream(giant, std::ios::binary) << "P5\n40000 40000\n255\n" << std::string(64, '\0');
+  const auto wide = dir.path() / "wide.png";
+  cv::imwrite(wide.string(), cv::Mat(64, 9000, CV_8UC1, cv::Scalar(200)));
+  for (const auto& [frame, error] : std::vector<std::pair<std::filesystem::path, std::string>>{
+           {giant, ": OpenCV refuses to read it ("}, {wide, ": the image is 9000x64 px; mmc takes images of 1 to 8192"}}) {
+    const testing::ProcessResult run =
+        testing::run_process({MMC_BINARY, "calibrate-camera", "--setup", (dir.path() / "setup.json").string(),
+                              "--frame", frame.string(), "--out", (dir.path() / "calibration.json").string()});
+    EXPECT_EQ(run.exit_code, 2) << run.err;
+    EXPECT_NE(run.err.find(frame.string() + error), std::string::npos) << run.err;
+  }
+}
+
 TEST(VisionCommand, ProcessesADirectoryOfFramesAndDrawsTheOverlay) {
   const testing::TempDir dir;
   const SyntheticLab lab(LabOptions{.cubes = 12, .seed = 72});

@@ -8,6 +8,7 @@
 
 #include "core/json_io.hpp"
 #include "core/error.hpp"
+#include "core/image_size.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/portable_random.hpp"
 
@@ -86,7 +87,7 @@ SimCamera camera_from_json(const JsonReader& in) {
   SimCamera c;
   c.spec.width = in.at("width").int32();
   c.spec.height = in.at("height").int32();
-  if (c.spec.width <= 0 || c.spec.height <= 0) in.fail("width and height must be positive pixel counts");
+  if (const auto problem = image_size_problem(c.spec.width, c.spec.height)) in.fail("width and height: " + *problem);
   c.spec.focal_px = in.at("focal_px").positive_number();
   c.spec.height_m = in.at("height_m").positive_number();
   const JsonReader aim = in.at("aim");

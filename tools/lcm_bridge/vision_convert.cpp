@@ -5,11 +5,20 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/image_size.hpp"
+#include "vision/image_file.hpp"
+
 namespace mmc::lcm_bridge {
 
 cv::Mat image_from_lcm(const camera_frame_t& f) {
   if (f.size != static_cast<std::int32_t>(f.data.size())) throw std::invalid_argument("camera frame: size does not match its data");
+  if (const auto problem = image_size_problem(f.width, f.height)) throw std::invalid_argument("camera frame: " + *problem);
   if (f.encoding == camera_frame_t::ENCODING_JPEG) {
+    // Before decoding: a small JPEG may claim a huge image.
+    const auto stated = vision::stated_image_size(f.data);
+    if (stated && (stated->width != f.width || stated->height != f.height)) {
+      throw std::invalid_argument("camera frame: the JPEG is not width x height");
+    }
     const int flags = f.pixel_format == camera_frame_t::PIXEL_GRAY8 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
     // imdecode only reads its input; cv::Mat has no read-only view.
     cv::Mat image = cv::imdecode(cv::Mat(1, f.size, CV_8UC1, const_cast<std::uint8_t*>(f.data.data())), flags);

@@ -16,7 +16,8 @@
 namespace mmc::lcm_bridge {
 
 /// The image a camera_frame_t carries (grey or BGR, raw or JPEG). Throws std::invalid_argument
-/// when the message is inconsistent (sizes, formats, undecodable JPEG).
+/// when the message is inconsistent (sizes, formats, undecodable JPEG) or its image is larger
+/// than kMaxImageSide a side (core/image_size.hpp).
 cv::Mat image_from_lcm(const camera_frame_t& frame);
 /// A raw (unencoded) camera_frame_t of an 8-bit grey or BGR image.
 camera_frame_t to_lcm(const cv::Mat& image, Stamp stamp, const std::string& camera);

@@ -13,6 +13,7 @@
 #include "core/json_reader.hpp"
 #include "tools/cli/arg_parser.hpp"
 #include "tools/mmc/commands.hpp"
+#include "vision/image_file.hpp"
 #include "vision/overlay.hpp"
 #include "vision/table_calibration.hpp"
 #include "vision/tag_detector.hpp"
@@ -44,8 +45,7 @@ int run_calibrate_camera(const Args& args) {
   }
   const vision::CalibrationSetup setup = vision::read_calibration_setup(p.get("--setup"));
   const std::string frame_path = p.get("--frame");
-  const cv::Mat frame = cv::imread(frame_path, cv::IMREAD_GRAYSCALE);
-  if (frame.empty()) throw UserError(frame_path + ": cannot read it as an image");
+  const cv::Mat frame = vision::read_image_file(frame_path, cv::IMREAD_GRAYSCALE);
   if (frame.cols < kMinFrameSide || frame.rows < kMinFrameSide) {
     throw UserError(frame_path + ": the frame is " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
                     " px; a calibration frame must be at least " + std::to_string(kMinFrameSide) +
