@@ -9,6 +9,7 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -109,6 +110,38 @@ TEST(LcmLog, RecordsTheChosenChannelsInOrderAndReplaysThemInOrder) {
   EXPECT_EQ(seen, contents(events, lcm_log::ChannelFilter("TEST_A", "x")));
   for (double w : waits) EXPECT_GE(w, 0.0);
   EXPECT_THROW(lcm_log::ChannelFilter("TEST_(", "--channels"), UserError);
+}
+
+// A log whose second event is stamped a day later made mmc replay sleep for a day: no wait is
+// longer than max_gap_s, and each cut one is counted. The wait function only records (no sleep).
+TEST(LcmLog, ReplayCutsForwardJumpsOfTheLogsClockAndCountsThem) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "jump.lcm";
+  constexpr std::int64_t kDay = 86'400'000'000;  // µs
+  {
+    lcm_log::EventLogWriter log(path);
+    const heartbeat_t h = beat(0, "n");
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(h.getEncodedSize()));
+    h.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    // A day later, 0.1 s after that, back before the start, then the end of int64.
+    for (const std::int64_t utime : {std::int64_t{1'000'000}, 1'000'000 + kDay, 1'100'000 + kDay, std::int64_t{0},
+                                     std::numeric_limits<std::int64_t>::max()}) {
+      log.write(utime, "TEST_A", bytes.data(), bytes.size());
+    }
+  }
+  lcm_log::EventLogReader log(path);
+  lcm::LCM bus("memq://");
+  std::vector<double> waits;
+  const lcm_log::ReplayStats stats = lcm_log::replay_log(log, bus, {}, [&](double s) {
+    waits.push_back(s);
+    return true;
+  });
+  EXPECT_EQ(stats.published, 5);
+  EXPECT_EQ(stats.capped_gaps, 2);  // the day, and the jump to the end of int64
+  ASSERT_EQ(waits.size(), 5u);
+  // Due 0, 1, 1.1, 1.1 and 2.1 s after the start; nothing has slept, so no wait is longer.
+  for (const double w : waits) EXPECT_LE(w, 2.1 + 1e-9);
+  EXPECT_LE(waits[1], 1.0 + 1e-9);
 }
 
 TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {

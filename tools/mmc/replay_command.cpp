@@ -18,7 +18,7 @@ namespace mmc::tools {
 
 int run_replay(const Args& args) {
   cli::ArgParser p("mmc replay", "Publish the messages of an LCM event log again, in order and spaced as they "
-                                 "were received (divided by --speed).");
+                                 "were received (divided by --speed), waiting at most 1 s between two.");
   p.add_positional("log", "the log file (mmc record, lcm-logger)");
   p.add_option("--speed", "X", "replay X times faster than recorded", "1");
   p.add_option("--channels", "REGEX", "replay only channels matching this regular expression (whole name)");
@@ -43,6 +43,10 @@ int run_replay(const Args& args) {
   std::fprintf(stderr, "mmc replay: %lld messages published, %lld on other channels skipped%s\n",
                static_cast<long long>(stats.published), static_cast<long long>(stats.skipped),
                stats.stopped ? " (stopped)" : "");
+  if (stats.capped_gaps > 0) {
+    std::fprintf(stderr, "mmc replay: %lld gaps between events longer than %g s (jumps of the log's clock) were cut to %g s\n",
+                 static_cast<long long>(stats.capped_gaps), options.max_gap_s, options.max_gap_s);
+  }
   if (log.skipped_bytes() > 0) {
     std::fprintf(stderr, "mmc replay: %llu bytes in %llu places were not events (damaged, or cut off) and were skipped\n",
                  static_cast<unsigned long long>(log.skipped_bytes()), static_cast<unsigned long long>(log.skipped_places()));
