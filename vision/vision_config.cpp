@@ -57,8 +57,11 @@ VisionConfig read_vision_config(const std::filesystem::path& path) {
   if (const auto url = in.find("lcm_url")) config.lcm_url = url->string();
   config.source = source_from_json(in.at("source"), path);
   PipelineConfig& p = config.pipeline;
-  p.tags = read_tag_table_file(relative_to(path, in.at("tag_table").string()));
-  p.calibration = read_calibration_file(relative_to(path, in.at("calibration").string()));
+  const std::filesystem::path calibration = relative_to(path, in.at("calibration").string());
+  p.calibration = read_calibration_file(calibration);
+  ReservedTags references{{}, "a reference tag of " + calibration.string()};
+  for (const ReferenceTag& r : p.calibration.references) references.ids.push_back(r.id);
+  p.tags = read_tag_table_file(relative_to(path, in.at("tag_table").string()), references);
   p.detector = detector_or_default(in, p.tags.family);
   const JsonReader ws = in.at("workspace");
   ws.expect_keys({"width", "height"});

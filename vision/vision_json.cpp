@@ -1,5 +1,6 @@
 #include "vision/vision_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -62,7 +63,7 @@ Eigen::Vector3d camera_center_from_json(const JsonReader& in) {
   return center;
 }
 
-TagTable tag_table_from_json(const JsonReader& in) {
+TagTable tag_table_from_json(const JsonReader& in, const ReservedTags& reserved) {
   in.expect_keys({"family", "cubes"});
   TagTable table;
   table.family = in.at("family").string();
@@ -77,6 +78,9 @@ TagTable tag_table_from_json(const JsonReader& in) {
                std::to_string(family_size - 1) + ")");
     }
     if (!seen.insert(id).second) tag.fail("tag " + std::to_string(id) + " is on two cubes");
+    if (std::find(reserved.ids.begin(), reserved.ids.end(), id) != reserved.ids.end()) {
+      tag.fail("tag " + std::to_string(id) + " is " + reserved.what + "; a cube cannot carry it");
+    }
     const JsonReader type = cube.at("type");
     const auto parsed = parse_cube_type(type.string());
     if (!parsed) type.fail("unknown cube type \"" + type.string() + "\" (expected \"red\" or \"blue\")");
@@ -92,9 +96,9 @@ nlohmann::json to_json(const TagTable& table) {
   return {{"family", table.family}, {"cubes", cubes}};
 }
 
-TagTable read_tag_table_file(const std::filesystem::path& path) {
+TagTable read_tag_table_file(const std::filesystem::path& path, const ReservedTags& reserved) {
   const nlohmann::json doc = read_json_file(path);
-  return tag_table_from_json(JsonReader(doc, path.string()));
+  return tag_table_from_json(JsonReader(doc, path.string()), reserved);
 }
 
 std::vector<ReferenceTag> reference_tags_from_json(const JsonReader& in) {

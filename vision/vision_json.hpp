@@ -38,10 +38,17 @@ int tag_family_size_from_json(const JsonReader& in);
 /// A camera centre [x, y, z] above the table (z > 0).
 Eigen::Vector3d camera_center_from_json(const JsonReader& in);
 
-/// Tag ids are checked against the family: unique and within its range.
-TagTable tag_table_from_json(const JsonReader& in);
+/// Tags no cube may carry, and what they are for messages ("a reference tag of calibration.json").
+struct ReservedTags {
+  std::vector<int> ids;
+  std::string what;
+};
+
+/// Tag ids are checked against the family: unique, within its range and none of `reserved`
+/// (the reference tags: a cube carrying one would be taken for a corner of the table).
+TagTable tag_table_from_json(const JsonReader& in, const ReservedTags& reserved = {});
 nlohmann::json to_json(const TagTable& table);
-TagTable read_tag_table_file(const std::filesystem::path& path);
+TagTable read_tag_table_file(const std::filesystem::path& path, const ReservedTags& reserved = {});
 
 std::vector<ReferenceTag> reference_tags_from_json(const JsonReader& in);
 nlohmann::json to_json(const std::vector<ReferenceTag>& tags);

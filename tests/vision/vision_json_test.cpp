@@ -136,6 +136,27 @@ TEST(VisionConfig, ReadsEveryPartWithPathsRelativeToTheFile) {
             std::string::npos);
 }
 
+// A cube carrying a reference tag's id would be taken for a corner of the table: the tag table
+// is refused, naming the id, the tag table and the calibration whose reference it is.
+TEST(VisionConfig, RefusesATagTableThatPutsAReferenceTagOnACube) {
+  const testing::TempDir dir;
+  const testing::SyntheticLab lab(testing::LabOptions{.cubes = 3, .seed = 63});
+  TagTable tags = lab.tag_table();
+  const int reference = lab.references()[2].id;
+  tags.cubes[1].tag = reference;
+  write(dir.path() / "tags.json", to_json(tags));
+  write(dir.path() / "calibration.json", calibration_to_json(lab.calibrate(), 1280, 1024, lab.references()));
+  write(dir.path() / "vision.json", {{"source", {{"lcm", "MMC_CAMERA"}}},
+                                     {"tag_table", "tags.json"},
+                                     {"calibration", "calibration.json"},
+                                     {"workspace", {{"width", 0.068}, {"height", 0.052}}},
+                                     {"cube_radius", 0.001},
+                                     {"tag_height", 0.0}});
+  EXPECT_EQ(user_error_of([&] { read_vision_config(dir.path() / "vision.json"); }),
+            (dir.path() / "tags.json").string() + ": /cubes/1/tag: tag " + std::to_string(reference) +
+                " is a reference tag of " + (dir.path() / "calibration.json").string() + "; a cube cannot carry it");
+}
+
 TEST(VisionConfig, CalibrationSetupNeedsFourReferenceTags) {
   const testing::TempDir dir;
   json setup = {{"family", "tag36h11"},
