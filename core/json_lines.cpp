@@ -16,6 +16,18 @@ namespace {
 
 bool blank(std::string_view text) { return text.find_first_not_of(" \t\r") == std::string_view::npos; }
 
+// Whether a line that is not JSON is the beginning of a JSON object cut short, as a killed run
+// leaves it: it opens an object and the parser runs out of input before finding anything wrong.
+bool cut_short_object(std::string_view line) {
+  if (line[line.find_first_not_of(" \t\r")] != '{') return false;
+  try {
+    static_cast<void>(nlohmann::json::parse(line));
+    return false;
+  } catch (const nlohmann::json::parse_error& e) {
+    return e.byte > line.size();
+  }
+}
+
 std::string system_error(const std::filesystem::path& path, std::string_view doing) {
   return path.string() + ": cannot " + std::string(doing) + ": " + std::strerror(errno);
 }
@@ -23,6 +35,8 @@ std::string system_error(const std::filesystem::path& path, std::string_view doi
 }  // namespace
 
 JsonLinesContents read_json_lines(const std::filesystem::path& path, const std::string& what) {
+  // A directory opens as an empty stream and would read as an empty file.
+  if (std::filesystem::is_directory(path)) throw UserError(path.string() + ": a directory, not " + what);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError(path.string() + ": cannot open " + what);
   std::stringstream buffer;
@@ -40,7 +54,7 @@ JsonLinesContents read_json_lines(const std::filesystem::path& path, const std::
     if (!blank(line)) {
       nlohmann::json value = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
       if (value.is_discarded()) {
-        if (last_unterminated) {
+        if (last_unterminated && cut_short_object(line)) {
           // Cut short by a killed run: not data, and done again on resume.
           contents.incomplete_line = number;
           contents.kept_bytes = begin;

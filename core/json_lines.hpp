@@ -4,9 +4,9 @@
 //
 // A run that is killed while writing leaves its last line without the final newline, and
 // usually cut short. Reading tells such a line apart: a last line that does not end in '\n'
-// and is not a complete JSON value is "incomplete" (its work is done again on resume); any
-// other line that is not JSON is an error naming the file and line. Blank lines are skipped,
-// so files may be concatenated carelessly.
+// and is the beginning of a JSON object cut short is "incomplete" (its work is done again on
+// resume); any other line that is not JSON is an error naming the file and line. Blank lines
+// are skipped, so files may be concatenated carelessly.
 
 #include <cstddef>
 #include <cstdint>
@@ -30,8 +30,9 @@ struct JsonLinesContents {
   bool missing_final_newline = false;  // the last complete line lacks its '\n'
 };
 
-/// Reads every line of `path`, which must exist; `what` names the file's kind in errors ("an
-/// experiment results file"). Throws UserError "path:line: ..." for a line that is not JSON.
+/// Reads every line of `path`, which must exist and not be a directory; `what` names the
+/// file's kind in errors ("an experiment results file"). Throws UserError "path:line: ..." for a
+/// line that is not JSON.
 JsonLinesContents read_json_lines(const std::filesystem::path& path, const std::string& what);
 
 /// The output file of a run: holds an exclusive lock on it for the run's length (so that two

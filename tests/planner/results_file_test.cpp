@@ -152,6 +152,15 @@ TEST(ResultsFile, BadLinesNameFileAndLine) {
   const std::string good = line_of(sample_record(0, true));
   // A cut line that is not the last is damage, not an interrupted write.
   expect_error(good + good.substr(0, 100) + "\n" + good, path.string() + ":2: not a JSON object");
+  // So is a last line without its newline that no record begins like.
+  expect_error(good + "garbage", path.string() + ":2: not a JSON object");
+  expect_error(good + "{\"key\": ]", path.string() + ":2: not a JSON object");
+  try {
+    read_results_file(dir.path());
+    ADD_FAILURE() << "read a directory";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": a directory, not an experiment results file");
+  }
   nlohmann::json extra = nlohmann::json::parse(good);
   extra["colour"] = "green";
   expect_error(good + extra.dump() + "\n", path.string() + ":2");

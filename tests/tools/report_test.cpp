@@ -12,8 +12,10 @@
 #include "tests/support/mmc_command.hpp"
 #include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/user_error.hpp"
 #include "tools/hil/hil_record.hpp"
 #include "tools/report/charts.hpp"
+#include "tools/report/experiment_report.hpp"
 #include "tools/report/experiment_statistics.hpp"
 
 namespace mmc::tools {
@@ -293,6 +295,38 @@ TEST_F(MmcReport, AnIncompleteLastLineIsSkippedWithANote) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr(results_.string() + ":8 is an incomplete last line"));
   EXPECT_THAT(testing::file_text(out_ / "report.md"), HasSubstr("7 results from"));
+}
+
+// A garbage file read as one incomplete last line, and a folder as an empty file, both gave a
+// report and exit 0. Neither holds a result: exit 2 naming it. So is a file of no results, and a
+// last line that is not the beginning of a record, even without its newline.
+TEST_F(MmcReport, GarbageFilesFoldersAndEmptyFilesExitTwoNamingThem) {
+  write_lines(results_, size_records());
+  const auto garbage = dir_.path() / "garbage.jsonl";
+  std::ofstream(garbage) << "this is not a results file";
+  const auto folder = dir_.path() / "folder";
+  std::filesystem::create_directories(folder);
+  for (const auto& [file, error] : std::vector<std::pair<std::filesystem::path, std::string>>{
+           {garbage, garbage.string() + ":1: not a JSON object"},
+           {folder, folder.string() + ": a directory, not a results file"}}) {
+    const auto r = testing::run_mmc({"report", results_.string(), file.string(), "--out", out_.string()});
+    EXPECT_EQ(r.exit_code, 2) << file;
+    EXPECT_THAT(r.err, HasSubstr(error));
+    EXPECT_FALSE(std::filesystem::exists(out_ / "report.md"));
+  }
+  const auto empty = dir_.path() / "empty.jsonl";
+  std::ofstream(empty) << "\n\n";
+  const auto cut_only = dir_.path() / "cut.jsonl";
+  std::ofstream(cut_only) << planner::to_json(size_records()[0]).dump().substr(0, 120);
+  const auto junk_end = dir_.path() / "junk_end.jsonl";
+  std::filesystem::copy_file(results_, junk_end);
+  std::ofstream(junk_end, std::ios::app) << "x}";
+  for (const auto& [file, error] : std::vector<std::pair<std::filesystem::path, std::string>>{
+           {empty, empty.string() + ": no results in it (it is empty)"},
+           {cut_only, cut_only.string() + ": no results in it (only an incomplete line)"},
+           {junk_end, junk_end.string() + ":8: not a JSON object"}}) {
+    EXPECT_THAT(testing::user_error_of([&] { load_results({file}); }), HasSubstr(error));
+  }
 }
 
 TEST_F(MmcReport, MissingFilesAndArgumentsExitTwo) {

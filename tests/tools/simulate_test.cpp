@@ -90,6 +90,7 @@ TEST(MmcSimulate, AbsurdValuesAreRefusedWithTheirRangeNotCrashedOn) {
   const std::string config = (kExamples / "configurations/two_cubes.json").string();
   for (const auto& [motion, error] : std::vector<std::pair<std::string, std::string>>{
            {R"({"wait": 1e6})", "/motions/0/wait: expected a number from 0 to 3600 s"},
+           {R"({"wait": 1e308})", "/motions/0/wait: expected a number from 0 to 3600 s"},
            {R"({"rotate": 1e6})", "/motions/0/rotate: expected a number from -10000 to 10000 rad"},
            {R"({"pivot_walk": {"alpha": 0.5, "cycles": 2147483647}})", "cycles must be from 1 to 1000"}}) {
     const auto motions = dir.path() / "m.json";

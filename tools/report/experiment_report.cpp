@@ -300,6 +300,12 @@ LoadedResults load_results(const std::vector<std::filesystem::path>& files) {
   std::map<std::string, std::string> seen;  // key → "file:line"
   for (const std::filesystem::path& path : files) {
     const JsonLinesContents contents = read_json_lines(path, "a results file");
+    // A file of no results is not what was meant (a garbage file once read as an incomplete line).
+    if (contents.lines.empty()) {
+      throw UserError(path.string() + ": no results in it (" +
+                      (contents.incomplete_line != 0 ? "only an incomplete line" : "it is empty") +
+                      "); give the JSON Lines files of mmc experiment");
+    }
     loaded.sources.push_back({path, contents.lines.size(), contents.incomplete_line});
     for (const JsonLine& line : contents.lines) {
       const std::string where = path.string() + ":" + std::to_string(line.line);

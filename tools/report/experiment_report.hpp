@@ -34,7 +34,8 @@ struct LoadedResults {
 
 /// Reads every file in order. A malformed line is a UserError naming file and line; so is an
 /// instance key met twice (in one file or across files), naming both places, since counting
-/// an instance twice would bias the statistics.
+/// an instance twice would bias the statistics. A directory, or a file without a single result
+/// (empty, or only an incomplete line), is a UserError naming it.
 LoadedResults load_results(const std::vector<std::filesystem::path>& files);
 
 /// Writes DIR/report.md and its charts (creating DIR); returns the path of report.md.
