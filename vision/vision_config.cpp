@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/image_size.hpp"
 
 namespace mmc::vision {
 namespace {
@@ -26,7 +27,9 @@ VisionSourceSpec source_from_json(const JsonReader& in, const std::filesystem::p
     if (const auto v = camera->find("width")) spec.width = v->int32();
     if (const auto v = camera->find("height")) spec.height = v->int32();
     if (const auto v = camera->find("fps")) spec.fps = v->positive_number();
-    if (spec.width < 0 || spec.height < 0) camera->fail("width and height must be positive");
+    if (spec.width < 0 || spec.height < 0 || spec.width > kMaxImageSide || spec.height > kMaxImageSide) {
+      camera->fail("width and height must be from 1 to " + std::to_string(kMaxImageSide) + " px (or left out)");
+    }
     return FrameSourceSpec{spec};
   }
   if (const auto video = in.find("video")) return FrameSourceSpec{VideoFileSpec{relative_to(file, video->string())}};
@@ -54,8 +57,11 @@ VisionConfig read_vision_config(const std::filesystem::path& path) {
   if (const auto url = in.find("lcm_url")) config.lcm_url = url->string();
   config.source = source_from_json(in.at("source"), path);
   PipelineConfig& p = config.pipeline;
-  p.tags = read_tag_table_file(relative_to(path, in.at("tag_table").string()));
-  p.calibration = read_calibration_file(relative_to(path, in.at("calibration").string()));
+  const std::filesystem::path calibration = relative_to(path, in.at("calibration").string());
+  p.calibration = read_calibration_file(calibration);
+  ReservedTags references{{}, "a reference tag of " + calibration.string()};
+  for (const ReferenceTag& r : p.calibration.references) references.ids.push_back(r.id);
+  p.tags = read_tag_table_file(relative_to(path, in.at("tag_table").string()), references);
   p.detector = detector_or_default(in, p.tags.family);
   const JsonReader ws = in.at("workspace");
   ws.expect_keys({"width", "height"});
