@@ -130,7 +130,8 @@ TEST(Mmcd, AJoinPulledApartIsPlannedAgainFromTheTrackedState) {
   EXPECT_EQ(run.exit_code, kOk) << kAssemblyCodes;
   std::ifstream in(log);
   const std::string text(std::istreambuf_iterator<char>(in), {});
-  EXPECT_NE(text.find("the join has not formed: planned again from state"), std::string::npos);
+  // Drift, spent motions or the check from the tracked state: whichever saw the join undone first.
+  EXPECT_NE(text.find(": planned again from state"), std::string::npos);
   if (run.exit_code != kOk) print_file(log);
 }
 
