@@ -89,7 +89,7 @@ class GlobalSearch {
   GlobalPlan run(const Configuration& start) {
     result_.final_state = start;
     if (!graph_) return done(graph_stopped_->cancelled() ? kCancelled : kTimeLimit);
-    if (!node_of(start)) return done("the initial structures are not a node of the assembly graph");
+    if (!node_of(start)) return off_graph(start, "the initial structures are not a node of the assembly graph");
     // Let the joins the magnets make anyway happen first.
     Configuration settled = start;
     if (options_.settle_s > 0.0) {
@@ -103,7 +103,7 @@ class GlobalSearch {
     result_.settled_state = settled;
     const auto start_node = node_of(settled);
     if (!start_node) {
-      return done("cubes within magnet reach join into structures outside the assembly graph before any motion");
+      return off_graph(settled, "cubes within magnet reach join into structures outside the assembly graph before any motion");
     }
     push(settled, *start_node, std::nullopt);
     while (!stack_.empty()) {
@@ -194,6 +194,20 @@ class GlobalSearch {
     result_.cost = total_cost(result_.motions);
     result_.final_state = stack_.back().config;
     return done("");
+  }
+
+  // Fails a plan whose start `c` is no node, saying which cubes must be pulled apart.
+  GlobalPlan off_graph(const Configuration& c, std::string failure) {
+    const std::vector<Structure> structures = find_structures(c, sim_params_.connection);
+    std::vector<int>& cubes = result_.to_separate;
+    const Structure* largest = nullptr;
+    for (const Structure& st : structures) {
+      if (!graph_->has_part(st.shape)) cubes.insert(cubes.end(), st.cubes.begin(), st.cubes.end());
+      if (!largest || st.cubes.size() > largest->cubes.size()) largest = &st;
+    }
+    if (cubes.empty() && largest && largest->cubes.size() > 1) cubes = largest->cubes;
+    std::sort(cubes.begin(), cubes.end());
+    return done(std::move(failure));
   }
 
   GlobalPlan done(std::string failure) {

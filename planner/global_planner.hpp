@@ -101,6 +101,11 @@ struct GlobalPlan {
   std::size_t tcsa_nodes = 0;  // of the target's graph; how far its build got when time ran out
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;  // how the local plans tried ended, by reason
+  /// When the start (or the settled start) is no node of the graph: the cubes a hand must pull
+  /// apart, since no field motion parts bonded cubes — every cube of each structure whose shape
+  /// is in no node, or, when each shape is in some node but not together, of the largest
+  /// structure (repeated, this ends at the single cubes, a node). Ascending; else empty.
+  std::vector<int> to_separate;
 };
 
 GlobalPlan plan_global(const Configuration& start, const Polyomino& target, const GlobalPlannerOptions& options = {},

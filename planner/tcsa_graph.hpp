@@ -135,6 +135,9 @@ class TcsaGraph {
   /// The node holding exactly `shapes`, if there is one (a hashed look-up).
   std::optional<TcsaNodeId> find(const PolyominoMultiset& shapes) const;
   bool contains(const PolyominoMultiset& shapes) const { return find(shapes).has_value(); }
+  /// Whether some node holds `shape`: a structure of another shape is in no assembly of the
+  /// target, and only pulling it apart brings the workspace back to the graph.
+  bool has_part(const Polyomino& shape) const { return shape_ids_.contains(shape); }
 
   /// The joins that can be made in node `from`, sorted by (to, join); empty for the target node.
   std::span<const TcsaEdge> assembly_edges(TcsaNodeId from) const;

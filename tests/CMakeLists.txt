@@ -138,6 +138,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/mmcd_test.cpp
     lab/reader_fuzz_test.cpp
     lab/run_key_test.cpp
+    lab/simulated_table_test.cpp
     lab/sim_node_test.cpp
     lab/table_field_test.cpp
     lab/test_lab.cpp

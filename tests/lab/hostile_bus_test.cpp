@@ -25,6 +25,7 @@
 #include <mmc/goal_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/lab_clock_t.hpp>
+#include <mmc/separation_request_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 
 #include "coil_driver/channels.hpp"
@@ -130,6 +131,10 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
   field.magnitude = 0.003;
   coil_reset_t reset{};
   reset.requested_by = "hostile_bus_test";
+  separation_request_t separate{};
+  separate.goal = "hostile_bus_test";
+  separate.cubes = {0, 1};
+  separate.num_cubes = 2;
   const std::map<std::string, std::vector<Datagram>> channels = {
       {"MMC_FIELD_CMD", testing::hostile_datagrams(encoded(field))},
       {"MMC_COIL_RESET", testing::hostile_datagrams(encoded(reset))},
@@ -138,6 +143,7 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
       {"MMC_STATE", testing::hostile_datagrams(encoded(bus.states.messages().back()))},
       {"MMC_LAB_CLOCK", testing::hostile_datagrams(encoded(bus.clocks.messages().back()))},
       {"MMC_GOAL", testing::hostile_datagrams(encoded(lcm_bridge::to_lcm(read_target_file(kDomino), {0, 1})))},
+      {"MMC_SEPARATE", testing::hostile_datagrams(encoded(separate))},  // the example lab's hand
   };
   const auto publish = [&](const std::string& channel, const Datagram& d) {
     bus.lcm.publish(channel, d.data(), static_cast<unsigned int>(d.size()));
@@ -193,12 +199,14 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
   // field commands, resets or goals was applied, however well it decoded.
   for (const char* line : {"coil-driver: rejected a message on MMC_FIELD_CMD: not authenticated",
                            "coil-driver: rejected a message on MMC_COIL_RESET: not authenticated",
-                           "mmcd: rejected a message on MMC_GOAL: not authenticated"}) {
+                           "mmcd: rejected a message on MMC_GOAL: not authenticated",
+                           "sim-node: rejected a message on MMC_SEPARATE: not authenticated"}) {
     check.expect(text.find(line) != std::string::npos, std::string("no \"") + line + "\"");
   }
   check.expect(text.find("reset by hostile_bus_test") == std::string::npos, "a stranger's reset was applied");
+  check.expect(text.find("the hand pulled") == std::string::npos, "a stranger's separation request was carried out");
   for (const char* channel : {"MMC_FIELD_CMD", "MMC_COIL_RESET", "MMC_COIL_CMD", "MMC_CAMERA", "MMC_STATE",
-                              "MMC_LAB_CLOCK", "MMC_GOAL"}) {
+                              "MMC_LAB_CLOCK", "MMC_GOAL", "MMC_SEPARATE"}) {
     check.expect(text.find(std::string("rejected a message on ") + channel) != std::string::npos,
                  std::string("no rejection logged for ") + channel);
   }

@@ -135,6 +135,49 @@ TEST(Mmcd, AJoinPulledApartIsPlannedAgainFromTheTrackedState) {
   if (run.exit_code != kOk) print_file(log);
 }
 
+enum Hand { kHandOk = 0, kHandNoLcm = 10, kHandBadExit = 11, kNoOffGraphPlan = 12, kNoLaterPlan = 13, kHandTruthWithout = 14 };
+
+// A start the planner cannot begin from — a red-blue pair side by side, which no cut of the
+// vertical domino makes, and no field motion parts — is not the end of the goal: mmcd asks for
+// the pair to be pulled apart, the table's emulated hand does it, and the goal is planned
+// again and assembled, as the true table shows.
+TEST(Mmcd, StructuresInNoAssemblyArePulledApartByHandAndTheGoalGoesOn) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.hand = {{"delay", 2.0}};
+  o.initial = {{"configuration", "start.json"}};
+  Configuration start;
+  start.workspace = {o.width, o.height};
+  start.cube_radius = 0.001;
+  start.cubes = {{CubeType::kRed, {{0.010, 0.010}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.012, 0.010}, 0.0}, std::nullopt}};
+  write_json_file(dir.path() / "start.json", to_json(start));
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kHandNoLcm);
+    testing::ChildProcess mmcd(daemon_argv(lab, "--exit-when-done"), logged_to(log));
+    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kHandBadExit);
+    const auto& plans = seen.plans.messages();
+    if (plans.empty() || plans.front().success || plans.front().failure.find("not a node") == std::string::npos) {
+      return static_cast<int>(kNoOffGraphPlan);
+    }
+    if (!plans.back().success) return static_cast<int>(kNoLaterPlan);
+    const Polyomino target = read_target_file(kDomino).shape;
+    if (seen.truth.empty() || !holds(seen.truth.messages().back().state, target)) return static_cast<int>(kHandTruthWithout);
+    return static_cast<int>(kHandOk);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kHandOk) << "10 no LCM, 11 bad exit, 12 the first plan did not fail off the graph, "
+                                       "13 no later plan succeeded, 14 the true table does not hold the domino";
+  std::ifstream in(log);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(text.find("asking for cubes 0 1 to be pulled apart by hand"), std::string::npos);
+  EXPECT_NE(text.find("the hand pulled 2 cubes apart"), std::string::npos);
+  if (run.exit_code != kHandOk) print_file(log);
+}
+
 enum Restart { kKept = 0, kRestartNoLcm = 10, kNoRecorder = 11, kNotRestarted = 12, kRestartBadExit = 13, kLost = 14 };
 
 TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {

@@ -42,6 +42,7 @@ std::filesystem::path write_test_lab(const std::filesystem::path& dir, const Tes
   table["input"] = o.input;
   table["initial"] = o.initial;
   if (!o.disturbance.is_null()) table["disturbance"] = o.disturbance;
+  if (!o.hand.is_null()) table["hand"] = o.hand;
   for (const auto& [key, value] : o.executor.items()) lab["executor"][key] = value;
   write(dir / "lab.json", lab);
   return dir / "lab.json";

@@ -22,6 +22,7 @@ struct TestLabOptions {
   double time_scale = 3.0;
   nlohmann::json initial = {{"random_seed", 1}, {"allow_contacts", false}};
   nlohmann::json disturbance;  // null for none
+  nlohmann::json hand;         // the table's "hand"; null: the example lab's
   nlohmann::json executor = nlohmann::json::object();
 };
 

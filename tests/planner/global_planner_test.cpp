@@ -104,10 +104,34 @@ TEST(GlobalPlanner, FailsAtOnceWhenTheStartIsNotInTheAssemblyGraph) {
   EXPECT_FALSE(plan.success);
   EXPECT_NE(plan.failure.find("not a node of the assembly graph"), std::string::npos) << plan.failure;
   EXPECT_EQ(plan.n_local, 0);
+  // The pair is no part of the target: a hand must pull both of its cubes apart.
+  EXPECT_EQ(plan.to_separate, (std::vector<int>{0, 1}));
   // And cube counts that cannot make the target say so.
   Configuration three = start;
   three.cubes.push_back({CubeType::kRed, {{5 * kR, 5 * kR}, 0.0}, std::nullopt});
   EXPECT_NE(plan_global(three, target).failure.find("2 red and 1 blue"), std::string::npos);
+}
+
+TEST(GlobalPlanner, NamesTheStructuresAHandMustPullApart) {
+  // Target: the 2x2 checkerboard, whose columns are R over B and B over R.
+  const Polyomino target = shape_from_rows({"RB", "BR"});
+  const auto two = [](const Polyomino& first, const Polyomino& second) {
+    Configuration c = empty_workspace(60, 60, kR);
+    c.cubes = place_shape(first, {{15 * kR, 15 * kR}, 0.0}, kR);
+    for (const CubeState& cube : place_shape(second, {{45 * kR, 45 * kR}, 0.0}, kR)) c.cubes.push_back(cube);
+    return c;
+  };
+  // A lone blue cube and a column of three, which is no part of the target: the column's
+  // cubes (1, 2, 3) are named, the lone cube (0) is not.
+  EXPECT_EQ(plan_global(two(shape_from_rows({"B"}), shape_from_rows({"R", "B", "R"})), target).to_separate,
+            (std::vector<int>{1, 2, 3}));
+  // Two R-over-B columns: each is a part, but no node holds both; the largest structure (the
+  // first of equals) is named.
+  const GlobalPlan plan = plan_global(two(shape_from_rows({"R", "B"}), shape_from_rows({"R", "B"})), target);
+  EXPECT_FALSE(plan.success);
+  EXPECT_EQ(plan.to_separate, (std::vector<int>{0, 1}));
+  // A start in the graph names nothing.
+  EXPECT_TRUE(plan_global(two(shape_from_rows({"R", "B"}), shape_from_rows({"B", "R"})), target).to_separate.empty());
 }
 
 TEST(GlobalPlanner, HonoursTheTimeLimit) {

@@ -244,16 +244,18 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
 }
 
 TEST_F(MmcReport, HardwareInTheLoopRunsGetASectionOfTheirOwn) {
-  // Two runs of one profile at n=3: one assembled (by the truth), one not.
+  // Three runs of one profile at n=3: one assembled (by the truth), one not, and one assembled
+  // after the hand pulled cubes apart, which does not count as unaided.
   const auto profile = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/lab/sim_lab.json";
-  const std::vector<hil::HilInstance> runs = hil::hil_instances({profile}, {3}, 2, 1);
+  const std::vector<hil::HilInstance> runs = hil::hil_instances({profile}, {3}, 3, 1);
   std::ofstream out(results_);
   for (std::size_t k = 0; k < runs.size(); ++k) {
     hil::HilRecord r;
     r.instance = runs[k];
     r.timeout_s = 600;
-    r.assembled = k == 0;
-    r.failure = k == 0 ? "" : "the true table does not hold the target";
+    r.assembled = k != 1;
+    r.failure = k != 1 ? "" : "the true table does not hold the target";
+    r.separations = k == 2 ? 1 : 0;
     r.lab_time_s = 100.0 + 100.0 * static_cast<double>(k);
     r.wall_time_s = 40.0;
     r.plans = 1 + static_cast<int>(k);
@@ -265,7 +267,7 @@ TEST_F(MmcReport, HardwareInTheLoopRunsGetASectionOfTheirOwn) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = testing::file_text(out_ / "report.md");
   EXPECT_THAT(md, HasSubstr("## Hardware in the loop"));
-  EXPECT_THAT(md, HasSubstr("| sim_lab | 3 | 2 | 50.0 [9.5, 90.5] | 150 | 40 | 1.5 | 0 | 2 |"));
+  EXPECT_THAT(md, HasSubstr("| sim_lab | 3 | 3 | 66.7 [20.8, 93.9] | 33.3 [6.1, 79.2] | 200 | 40 | 2 | 0 | 2 | 0.333 |"));
   EXPECT_THAT(md, HasSubstr("| the true table does not hold the target | 1 |"));
 }
 

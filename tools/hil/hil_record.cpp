@@ -20,6 +20,7 @@ nlohmann::ordered_json to_json(const HilRecord& r) {
           {"plans", r.plans},
           {"replans", r.replans},
           {"local_replans", r.local_replans},
+          {"separations", r.separations},
           {"stale_plans", r.stale_plans},
           {"messages", r.messages},
           {"exit_code", r.exit_code},
@@ -34,7 +35,8 @@ bool is_hil_record(const nlohmann::json& line) {
 HilRecord hil_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "kind", "profile", "n", "sample", "base_seed", "seed", "timeout_s", "assembled",
                   "truth_structures", "believed_assembled", "lab_time_s", "wall_time_s", "plans", "replans",
-                  "local_replans", "stale_plans", "messages", "exit_code", "failure", "target"});
+                  "local_replans", "stale_plans", "messages", "exit_code", "failure", "target"},
+                 {"separations"});
   if (in.at("kind").string() != "hil") in.at("kind").fail("expected \"hil\"");
   HilRecord r;
   HilInstance& i = r.instance;
@@ -66,6 +68,7 @@ HilRecord hil_record_from_json(const JsonReader& in) {
   r.replans = count(in.at("replans"));
   r.local_replans = count(in.at("local_replans"));
   r.stale_plans = count(in.at("stale_plans"));
+  if (const auto v = in.find("separations")) r.separations = count(*v);
   r.messages = in.at("messages").integer();
   r.exit_code = in.at("exit_code").int32();
   const JsonReader failure = in.at("failure");

@@ -7,6 +7,8 @@
 //    "assembled": true,               the last MMC_SIM_TRUTH holds the target
 //    "truth_structures": "1x[...]", "believed_assembled": true,   what mmcd believed
 //    "lab_time_s": 320.5, "wall_time_s": 110.2, "plans": 2, "replans": 1, "local_replans": 4,
+//    "separations": 0,                times cubes were pulled apart by the table's emulated hand
+//                                     (optional when read: 0 in files from before it existed)
 //    "stale_plans": 0, "messages": 12000, "exit_code": 0, "failure": null, "target": {...}}
 //
 // `failure` says why a run did not assemble: mmcd's own reason, "the true table does not hold
@@ -33,6 +35,7 @@ struct HilRecord {
   int plans = 0;
   int replans = 0;
   int local_replans = 0;
+  int separations = 0;
   int stale_plans = 0;
   std::int64_t messages = 0;
   int exit_code = 0;

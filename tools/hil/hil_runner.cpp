@@ -56,6 +56,7 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
     r.plans = result.value("plans", 0);
     r.replans = result.value("replans", 0);
     r.local_replans = result.value("local_replans", 0);
+    r.separations = result.value("separations", 0);
     r.stale_plans = result.value("stale_plans", 0);
     r.lab_time_s = result.value("goal_lab_time_s", 0.0);
     if (result.contains("failure") && result["failure"].is_string()) believed_failure = result["failure"].get<std::string>();

@@ -146,7 +146,7 @@ sim::SimParams sim_params_from(const JsonReader& in, const std::filesystem::path
 
 SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
   in.expect_keys({"kind", "initial", "camera"},
-                 {"input", "truth_rate", "min_field", "disturbance", "physics", "scatter", "field"});
+                 {"input", "truth_rate", "min_field", "disturbance", "hand", "physics", "scatter", "field"});
   SimTable t;
   if (const auto v = in.find("input")) {
     const std::string input = v->string();
@@ -175,6 +175,11 @@ SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
   if (const auto d = in.find("disturbance")) {
     d->expect_keys({"separate_first_join"});
     t.separate_first_join = d->at("separate_first_join").positive_number();
+  }
+  if (const auto h = in.find("hand")) {
+    h->expect_keys({"delay"});
+    t.hand_delay = 0.0;
+    read_optional_range(*h, "delay", *t.hand_delay, 0.0, 3600.0, "s");
   }
   if (const auto v = in.find("physics")) {
     t.physics = sim_params_from(*v, lab.file);
@@ -213,7 +218,8 @@ int count_at_least(const JsonReader& in, int least) {
 
 ExecutorSettings executor_from_json(const JsonReader& in) {
   in.expect_keys({}, {"command_rate", "field_magnitude", "max_angular_speed", "max_replans", "stable_states",
-                      "stable_distance", "state_timeout", "drift", "max_local_replans", "check_every"});
+                      "stable_distance", "state_timeout", "drift", "max_local_replans", "check_every",
+                      "separation_wait"});
   ExecutorSettings e;
   if (const auto v = in.find("command_rate")) e.command_rate = v->positive_number();
   if (const auto v = in.find("field_magnitude")) e.field_magnitude = v->positive_number();
@@ -225,6 +231,7 @@ ExecutorSettings executor_from_json(const JsonReader& in) {
   read_optional_range(in, "drift", e.drift, 0.02, 10.0, "r_C");
   if (const auto v = in.find("max_local_replans")) e.max_local_replans = count_at_least(*v, 0);
   read_optional_range(in, "check_every", e.check_every, 0.5, 3600.0, "s");
+  read_optional_range(in, "separation_wait", e.separation_wait, 0.0, 86400.0, "s");
   return e;
 }
 

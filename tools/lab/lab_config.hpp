@@ -43,6 +43,10 @@
 //              "fps": 10, "jpeg_quality": 80,      frames per wall second, JPEG quality
 //              "effects": {"blur_sigma_px", "noise_sigma", "illumination_drop",
 //                          "illumination_direction", "supersampling"}}   (optional)
+//   "hand": {"delay": 10}           an emulated operator: MMC_SEPARATE requests (authenticated)
+//                                   are carried out this many lab seconds after they arrive,
+//                                   each named cube put down alone where no other is within
+//                                   magnet reach (optional: without it nobody answers them)
 //   "disturbance": {"separate_first_join": 0.008}  a test hook: when the first connection of
 //                                   the run forms, its higher-index cube is moved this far
 //                                   away from its partner — the world departs from the plan
@@ -131,6 +135,7 @@ struct SimTable {
   double min_field = 1e-4;
   SimCamera camera;
   std::optional<double> separate_first_join;  // m
+  std::optional<double> hand_delay;           // lab s; none: no emulated operator
   std::optional<sim::SimParams> physics;  // the table's own; the lab's sim_params when empty
   CubeScatter scatter;
   TrueField field;
@@ -166,6 +171,10 @@ struct ExecutorSettings {
   int max_local_replans = 20;
   /// A long walk is checked at least this often (lab s).
   double check_every = 8.0;
+  /// When the planner cannot start because structures are in no assembly of the goal, wait
+  /// this long (lab s) for a hand to pull apart the cubes asked for on MMC_SEPARATE; 0: the
+  /// goal fails at once.
+  double separation_wait = 300.0;
 };
 
 struct Supervision {

@@ -10,6 +10,7 @@
 #include <mmc/goal_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/lab_clock_t.hpp>
+#include <mmc/separation_request_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 #include <nlohmann/json.hpp>
 
@@ -62,6 +63,16 @@ field_cmd_t field_command(const FieldState& field, double magnitude, lcm_bridge:
   return m;
 }
 
+separation_request_t separation_request(const std::string& goal, const std::vector<int>& cubes, lcm_bridge::Stamp stamp) {
+  separation_request_t m;
+  m.utime = stamp.utime;
+  m.seq = stamp.seq;
+  m.goal = goal;
+  m.cubes.assign(cubes.begin(), cubes.end());
+  m.num_cubes = static_cast<std::int32_t>(m.cubes.size());
+  return m;
+}
+
 // Why the daemon stopped.
 struct Ending {
   int signal = 0;
@@ -84,9 +95,9 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
         << " before the end\n";
   }
   std::snprintf(line, sizeof line,
-                "  plans %d (replans after departures: %d), joins planned again after a drift: %d, executed plan cost "
-                "%.1f rad\n",
-                r.plans, r.replans, r.local_replans, r.executed_cost);
+                "  plans %d (replans after departures: %d), joins planned again after a drift: %d, structures "
+                "pulled apart by hand: %d, executed plan cost %.1f rad\n",
+                r.plans, r.replans, r.local_replans, r.separations, r.executed_cost);
   out << line;
   if (r.finished) {
     std::snprintf(line, sizeof line, "  goal time %.1f s wall, %.1f s lab time (time scale %g)\n", r.wall_time_s,
@@ -112,6 +123,7 @@ nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wal
           {"plans", r.plans},
           {"replans", r.replans},
           {"local_replans", r.local_replans},
+          {"separations", r.separations},
           {"stale_plans", r.stale_plans},
           {"executed_cost", r.executed_cost},
           {"goal_wall_time_s", r.wall_time_s},
@@ -181,6 +193,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   Ending ending;
   node::Sequence field_seq;
   node::Sequence plan_seq;
+  node::Sequence separate_seq;
   loop.every(1.0 / lab.executor.command_rate, [&] {
     if (const std::optional<FieldState> field = executor.tick()) {
       field_cmd_t m = field_command(*field, lab.executor.field_magnitude, {node::now_utime(), field_seq.next()});
@@ -191,6 +204,11 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
     for (const PlanReport& report : executor.take_plans()) {
       const plan_t m = to_lcm(report, {node::now_utime(), plan_seq.next()});
       lcm.publish("MMC_PLAN", &m);
+    }
+    for (const std::vector<int>& cubes : executor.take_separation_requests()) {
+      separation_request_t m = separation_request(executor.result().goal, cubes, {node::now_utime(), separate_seq.next()});
+      lcm_bridge::sign(m, key.key());
+      lcm.publish("MMC_SEPARATE", &m);
     }
     if (options.exit_when_done && executor.result().finished) loop.request_stop();
   });

@@ -28,6 +28,12 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
   return text;
 }
 
+std::string cube_list(const std::vector<int>& cubes) {
+  std::string list;
+  for (const int c : cubes) list += (list.empty() ? "" : " ") + std::to_string(c);
+  return list;
+}
+
 // A segment's motions cut before every rotation, and before a walk once the chunk has run for
 // `check_every` lab seconds: each chunk is one realignment and (part of) the walk after it.
 std::vector<std::vector<Motion>> chunks_of(const std::vector<Motion>& motions, const TrajectoryOptions& options,
@@ -73,7 +79,7 @@ PlanExecutor::~PlanExecutor() {
 void PlanExecutor::enter(Phase phase) {
   phase_ = phase;
   phase_wall_ = lab::LabClock::wall_seconds();
-  if (phase == Phase::kSettling || phase == Phase::kWaitingForCubes) watch_.restart();
+  if (phase == Phase::kSettling || phase == Phase::kWaitingForCubes || phase == Phase::kAwaitingHand) watch_.restart();
 }
 
 void PlanExecutor::set_goal(Goal goal) {
@@ -111,7 +117,7 @@ void PlanExecutor::on_state(const workspace_state_t& message) {
   const TrackedState state = tracked_state(message, lab_.cube_types().size());
   latest_shapes_ = state.shapes;
   if (state.complete) latest_ = state;
-  if (phase_ != Phase::kWaitingForCubes && phase_ != Phase::kSettling) return;
+  if (phase_ != Phase::kWaitingForCubes && phase_ != Phase::kSettling && phase_ != Phase::kAwaitingHand) return;
   if (watch_.add(state)) on_stable(state);
 }
 
@@ -130,6 +136,14 @@ void PlanExecutor::on_stable(const TrackedState& state) {
   if (state.shapes.contains(goal_->target.shape)) {
     finish(true, "", state.shapes);
     return;
+  }
+  if (phase_ == Phase::kAwaitingHand) {
+    if (state.shapes == hand_shapes_) {
+      watch_.restart();  // still as they were: keep waiting
+      return;
+    }
+    log_ << "mmcd: the structures changed to " << state.shapes.to_string() << ": planning again" << std::endl;
+    checking_ = false;
   }
   if (!checking_) {
     start_planning(state);
@@ -278,9 +292,12 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
        << " steps, n_local " << plan.n_local << (plan.robust ? "" : ", not robust") << std::endl;
   const bool success = plan.success;
   const std::string failure = plan.failure;
+  std::vector<int> to_separate = plan.to_separate;
   segments_ = std::move(planned.segments);
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
-  if (!success) {
+  if (!success && !to_separate.empty() && lab_.executor.separation_wait > 0.0) {
+    ask_for_hand(std::move(to_separate), failure);
+  } else if (!success) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
   } else if (segments_.empty()) {
     replan("the planner sees the target assembled, the vision does not", nullptr);
@@ -414,6 +431,19 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
   enter(Phase::kDone);
 }
 
+void PlanExecutor::ask_for_hand(std::vector<int> cubes, const std::string& why) {
+  ++result_.separations;
+  hand_cubes_ = cubes;
+  hand_shapes_ = shapes_of(find_structures(planned_from_, lab_.sim_params.connection));
+  hand_why_ = why;
+  hand_lab_ = clock_.now();
+  log_ << "mmcd: " << why << " (" << hand_shapes_.to_string() << "): no field motion parts bonded cubes; "
+       << "asking for cubes " << cube_list(cubes) << " to be pulled apart by hand, on MMC_SEPARATE"
+       << format(" (waiting up to %.0f s lab time)", lab_.executor.separation_wait) << std::endl;
+  separation_requests_.push_back(std::move(cubes));
+  enter(Phase::kAwaitingHand);
+}
+
 std::optional<FieldState> PlanExecutor::tick() {
   const double wall = lab::LabClock::wall_seconds();
   const auto ready = [](const auto& future) {
@@ -451,6 +481,14 @@ std::optional<FieldState> PlanExecutor::tick() {
       enter(Phase::kSettling);
       break;
     }
+    case Phase::kAwaitingHand:
+      if (clock_.now() - hand_lab_ > lab_.executor.separation_wait) {
+        finish(false,
+               "the planner failed: " + hand_why_ +
+                   format("; the cubes asked for were not pulled apart within %.0f s lab time", lab_.executor.separation_wait),
+               latest_shapes_);
+      }
+      break;
     case Phase::kIdle:
     case Phase::kDone:
       break;
@@ -471,6 +509,9 @@ std::string PlanExecutor::status() const {
     case Phase::kExecuting:
       return "executing " + segments_[segment_].label +
              format(" (%.0f of %.0f s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());
+    case Phase::kAwaitingHand:
+      return "waiting for cubes " + cube_list(hand_cubes_) + " to be pulled apart by hand" +
+             format(" (%.0f of %.0f s lab time)", clock_.now() - hand_lab_, lab_.executor.separation_wait);
     case Phase::kDone: return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
   }
   return "";

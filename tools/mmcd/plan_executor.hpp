@@ -20,6 +20,12 @@
 //                                                model had them —, otherwise the join planned
 //                                                again from the tracked state (a local replan)
 //
+// A state the planner cannot start from — structures in no assembly of the target, which no
+// field motion parts — is not the end of the goal: the executor asks for the cubes named by the
+// planner to be pulled apart by hand (take_separation_requests, published on MMC_SEPARATE),
+// holds the field, and plans again once the vision sees other stable structures, for at most
+// executor.separation_wait lab seconds (0: the goal fails at once).
+//
 // A plan's segments are its settling wait (if any) and then its steps, one local plan each; a
 // chunk of a step ends before each of its rotations (and before a walk once it has run for
 // executor.check_every lab seconds), so every chunk is one realignment and the walk after it
@@ -74,6 +80,7 @@ struct GoalResult {
   int replans = 0;            // global plans after departures
   int local_replans = 0;      // joins planned again from the tracked state
   int stale_plans = 0;        // plans dropped because the table moved while they were made
+  int separations = 0;        // times cubes were asked to be pulled apart by hand
   double executed_cost = 0.0;  // rad: the motions streamed to the end
   double wall_time_s = 0.0;   // from the goal to its end
   double lab_time_s = 0.0;
@@ -104,13 +111,15 @@ class PlanExecutor {
   std::optional<FieldState> tick();
   /// Plans finished since the last call.
   std::vector<PlanReport> take_plans() { return std::exchange(finished_plans_, {}); }
+  /// Cubes to be pulled apart by hand, asked for since the last call (for MMC_SEPARATE).
+  std::vector<std::vector<int>> take_separation_requests() { return std::exchange(separation_requests_, {}); }
 
   const GoalResult& result() const { return result_; }
   /// One line: what the executor is doing.
   std::string status() const;
 
  private:
-  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kCheckingJoin, kExecuting, kDone };
+  enum class Phase { kWaitingForCubes, kIdle, kSettling, kPlanning, kCheckingJoin, kExecuting, kAwaitingHand, kDone };
   struct Chunk {
     std::vector<Motion> motions;
     Configuration predicted;  // the model's state after the chunk
@@ -150,6 +159,8 @@ class PlanExecutor {
   /// Counts a departure; plans again from `stable`, or from the next stable state.
   void replan(const std::string& why, const TrackedState* stable);
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
+  /// Asks for `cubes` to be pulled apart, since the planner could not start (`why`).
+  void ask_for_hand(std::vector<int> cubes, const std::string& why);
   /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
   std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
   /// The segments of a successful plan made from `from`, with the model's predictions.
@@ -189,6 +200,11 @@ class PlanExecutor {
   FieldTrajectory trajectory_;
   double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
+  std::vector<std::vector<int>> separation_requests_;
+  std::vector<int> hand_cubes_;    // the cubes asked to be pulled apart last
+  PolyominoMultiset hand_shapes_;  // the structures when they were
+  std::string hand_why_;           // why the planner could not start then
+  double hand_lab_ = 0.0;          // lab time of the request
   GoalResult result_;
 };
 

@@ -227,8 +227,8 @@ std::string open_loop_table(const SuiteView& view) {
 }
 
 // Hardware in the loop: per profile and size, the runs the true table says assembled, with
-// their Wilson 95 % interval, lab and wall time, plans, replans and local replans; and why the
-// others failed.
+// their Wilson 95 % interval — all of them, and those no hand helped —, lab and wall time, plans,
+// replans, local replans and separations by hand; and why the others failed.
 std::string hil_section(const std::vector<hil::HilRecord>& records) {
   std::map<std::pair<std::string, int>, std::vector<const hil::HilRecord*>> groups;
   std::map<std::string, std::size_t> failures;
@@ -239,15 +239,18 @@ std::string hil_section(const std::vector<hil::HilRecord>& records) {
   std::string md = "\n## Hardware in the loop\n\nClosed-loop runs of mmcd on simulated tables (lab profiles), each judged "
                    "by the simulator's truth (MMC_SIM_TRUTH at the end of the run). Times are medians over all runs of "
                    "a row; plans, replans (after departures) and local replans (joins planned again after a drift) "
-                   "are means.\n\n" +
-                   header({"profile", "n", "runs", "assembled % [95 % CI]", "lab time median (s)", "wall time median (s)",
-                           "plans mean", "replans mean", "local replans mean"});
+                   "are means. Unaided: assembled with no structure pulled apart by the table's emulated hand.\n\n" +
+                   header({"profile", "n", "runs", "assembled % [95 % CI]", "unaided % [95 % CI]", "lab time median (s)",
+                           "wall time median (s)", "plans mean", "replans mean", "local replans mean",
+                           "separations mean"});
   for (const auto& [key, runs] : groups) {
-    std::size_t assembled = 0;
+    std::size_t assembled = 0, unaided = 0;
     std::vector<double> lab, wall;
-    double plans = 0.0, replans = 0.0, local = 0.0;
+    double plans = 0.0, replans = 0.0, local = 0.0, separations = 0.0;
     for (const hil::HilRecord* r : runs) {
       assembled += r->assembled;
+      unaided += r->assembled && r->separations == 0;
+      separations += r->separations;
       lab.push_back(r->lab_time_s);
       wall.push_back(r->wall_time_s);
       plans += r->plans;
@@ -255,12 +258,14 @@ std::string hil_section(const std::vector<hil::HilRecord>& records) {
       local += r->local_replans;
     }
     const double n = static_cast<double>(runs.size());
-    const auto [low, high] = wilson_interval(assembled, runs.size());
-    md += row({key.first, std::to_string(key.second), std::to_string(runs.size()),
-               percent_text(100.0 * static_cast<double>(assembled) / n) + " [" + percent_text(100.0 * low) + ", " +
-                   percent_text(100.0 * high) + "]",
+    const auto share = [&](std::size_t k) {
+      const auto [low, high] = wilson_interval(k, runs.size());
+      return percent_text(100.0 * static_cast<double>(k) / n) + " [" + percent_text(100.0 * low) + ", " +
+             percent_text(100.0 * high) + "]";
+    };
+    md += row({key.first, std::to_string(key.second), std::to_string(runs.size()), share(assembled), share(unaided),
                value_text(quantile(lab, 0.5)), value_text(quantile(wall, 0.5)), value_text(plans / n),
-               value_text(replans / n), value_text(local / n)});
+               value_text(replans / n), value_text(local / n), value_text(separations / n)});
   }
   if (failures.empty()) return md + "\nEvery run assembled.\n";
   md += "\n" + header({"why a run failed", "runs"}, 1);

@@ -9,6 +9,7 @@
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/lab_clock_t.hpp>
+#include <mmc/separation_request_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 
 #include "core/error.hpp"
@@ -94,6 +95,41 @@ class FieldFollower {
   std::int64_t ignored_ = 0;
 };
 
+// The emulated operator: carries out MMC_SEPARATE requests `delay` lab seconds after they
+// arrive, in order.
+class Hand {
+ public:
+  Hand(double delay, SimulatedTable& table) : delay_(delay), table_(table) {}
+
+  /// Throws std::invalid_argument (a counted rejection) when the request names no cube of the lab.
+  void on_request(const separation_request_t& m) {
+    const auto n = static_cast<std::int32_t>(table_.snapshot().cubes.size());
+    std::vector<int> cubes;
+    for (const std::int32_t c : m.cubes) {
+      if (c < 0 || c >= n) throw std::invalid_argument("separation request names cube " + std::to_string(c) + " of " + std::to_string(n));
+      cubes.push_back(c);
+    }
+    if (cubes.empty()) throw std::invalid_argument("separation request names no cube");
+    pending_.push_back({table_.time() + delay_, std::move(cubes)});
+  }
+  /// Does what is due by the table's time.
+  void act() {
+    while (!pending_.empty() && pending_.front().due <= table_.time()) {
+      table_.pull_apart(pending_.front().cubes);
+      pending_.erase(pending_.begin());
+    }
+  }
+
+ private:
+  struct Request {
+    double due;
+    std::vector<int> cubes;
+  };
+  double delay_;
+  SimulatedTable& table_;
+  std::vector<Request> pending_;
+};
+
 }  // namespace
 
 int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::ostream& log) {
@@ -133,6 +169,18 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
         &rejections);
   }
 
+  std::optional<Hand> hand;
+  std::optional<lcm_bridge::Subscription<separation_request_t>> separation_requests;
+  std::optional<lcm_bridge::MessageVerifier> hand_verifier;  // its own replay window
+  if (config.hand_delay) {
+    if (options.auth_key) hand_verifier.emplace(*options.auth_key);
+    hand.emplace(*config.hand_delay, table);
+    separation_requests.emplace(
+        lcm, "MMC_SEPARATE",
+        lcm_bridge::authenticated<separation_request_t>(hand_verifier, [&](const separation_request_t& m) { hand->on_request(m); }),
+        &rejections);
+  }
+
   const std::int64_t start_utime = node::now_utime();
   const auto utime_at = [&](double lab_time) { return start_utime + std::llround(lab_time * 1e6); };
   lab::LabClock clock(lab.time_scale);
@@ -157,6 +205,7 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
       table.advance_to(std::min(target, follower.next_due().value_or(target)), on_step);
     } while (table.time() < target);
     follower.play();
+    if (hand) hand->act();
     lab_clock_t tick;
     tick.utime = node::now_utime();
     tick.seq = clock_seq.next();
@@ -189,10 +238,11 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   char summary[256];
   std::snprintf(summary, sizeof summary,
                 "sim-node: %.1f s simulated (%lld steps), %lld field updates applied, %lld ignored (too weak), "
-                "%lld camera frames (%lld states skipped), %s\n",
+                "%lld camera frames (%lld states skipped), %d pulled apart by hand, %s\n",
                 table.time(), static_cast<long long>(table.steps()), static_cast<long long>(follower.applied()),
                 static_cast<long long>(follower.ignored()), static_cast<long long>(camera.frames_published()),
-                static_cast<long long>(camera.states_skipped()), shapes_of(table.structures()).to_string().c_str());
+                static_cast<long long>(camera.states_skipped()), table.hand_separations(),
+                shapes_of(table.structures()).to_string().c_str());
   log << summary << std::flush;
   return 0;
 }

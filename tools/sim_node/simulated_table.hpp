@@ -45,10 +45,19 @@ class SimulatedTable {
   std::vector<Structure> structures() const { return sim_.structures(); }
   /// Whether the disturbance has happened.
   bool disturbed() const { return disturbed_; }
+  /// An operator's hand puts each of `cubes` (valid indices) down alone, at rest with its
+  /// heading: at the free spot nearest to it (no other cube within magnet reach plus a cube
+  /// radius, clear of the walls), or failing one where the nearest other cube is farthest.
+  /// Bonds of those cubes are gone.
+  void pull_apart(const std::vector<int>& cubes);
+  /// Times pull_apart was done.
+  int hand_separations() const { return hand_separations_; }
 
  private:
   void step();
   void separate(const Connection& joined, double distance);
+  // Continues from `moved` in a fresh world (its velocities zeroed), keeping the table's time.
+  void reload(Configuration moved);
 
   sim::SimParams params_;
   sim::Simulator sim_;
@@ -57,6 +66,7 @@ class SimulatedTable {
   double time_offset_ = 0.0;  // simulated time of the worlds before the last reload
   std::int64_t steps_ = 0;
   bool disturbed_ = false;
+  int hand_separations_ = 0;
 };
 
 }  // namespace mmc::sim_node

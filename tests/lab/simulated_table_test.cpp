@@ -1,0 +1,55 @@
+// The simulated table's emulated hand: the cubes it is asked to pull apart end alone, out of
+// magnet reach of every other cube and inside the walls, and stay apart.
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/structures.hpp"
+#include "sim/sim_params.hpp"
+#include "tools/sim_node/simulated_table.hpp"
+
+namespace mmc::sim_node {
+namespace {
+
+TEST(SimulatedTable, TheHandPutsEachNamedCubeDownAloneAndTheTableGoesOn) {
+  constexpr double r = 0.001;
+  Configuration start;
+  start.workspace = {0.03, 0.03};
+  start.cube_radius = r;
+  // An L of three (cubes 0-2) and a lone cube (3) within magnet reach of nothing.
+  start.cubes = {{CubeType::kRed, {{0.010, 0.010}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.012, 0.010}, 0.0}, std::nullopt},
+                 {CubeType::kRed, {{0.012, 0.012}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.025, 0.025}, 0.0}, std::nullopt}};
+  const sim::SimParams params;
+  std::ostringstream log;
+  SimulatedTable table(start, params, {}, log);
+  table.advance_to(0.5);
+  ASSERT_EQ(table.structures().size(), 2u);
+
+  const Configuration before = table.snapshot();
+  table.pull_apart({1, 2});
+  EXPECT_EQ(table.hand_separations(), 1);
+  EXPECT_NEAR(table.time(), 0.5, params.time_step);  // the table's time goes on across the reload
+  const Configuration after = table.snapshot();
+  const double reach = params.magnet.critical_distance * r;
+  for (const int moved : {1, 2}) {
+    const Vec2 p = after.cubes[static_cast<std::size_t>(moved)].pose.position;
+    for (std::size_t other = 0; other < after.cubes.size(); ++other) {
+      if (static_cast<int>(other) == moved) continue;
+      EXPECT_GT((after.cubes[other].pose.position - p).norm(), reach) << "cube " << moved << " and " << other;
+    }
+    EXPECT_GE(p.x(), 2 * r);
+    EXPECT_LE(p.x(), start.workspace.width - 2 * r);
+    EXPECT_GE(p.y(), 2 * r);
+    EXPECT_LE(p.y(), start.workspace.height - 2 * r);
+  }
+  for (const std::size_t kept : {0u, 3u}) EXPECT_EQ(after.cubes[kept].pose, before.cubes[kept].pose);  // not named
+  table.advance_to(3.0);
+  EXPECT_EQ(table.structures().size(), 4u);  // four lone cubes, and they stay so
+  EXPECT_NE(log.str().find("pulled 2 cubes apart"), std::string::npos) << log.str();
+}
+
+}  // namespace
+}  // namespace mmc::sim_node
