@@ -242,6 +242,47 @@ TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
   if (run.exit_code != kKept) print_file(log);
 }
 
+enum CoilRestart { kCoilOk = 0, kCoilNoLcm = 10, kNoCoilDriver = 11, kCoilNotRestarted = 12, kCoilBadExit = 13, kCoilTruthWithout = 14 };
+
+// The coil driver killed while a plan runs (the coils' own watchdog drops the currents) is
+// restarted, and the goal is still assembled, as the true table shows: whatever the table did
+// meanwhile is planned again from, or pulled apart by hand.
+TEST(Mmcd, ACoilDriverKilledMidPlanIsRestartedAndTheGoalIsStillAssembled) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 4}, {"allow_contacts", false}};
+  o.hand = {{"delay", 2.0}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    if (!seen.lcm.good()) return static_cast<int>(kCoilNoLcm);
+    lcm_bridge::Inbox<heartbeat_t> beats(seen.lcm, "MMC_HEARTBEAT");
+    testing::ChildProcess mmcd(daemon_argv(lab, "--exit-when-done"), logged_to(log));
+    const auto driver_pid = [&]() -> std::optional<int> {
+      for (auto it = beats.messages().rbegin(); it != beats.messages().rend(); ++it) {
+        if (it->node == "coil-driver") return it->pid;
+      }
+      return std::nullopt;
+    };
+    // Once a plan is out and the coils carry its field, the coil driver dies without a word.
+    const auto executing = [&] { return !seen.plans.empty() && seen.plans.messages().front().success && driver_pid(); };
+    if (seen.follow(mmcd, 120.0, executing) || !executing()) return static_cast<int>(kNoCoilDriver);
+    const int first = *driver_pid();
+    kill(first, SIGKILL);
+    if (seen.follow(mmcd, 60.0, [&] { return driver_pid() && *driver_pid() != first; })) return static_cast<int>(kCoilBadExit);
+    if (driver_pid() == first) return static_cast<int>(kCoilNotRestarted);
+    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kCoilBadExit);
+    const Polyomino target = read_target_file(kDomino).shape;
+    if (seen.truth.empty() || !holds(seen.truth.messages().back().state, target)) return static_cast<int>(kCoilTruthWithout);
+    return static_cast<int>(kCoilOk);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, kCoilOk) << "10 no LCM, 11 no plan or coil driver, 12 not restarted, 13 bad exit, "
+                                       "14 the true table does not hold the domino";
+  if (run.exit_code != kCoilOk) print_file(log);
+}
+
 enum GoalRun { kGoalTaken = 0, kGoalNoLcm = 10, kNotReady = 11, kGoalNotSent = 12, kStrangerTaken = 13, kNoPlan2 = 14 };
 
 // With a lab key, `mmc goal` (tools/mmc/goal_command.cpp) sets mmcd's goal; the same goal signed
