@@ -242,6 +242,40 @@ TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
   if (run.exit_code != kKept) print_file(log);
 }
 
+// A plan that runs out of time is made again with each other strategy before the goal fails:
+// nine cubes cannot be planned in 0.1 s, so the log shows all three strategies tried, in order.
+TEST(Mmcd, APlanOutOfTimeIsMadeAgainWithTheOtherStrategies) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  const Target target = read_target_file(std::string(MMC_SOURCE_DIR) + "/tools/examples/targets/checker_3x3.json");
+  o.cubes.clear();
+  for (const Cell& c : target.shape.cells()) o.cubes.push_back(c.type);
+  o.planner = {{"timeout", 0.1}, {"strategy", "min-dist"}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto log = dir.path() / "mmcd.log";
+  const auto run = testing::run_in_private_network([&] {
+    testing::ChildProcess mmcd({MMC_MMCD, "--config", lab.string(), "--goal",
+                                std::string(MMC_SOURCE_DIR) + "/tools/examples/targets/checker_3x3.json", "--timeout",
+                                "150", "--exit-when-done"},
+                               logged_to(log));
+    return mmcd.stop(0, 180.0);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  EXPECT_EQ(run.exit_code, 1);  // the goal failed
+  std::ifstream in(log);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  const std::size_t first = text.find("plan 1: failure: time limit");
+  const std::size_t second = text.find("plan 2: planning from state", first == std::string::npos ? 0 : first);
+  const std::size_t third = text.find("plan 3: planning from state", second == std::string::npos ? 0 : second);
+  ASSERT_NE(first, std::string::npos) << text;
+  ASSERT_NE(second, std::string::npos) << text;
+  ASSERT_NE(third, std::string::npos) << text;
+  EXPECT_NE(text.find("strategy grow-largest", second), std::string::npos);
+  EXPECT_NE(text.find("strategy grow-smallest", third), std::string::npos);
+  EXPECT_NE(text.find("goal \"3x3 checkerboard\" failed: the planner failed: time limit"), std::string::npos);
+  EXPECT_EQ(text.find("plan 4:"), std::string::npos);
+}
+
 enum CoilRestart { kCoilOk = 0, kCoilNoLcm = 10, kNoCoilDriver = 11, kCoilNotRestarted = 12, kCoilBadExit = 13, kCoilTruthWithout = 14 };
 
 // The coil driver killed while a plan runs (the coils' own watchdog drops the currents) is

@@ -44,6 +44,7 @@ std::filesystem::path write_test_lab(const std::filesystem::path& dir, const Tes
   if (!o.disturbance.is_null()) table["disturbance"] = o.disturbance;
   if (!o.hand.is_null()) table["hand"] = o.hand;
   for (const auto& [key, value] : o.executor.items()) lab["executor"][key] = value;
+  for (const auto& [key, value] : o.planner.items()) lab["planner"][key] = value;
   write(dir / "lab.json", lab);
   return dir / "lab.json";
 }

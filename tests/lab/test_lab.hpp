@@ -24,6 +24,7 @@ struct TestLabOptions {
   nlohmann::json disturbance;  // null for none
   nlohmann::json hand;         // the table's "hand"; null: the example lab's
   nlohmann::json executor = nlohmann::json::object();
+  nlohmann::json planner = nlohmann::json::object();  // keys over the example lab's
 };
 
 /// Writes lab.json, vision.json, tags.json and (with a backend) coils.json into `dir`; returns

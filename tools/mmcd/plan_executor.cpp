@@ -28,6 +28,18 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
   return text;
 }
 
+constexpr int kStrategies = 3;
+
+// The goal's strategy first, then the others in enum order.
+planner::Strategy strategy_for(planner::Strategy goal, int attempt) {
+  if (attempt == 0) return goal;
+  int k = 0;
+  for (const planner::Strategy s : {planner::Strategy::kMinDist, planner::Strategy::kGrowLargest, planner::Strategy::kGrowSmallest}) {
+    if (s != goal && ++k == attempt) return s;
+  }
+  return goal;
+}
+
 std::string cube_list(const std::vector<int>& cubes) {
   std::string list;
   for (const int c : cubes) list += (list.empty() ? "" : " ") + std::to_string(c);
@@ -210,12 +222,14 @@ double PlanExecutor::drift(const TrackedState& state, const Segment& segment, co
   return worst;
 }
 
-void PlanExecutor::start_planning(const TrackedState& state) {
+void PlanExecutor::start_planning(const TrackedState& state, int attempt) {
   Configuration start = state.config;
   start.field = {hold_->azimuth, Elevation::kNeutral};
   for (CubeState& c : start.cubes) c.velocity.reset();  // at rest: vision velocities are noise here
   planner::GlobalPlannerOptions options;
-  options.strategy = goal_->planner.strategy;
+  options.strategy = strategy_for(goal_->planner.strategy, attempt);
+  planning_state_ = state;
+  planning_attempt_ = attempt;
   options.timeout_s = goal_->planner.timeout_s;
   options.jobs = goal_->planner.jobs;
   options.local = goal_->planner.local;
@@ -234,7 +248,7 @@ void PlanExecutor::start_planning(const TrackedState& state) {
   });
   ++result_.plans;
   log_ << "mmcd: plan " << result_.plans << ": planning from state " << state.seq << " (" << state.shapes.to_string()
-       << ")" << std::endl;
+       << ")" << (attempt > 0 ? ", strategy " + std::string(planner::to_string(options.strategy)) : "") << std::endl;
   enter(Phase::kPlanning);
 }
 
@@ -293,9 +307,13 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
   const bool success = plan.success;
   const std::string failure = plan.failure;
   std::vector<int> to_separate = plan.to_separate;
+  const bool timed_out = plan.timed_out;
   segments_ = std::move(planned.segments);
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
-  if (!success && !to_separate.empty() && lab_.executor.separation_wait > 0.0) {
+  if (!success && timed_out && planning_attempt_ + 1 < kStrategies) {
+    const TrackedState again = *planning_state_;
+    start_planning(again, planning_attempt_ + 1);
+  } else if (!success && !to_separate.empty() && lab_.executor.separation_wait > 0.0) {
     ask_for_hand(std::move(to_separate), failure);
   } else if (!success) {
     finish(false, "the planner failed: " + failure, latest_shapes_);

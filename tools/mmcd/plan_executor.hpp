@@ -20,6 +20,10 @@
 //                                                model had them —, otherwise the join planned
 //                                                again from the tracked state (a local replan)
 //
+// A plan that runs out of time is made again from the same state with each other strategy in
+// turn before the goal fails: strategies find different plans, and a hard start for one is
+// often easy for another.
+//
 // A state the planner cannot start from — structures in no assembly of the target, which no
 // field motion parts — is not the end of the goal: the executor asks for the cubes named by the
 // planner to be pulled apart by hand (take_separation_requests, published on MMC_SEPARATE),
@@ -146,7 +150,9 @@ class PlanExecutor {
   void begin_goal();
   void on_stable(const TrackedState& state);
   void check_chunk(const TrackedState& state);
-  void start_planning(const TrackedState& state);
+  /// Plans the goal from `state` on a worker thread: with the goal's strategy, or on a retry
+  /// after a plan that ran out of time, the `attempt`-th of the others (in enum order).
+  void start_planning(const TrackedState& state, int attempt = 0);
   void take_plan(PlannedGoal planned);
   /// Checks the rest of the current join (`rest`, empty when it must be planned again) from
   /// `state` on a worker thread; `why` says why the rest was dropped, when it was.
@@ -187,6 +193,8 @@ class PlanExecutor {
   std::future<CheckedJoin> join_check_;
   std::stop_source planning_stop_;  // asks the plan being computed to stop
   std::int64_t planning_from_ = -1;
+  std::optional<TrackedState> planning_state_;  // the state the plan in flight is made from
+  int planning_attempt_ = 0;                     // its strategy: see start_planning
   Configuration planned_from_;   // the state the plan in flight was made for
   bool planning_stale_ = false;  // the goal changed while planning
   std::vector<Segment> segments_;
