@@ -215,6 +215,7 @@ class GlobalSearch {
     result_.planning_cpu_s = thread_cpu_seconds() - cpu_start_ + other_threads_cpu_;
     result_.success = failure.empty();
     result_.timed_out = failure == kTimeLimit;
+    result_.exhausted = failure == kNothingLeft;
     result_.failure = std::move(failure);
     result_.planning_time_s = std::chrono::duration<double>(Clock::now() - began_).count();
     return std::move(result_);

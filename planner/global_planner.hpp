@@ -86,7 +86,8 @@ struct PlanStep {
 struct GlobalPlan {
   bool success = false;
   std::string failure;          // empty on success
-  bool timed_out = false;       // failed at the time limit (another strategy may still succeed)
+  bool timed_out = false;       // failed at the time limit...
+  bool exhausted = false;       // ...or with no option left: another strategy may still succeed
   bool robust = true;           // every local plan passed the robustness check (when there was one)
   double planning_time_s = 0.0;  // wall clock
   double planning_cpu_s = 0.0;   // CPU over every thread that worked on the plan

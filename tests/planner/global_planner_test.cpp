@@ -134,6 +134,22 @@ TEST(GlobalPlanner, NamesTheStructuresAHandMustPullApart) {
   EXPECT_TRUE(plan_global(two(shape_from_rows({"R", "B"}), shape_from_rows({"B", "R"})), target).to_separate.empty());
 }
 
+TEST(GlobalPlanner, SaysWhenEveryOptionWasTried) {
+  // A movement budget no walk fits in: every option fails, none moves the workspace on.
+  const Polyomino target = shape_from_rows({"R", "B"});
+  Configuration start = empty_workspace(40, 40, kR);
+  start.cubes = {{CubeType::kRed, {{10 * kR, 10 * kR}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{30 * kR, 30 * kR}, 0.0}, std::nullopt}};
+  GlobalPlannerOptions options;
+  options.local.budget_factor = 1e-3;
+  const GlobalPlan plan = plan_global(start, target, options);
+  EXPECT_FALSE(plan.success);
+  EXPECT_EQ(plan.failure, "no connection option left to try");
+  EXPECT_TRUE(plan.exhausted);
+  EXPECT_FALSE(plan.timed_out);
+  EXPECT_TRUE(plan.to_separate.empty());
+}
+
 TEST(GlobalPlanner, HonoursTheTimeLimit) {
   // Twelve cubes take far longer than 50 ms to assemble.
   const Polyomino target = random_target(12, 6, 5);
@@ -142,6 +158,8 @@ TEST(GlobalPlanner, HonoursTheTimeLimit) {
   const GlobalPlan plan = plan_global(scattered(target, 5), target, options);
   EXPECT_FALSE(plan.success);
   EXPECT_EQ(plan.failure, "time limit");
+  EXPECT_TRUE(plan.timed_out);
+  EXPECT_FALSE(plan.exhausted);
   // A local plan in flight stops at the deadline too; allow one simulator motion of slack.
   EXPECT_LT(plan.planning_time_s, options.timeout_s + 0.5);
 }

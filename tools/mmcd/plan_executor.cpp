@@ -307,10 +307,10 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
   const bool success = plan.success;
   const std::string failure = plan.failure;
   std::vector<int> to_separate = plan.to_separate;
-  const bool timed_out = plan.timed_out;
+  const bool retry = plan.timed_out || plan.exhausted;
   segments_ = std::move(planned.segments);
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
-  if (!success && timed_out && planning_attempt_ + 1 < kStrategies) {
+  if (!success && retry && planning_attempt_ + 1 < kStrategies) {
     const TrackedState again = *planning_state_;
     start_planning(again, planning_attempt_ + 1);
   } else if (!success && !to_separate.empty() && lab_.executor.separation_wait > 0.0) {

@@ -20,9 +20,9 @@
 //                                                model had them —, otherwise the join planned
 //                                                again from the tracked state (a local replan)
 //
-// A plan that runs out of time is made again from the same state with each other strategy in
-// turn before the goal fails: strategies find different plans, and a hard start for one is
-// often easy for another.
+// A plan that runs out of time or options is made again from the same state with each other
+// strategy in turn before the goal fails: strategies search in other orders, and a hard start
+// for one is often easy for another.
 //
 // A state the planner cannot start from — structures in no assembly of the target, which no
 // field motion parts — is not the end of the goal: the executor asks for the cubes named by the
@@ -151,7 +151,7 @@ class PlanExecutor {
   void on_stable(const TrackedState& state);
   void check_chunk(const TrackedState& state);
   /// Plans the goal from `state` on a worker thread: with the goal's strategy, or on a retry
-  /// after a plan that ran out of time, the `attempt`-th of the others (in enum order).
+  /// after a plan that ran out of time or options, the `attempt`-th of the others (in enum order).
   void start_planning(const TrackedState& state, int attempt = 0);
   void take_plan(PlannedGoal planned);
   /// Checks the rest of the current join (`rest`, empty when it must be planned again) from
