@@ -63,6 +63,11 @@ bool holds(const workspace_state_t& state, const Polyomino& target) {
   return lcm_bridge::shapes_from_lcm(state).contains(target);
 }
 
+// Whether the last truth the test saw holds the domino: how a run is judged.
+bool truth_holds_domino(const LabRun& seen) {
+  return !seen.truth.empty() && holds(seen.truth.messages().back().state, read_target_file(kDomino).shape);
+}
+
 void print_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::fprintf(stderr, "---- %s\n%s----\n", path.c_str(), std::string(std::istreambuf_iterator<char>(in), {}).c_str());
@@ -164,8 +169,7 @@ TEST(Mmcd, StructuresInNoAssemblyArePulledApartByHandAndTheGoalGoesOn) {
       return static_cast<int>(kNoOffGraphPlan);
     }
     if (!plans.back().success) return static_cast<int>(kNoLaterPlan);
-    const Polyomino target = read_target_file(kDomino).shape;
-    if (seen.truth.empty() || !holds(seen.truth.messages().back().state, target)) return static_cast<int>(kHandTruthWithout);
+    if (!truth_holds_domino(seen)) return static_cast<int>(kHandTruthWithout);
     return static_cast<int>(kHandOk);
   });
   MMC_REQUIRE_PRIVATE_NETWORK(run);
@@ -307,8 +311,7 @@ TEST(Mmcd, ACoilDriverKilledMidPlanIsRestartedAndTheGoalIsStillAssembled) {
     if (seen.follow(mmcd, 60.0, [&] { return driver_pid() && *driver_pid() != first; })) return static_cast<int>(kCoilBadExit);
     if (driver_pid() == first) return static_cast<int>(kCoilNotRestarted);
     if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kCoilBadExit);
-    const Polyomino target = read_target_file(kDomino).shape;
-    if (seen.truth.empty() || !holds(seen.truth.messages().back().state, target)) return static_cast<int>(kCoilTruthWithout);
+    if (!truth_holds_domino(seen)) return static_cast<int>(kCoilTruthWithout);
     return static_cast<int>(kCoilOk);
   });
   MMC_REQUIRE_PRIVATE_NETWORK(run);
