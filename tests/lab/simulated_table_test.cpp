@@ -51,5 +51,36 @@ TEST(SimulatedTable, TheHandPutsEachNamedCubeDownAloneAndTheTableGoesOn) {
   EXPECT_NE(log.str().find("pulled 2 cubes apart"), std::string::npos) << log.str();
 }
 
+TEST(SimulatedTable, TheHandMovesWholeStructuresApartWithTheirBondsKept) {
+  constexpr double r = 0.001;
+  Configuration start;
+  start.workspace = {0.03, 0.03};
+  start.cube_radius = r;
+  // Two R-over-B columns side by side, 1.5 cube widths apart: red beside red repels, so they
+  // stay two structures, but too close for a plan to bring either anywhere.
+  start.cubes = {{CubeType::kRed, {{0.012, 0.014}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.012, 0.012}, 0.0}, std::nullopt},
+                 {CubeType::kRed, {{0.015, 0.014}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.015, 0.012}, 0.0}, std::nullopt}};
+  const sim::SimParams params;
+  std::ostringstream log;
+  SimulatedTable table(start, params, {}, log);
+  table.advance_to(0.5);
+  const PolyominoMultiset shapes = shapes_of(table.structures());
+  ASSERT_EQ(table.structures().size(), 2u);
+
+  table.pull_apart({0, 1, 2, 3}, true);
+  table.advance_to(3.0);
+  EXPECT_EQ(shapes_of(table.structures()), shapes);  // the same two columns...
+  const Configuration after = table.snapshot();
+  const double reach = params.magnet.critical_distance * r;
+  for (const std::size_t a : {0u, 1u}) {
+    for (const std::size_t b : {2u, 3u}) {  // ...out of each other's reach
+      EXPECT_GT((after.cubes[a].pose.position - after.cubes[b].pose.position).norm(), reach) << a << " and " << b;
+    }
+  }
+  EXPECT_NE(log.str().find("moved 2 structures apart"), std::string::npos) << log.str();
+}
+
 }  // namespace
 }  // namespace mmc::sim_node

@@ -45,8 +45,9 @@
 //                          "illumination_direction", "supersampling"}}   (optional)
 //   "hand": {"delay": 10}           an emulated operator: MMC_SEPARATE requests (authenticated)
 //                                   are carried out this many lab seconds after they arrive,
-//                                   each named cube put down alone where no other is within
-//                                   magnet reach (optional: without it nobody answers them)
+//                                   each named cube (or structure, with `whole`) put down
+//                                   where no other is within magnet reach (optional: without
+//                                   it nobody answers them)
 //   "disturbance": {"separate_first_join": 0.008}  a test hook: when the first connection of
 //                                   the run forms, its higher-index cube is moved this far
 //                                   away from its partner — the world departs from the plan

@@ -63,12 +63,13 @@ field_cmd_t field_command(const FieldState& field, double magnitude, lcm_bridge:
   return m;
 }
 
-separation_request_t separation_request(const std::string& goal, const std::vector<int>& cubes, lcm_bridge::Stamp stamp) {
-  separation_request_t m;
+separation_request_t separation_request(const std::string& goal, const HandRequest& request, lcm_bridge::Stamp stamp) {
+  separation_request_t m{};
   m.utime = stamp.utime;
   m.seq = stamp.seq;
   m.goal = goal;
-  m.cubes.assign(cubes.begin(), cubes.end());
+  m.whole = request.whole;
+  m.cubes.assign(request.cubes.begin(), request.cubes.end());
   m.num_cubes = static_cast<std::int32_t>(m.cubes.size());
   return m;
 }
@@ -205,8 +206,8 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
       const plan_t m = to_lcm(report, {node::now_utime(), plan_seq.next()});
       lcm.publish("MMC_PLAN", &m);
     }
-    for (const std::vector<int>& cubes : executor.take_separation_requests()) {
-      separation_request_t m = separation_request(executor.result().goal, cubes, {node::now_utime(), separate_seq.next()});
+    for (const HandRequest& request : executor.take_hand_requests()) {
+      separation_request_t m = separation_request(executor.result().goal, request, {node::now_utime(), separate_seq.next()});
       lcm_bridge::sign(m, key.key());
       lcm.publish("MMC_SEPARATE", &m);
     }

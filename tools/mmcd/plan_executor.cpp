@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -150,11 +151,11 @@ void PlanExecutor::on_stable(const TrackedState& state) {
     return;
   }
   if (phase_ == Phase::kAwaitingHand) {
-    if (state.shapes == hand_shapes_) {
+    if (state.shapes == hand_shapes_ && max_displacement(state.config, hand_from_) < lab_.cube_radius()) {
       watch_.restart();  // still as they were: keep waiting
       return;
     }
-    log_ << "mmcd: the structures changed to " << state.shapes.to_string() << ": planning again" << std::endl;
+    log_ << "mmcd: the table changed (" << state.shapes.to_string() << "): planning again" << std::endl;
     checking_ = false;
   }
   if (!checking_) {
@@ -307,14 +308,22 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
   const bool success = plan.success;
   const std::string failure = plan.failure;
   std::vector<int> to_separate = plan.to_separate;
-  const bool retry = plan.timed_out || plan.exhausted;
+  const bool exhausted = plan.exhausted;
+  const bool retry = plan.timed_out || exhausted;
   segments_ = std::move(planned.segments);
   finished_plans_.push_back({std::move(plan), goal_->seq, planning_from_});
+  const bool hand = lab_.executor.separation_wait > 0.0;
+  if (success) moved_apart_ = false;
   if (!success && retry && planning_attempt_ + 1 < kStrategies) {
     const TrackedState again = *planning_state_;
     start_planning(again, planning_attempt_ + 1);
-  } else if (!success && !to_separate.empty() && lab_.executor.separation_wait > 0.0) {
-    ask_for_hand(std::move(to_separate), failure);
+  } else if (!success && !to_separate.empty() && hand) {
+    ask_for_hand({std::move(to_separate), false}, failure);
+  } else if (!success && exhausted && hand && !moved_apart_) {
+    moved_apart_ = true;
+    std::vector<int> all(planned_from_.cubes.size());
+    std::iota(all.begin(), all.end(), 0);
+    ask_for_hand({std::move(all), true}, failure + " with every strategy");
   } else if (!success) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
   } else if (segments_.empty()) {
@@ -449,16 +458,19 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
   enter(Phase::kDone);
 }
 
-void PlanExecutor::ask_for_hand(std::vector<int> cubes, const std::string& why) {
+void PlanExecutor::ask_for_hand(HandRequest request, const std::string& why) {
   ++result_.separations;
-  hand_cubes_ = cubes;
+  hand_from_ = planned_from_;
   hand_shapes_ = shapes_of(find_structures(planned_from_, lab_.sim_params.connection));
   hand_why_ = why;
   hand_lab_ = clock_.now();
-  log_ << "mmcd: " << why << " (" << hand_shapes_.to_string() << "): no field motion parts bonded cubes; "
-       << "asking for cubes " << cube_list(cubes) << " to be pulled apart by hand, on MMC_SEPARATE"
-       << format(" (waiting up to %.0f s lab time)", lab_.executor.separation_wait) << std::endl;
-  separation_requests_.push_back(std::move(cubes));
+  log_ << "mmcd: " << why << " (" << hand_shapes_.to_string() << "): "
+       << (request.whole ? "asking for the structures to be moved apart by hand, bonds kept"
+                         : "no field motion parts bonded cubes; asking for cubes " + cube_list(request.cubes) +
+                               " to be pulled apart by hand")
+       << ", on MMC_SEPARATE" << format(" (waiting up to %.0f s lab time)", lab_.executor.separation_wait) << std::endl;
+  hand_ = request;
+  hand_requests_.push_back(std::move(request));
   enter(Phase::kAwaitingHand);
 }
 
@@ -528,7 +540,8 @@ std::string PlanExecutor::status() const {
       return "executing " + segments_[segment_].label +
              format(" (%.0f of %.0f s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());
     case Phase::kAwaitingHand:
-      return "waiting for cubes " + cube_list(hand_cubes_) + " to be pulled apart by hand" +
+      return (hand_.whole ? "waiting for the structures to be moved apart by hand"
+                          : "waiting for cubes " + cube_list(hand_.cubes) + " to be pulled apart by hand") +
              format(" (%.0f of %.0f s lab time)", clock_.now() - hand_lab_, lab_.executor.separation_wait);
     case Phase::kDone: return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
   }

@@ -24,11 +24,13 @@
 // strategy in turn before the goal fails: strategies search in other orders, and a hard start
 // for one is often easy for another.
 //
-// A state the planner cannot start from — structures in no assembly of the target, which no
-// field motion parts — is not the end of the goal: the executor asks for the cubes named by the
-// planner to be pulled apart by hand (take_separation_requests, published on MMC_SEPARATE),
-// holds the field, and plans again once the vision sees other stable structures, for at most
-// executor.separation_wait lab seconds (0: the goal fails at once).
+// Nor is a state the planner cannot start from — structures in no assembly of the target, which
+// no field motion parts — the end of the goal: the executor asks for the cubes named by the
+// planner to be pulled apart by hand (take_hand_requests, published on MMC_SEPARATE); and when
+// every strategy ran out of options where the structures lie (too close to each other or to a
+// wall), for them to be moved apart whole, once per successful plan. It holds the field and
+// plans again once the vision sees the table changed, for at most executor.separation_wait lab
+// seconds (0: the goal fails at once).
 //
 // A plan's segments are its settling wait (if any) and then its steps, one local plan each; a
 // chunk of a step ends before each of its rotations (and before a walk once it has run for
@@ -74,6 +76,12 @@ struct PlanReport {
   std::int64_t state_seq = -1;  // the tracked state it was planned from
 };
 
+/// A hand asked for on the table (MMC_SEPARATE).
+struct HandRequest {
+  std::vector<int> cubes;  // ascending
+  bool whole = false;      // false: each cube put down alone; true: their structures moved apart, bonds kept
+};
+
 /// How the current (or last) goal went.
 struct GoalResult {
   std::string goal;           // the target's name
@@ -115,8 +123,8 @@ class PlanExecutor {
   std::optional<FieldState> tick();
   /// Plans finished since the last call.
   std::vector<PlanReport> take_plans() { return std::exchange(finished_plans_, {}); }
-  /// Cubes to be pulled apart by hand, asked for since the last call (for MMC_SEPARATE).
-  std::vector<std::vector<int>> take_separation_requests() { return std::exchange(separation_requests_, {}); }
+  /// Hands asked for since the last call (for MMC_SEPARATE).
+  std::vector<HandRequest> take_hand_requests() { return std::exchange(hand_requests_, {}); }
 
   const GoalResult& result() const { return result_; }
   /// One line: what the executor is doing.
@@ -165,8 +173,8 @@ class PlanExecutor {
   /// Counts a departure; plans again from `stable`, or from the next stable state.
   void replan(const std::string& why, const TrackedState* stable);
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
-  /// Asks for `cubes` to be pulled apart, since the planner could not start (`why`).
-  void ask_for_hand(std::vector<int> cubes, const std::string& why);
+  /// Asks for a hand, since the planner failed (`why`).
+  void ask_for_hand(HandRequest request, const std::string& why);
   /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
   std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
   /// The segments of a successful plan made from `from`, with the model's predictions.
@@ -208,9 +216,11 @@ class PlanExecutor {
   FieldTrajectory trajectory_;
   double chunk_lab_ = 0.0;  // lab time the chunk started
   std::vector<PlanReport> finished_plans_;
-  std::vector<std::vector<int>> separation_requests_;
-  std::vector<int> hand_cubes_;    // the cubes asked to be pulled apart last
-  PolyominoMultiset hand_shapes_;  // the structures when they were
+  std::vector<HandRequest> hand_requests_;
+  HandRequest hand_;               // the last one asked for
+  Configuration hand_from_;        // the state then
+  PolyominoMultiset hand_shapes_;  // its structures
+  bool moved_apart_ = false;       // structures were moved apart since the last plan that succeeded
   std::string hand_why_;           // why the planner could not start then
   double hand_lab_ = 0.0;          // lab time of the request
   GoalResult result_;

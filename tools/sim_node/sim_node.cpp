@@ -110,12 +110,12 @@ class Hand {
       cubes.push_back(c);
     }
     if (cubes.empty()) throw std::invalid_argument("separation request names no cube");
-    pending_.push_back({table_.time() + delay_, std::move(cubes)});
+    pending_.push_back({table_.time() + delay_, std::move(cubes), m.whole});
   }
   /// Does what is due by the table's time.
   void act() {
     while (!pending_.empty() && pending_.front().due <= table_.time()) {
-      table_.pull_apart(pending_.front().cubes);
+      table_.pull_apart(pending_.front().cubes, pending_.front().whole);
       pending_.erase(pending_.begin());
     }
   }
@@ -124,6 +124,7 @@ class Hand {
   struct Request {
     double due;
     std::vector<int> cubes;
+    bool whole;
   };
   double delay_;
   SimulatedTable& table_;

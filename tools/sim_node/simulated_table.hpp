@@ -45,11 +45,11 @@ class SimulatedTable {
   std::vector<Structure> structures() const { return sim_.structures(); }
   /// Whether the disturbance has happened.
   bool disturbed() const { return disturbed_; }
-  /// An operator's hand puts each of `cubes` (valid indices) down alone, at rest with its
-  /// heading: at the free spot nearest to it (no other cube within magnet reach plus a cube
-  /// radius, clear of the walls), or failing one where the nearest other cube is farthest.
-  /// Bonds of those cubes are gone.
-  void pull_apart(const std::vector<int>& cubes);
+  /// An operator's hand puts each of `cubes` (valid indices) down alone — or, when `whole`,
+  /// each structure holding one of them, bonds kept — at rest with its heading, at the nearest
+  /// place where no other cube is within magnet reach plus a cube radius, clear of the walls;
+  /// failing one, where the nearest other cube is farthest. Bonds between the parted are gone.
+  void pull_apart(const std::vector<int>& cubes, bool whole = false);
   /// Times pull_apart was done.
   int hand_separations() const { return hand_separations_; }
 
