@@ -324,6 +324,8 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
     std::vector<int> all(planned_from_.cubes.size());
     std::iota(all.begin(), all.end(), 0);
     ask_for_hand({std::move(all), true}, failure + " with every strategy");
+  } else if (!success && exhausted && hand && !largest_structure(planned_from_).empty()) {
+    ask_for_hand({largest_structure(planned_from_), false}, failure + " with every strategy, the structures apart");
   } else if (!success) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
   } else if (segments_.empty()) {
@@ -456,6 +458,14 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
     log_ << "mmcd: goal \"" << result_.goal << "\" failed: " << failure << std::endl;
   }
   enter(Phase::kDone);
+}
+
+std::vector<int> PlanExecutor::largest_structure(const Configuration& c) const {
+  std::vector<int> largest;
+  for (const Structure& st : find_structures(c, lab_.sim_params.connection)) {
+    if (st.cubes.size() > std::max<std::size_t>(largest.size(), 1)) largest = st.cubes;
+  }
+  return largest;
 }
 
 void PlanExecutor::ask_for_hand(HandRequest request, const std::string& why) {

@@ -28,7 +28,9 @@
 // no field motion parts — the end of the goal: the executor asks for the cubes named by the
 // planner to be pulled apart by hand (take_hand_requests, published on MMC_SEPARATE); and when
 // every strategy ran out of options where the structures lie (too close to each other or to a
-// wall), for them to be moved apart whole, once per successful plan. It holds the field and
+// wall), for them to be moved apart whole, once per successful plan, and when that did not
+// help, for the largest structure to be pulled apart (a step back up the graph, which ends at
+// the single cubes, from where plans are found as from any scatter). It holds the field and
 // plans again once the vision sees the table changed, for at most executor.separation_wait lab
 // seconds (0: the goal fails at once).
 //
@@ -173,6 +175,8 @@ class PlanExecutor {
   /// Counts a departure; plans again from `stable`, or from the next stable state.
   void replan(const std::string& why, const TrackedState* stable);
   void finish(bool assembled, const std::string& failure, const PolyominoMultiset& shapes);
+  /// The cubes of the largest structure of two or more in `c` (the first of equals), or none.
+  std::vector<int> largest_structure(const Configuration& c) const;
   /// Asks for a hand, since the planner failed (`why`).
   void ask_for_hand(HandRequest request, const std::string& why);
   /// `motions` in chunks, with the model's state after each: replayed in `model` from where it is.
