@@ -16,6 +16,9 @@ option(MMC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MMC_SANITIZE)
+  # -O1 -g1: what the sanitizers' reports need (line tables), at half the compile time of -O2 -g.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   # Stop on the first UB report so a sanitized test run fails instead of printing and passing.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

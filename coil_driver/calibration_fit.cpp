@@ -25,7 +25,8 @@ CalibrationFit fit_calibration(const std::vector<CalibrationSample>& samples) {
     design.row(i) << samples[i].current.transpose(), 1.0;
     measured.row(i) = samples[i].field.transpose();
   }
-  const Eigen::BDCSVD<Eigen::MatrixXd> svd(design, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Jacobi: accurate for four columns, and a third of BDCSVD's compile time.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(design, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd& s = svd.singularValues();
   if (!(s(3) > kRankTolerance * s(0))) {
     throw UserError("calibration: the sampled currents do not excite every channel "

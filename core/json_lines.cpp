@@ -21,7 +21,7 @@ bool blank(std::string_view text) { return text.find_first_not_of(" \t\r") == st
 bool cut_short_object(std::string_view line) {
   if (line[line.find_first_not_of(" \t\r")] != '{') return false;
   try {
-    static_cast<void>(nlohmann::json::parse(line));
+    [[maybe_unused]] const nlohmann::json parsed = nlohmann::json::parse(line);
     return false;
   } catch (const nlohmann::json::parse_error& e) {
     return e.byte > line.size();

@@ -4,16 +4,25 @@ add_library(mmc_test_support support/hostile_datagrams.cpp support/private_netwo
 target_include_directories(mmc_test_support PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_test_support PUBLIC mmc_process)
 
-# mmc_add_test_suite(name SOURCES... LIBS ...): an executable `name` run by CTest.
+# mmc_add_test_suite(name SOURCES... LIBS ... [CLOSED_LOOP filter]): an executable `name` run
+# by CTest. The tests the GoogleTest filter names are labelled `closed_loop`: whole lab runs that
+# assemble a goal, seconds each in a normal build and minutes under the sanitizers, which is why
+# the sanitized run leaves them out (`ctest -LE closed_loop`) and keeps one of them by name.
 function(mmc_add_test_suite name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "CLOSED_LOOP" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE mmc_test_support GTest::gtest_main GTest::gmock ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     MMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MMC_BINARY="$<TARGET_FILE:mmc>")
   add_dependencies(${name} mmc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(ARG_CLOSED_LOOP)
+    gtest_discover_tests(${name} TEST_FILTER "-${ARG_CLOSED_LOOP}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${name} TEST_FILTER "${ARG_CLOSED_LOOP}" DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 LABELS closed_loop)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
 endfunction()
 
 mmc_add_test_suite(mmc_core_tests
@@ -143,7 +152,8 @@ mmc_add_test_suite(mmc_lab_tests
     lab/table_field_test.cpp
     lab/test_lab.cpp
     lab/tracked_state_test.cpp
-  LIBS mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json)
+  LIBS mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json
+  CLOSED_LOOP "Mmcd.ACoilDriverKilled*:Mmcd.AJoin*:Mmcd.ARecorderKilled*:Mmcd.StructuresInNoAssembly*:HilRun.*")
 target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>")
 add_dependencies(mmc_lab_tests mmcd)
 

@@ -2,8 +2,9 @@
 # Sets up a fresh Debian 12 machine and builds mmc, then runs the main job or the tests.
 #
 #   tools/bootstrap.sh main   install what is missing, build, run the main job
-#   tools/bootstrap.sh test   install what is missing, build, run the whole suite twice:
-#                             normally (build/) and with ASan+UBSan (build-asan/)
+#   tools/bootstrap.sh test   install what is missing, build, run the whole suite normally
+#                             (build/), then again with ASan+UBSan (build-asan/) but for the
+#                             closed-loop lab runs
 #   tools/bootstrap.sh build  install what is missing and build build/ only
 set -euo pipefail
 
@@ -41,9 +42,11 @@ build() {  # build DIR [cmake args...]
   cmake --build "$root/$dir" -j "$jobs"
 }
 
-run_tests() {  # run_tests DIR
-  echo "== testing $1"
-  ctest --test-dir "$root/$1" -j "$jobs" --output-on-failure --timeout 600
+run_tests() {  # run_tests DIR [ctest args...]
+  local dir=$1
+  shift
+  echo "== testing $dir"
+  ctest --test-dir "$root/$dir" -j "$jobs" --output-on-failure --timeout 600 "$@"
 }
 
 main_job() {
@@ -84,7 +87,9 @@ case "${1:-}" in
     build build
     run_tests build
     build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
-    run_tests build-asan
+    # The closed-loop lab runs take minutes each under the sanitizers; one stays in
+    # (Mmcd.AssemblesADominoFromASeededStart), the rest ran in the normal build.
+    run_tests build-asan -LE closed_loop
     ;;
   build)
     install_missing

@@ -38,6 +38,11 @@ namespace {
 
 const std::string kDomino = std::string(MMC_SOURCE_DIR) + "/tools/examples/targets/domino.json";
 
+// mmcd's time limit for a goal (wall s) and how long the test follows it: far beyond the 15-40 s
+// a normal build needs, so that load only slows a run down and never fails it.
+constexpr const char* kGoalTimeLimit = "240";
+constexpr double kFollowSeconds = 270.0;
+
 // What the test saw of a run of mmcd.
 struct LabRun {
   lcm::LCM lcm{testing::kTestLcmUrl};
@@ -75,7 +80,7 @@ void print_file(const std::filesystem::path& path) {
 
 std::vector<std::string> daemon_argv(const std::filesystem::path& lab, const std::string& extra = "",
                                      const std::vector<std::string>& more = {}) {
-  std::vector<std::string> argv = {MMC_MMCD, "--config", lab.string(), "--goal", kDomino, "--timeout", "150"};
+  std::vector<std::string> argv = {MMC_MMCD, "--config", lab.string(), "--goal", kDomino, "--timeout", kGoalTimeLimit};
   if (!extra.empty()) argv.push_back(extra);
   argv.insert(argv.end(), more.begin(), more.end());
   return argv;
@@ -98,7 +103,7 @@ int assemble(const std::filesystem::path& lab_file, const std::filesystem::path&
   if (!run.lcm.good()) return kNoLcm;
   const Polyomino target = read_target_file(kDomino).shape;
   testing::ChildProcess mmcd(daemon_argv(lab_file, "--exit-when-done"), logged_to(log));
-  const std::optional<int> code = run.follow(mmcd, 200.0, [] { return false; });
+  const std::optional<int> code = run.follow(mmcd, kFollowSeconds, [] { return false; });
   if (code != 0) return kBadExit;
   if (run.plans.empty() || !run.plans.messages().front().success) return kNoPlan;
   if (run.truth.empty() || !holds(run.truth.messages().back().state, target)) return kTruthWithout;
@@ -163,7 +168,7 @@ TEST(Mmcd, StructuresInNoAssemblyArePulledApartByHandAndTheGoalGoesOn) {
     LabRun seen;
     if (!seen.lcm.good()) return static_cast<int>(kHandNoLcm);
     testing::ChildProcess mmcd(daemon_argv(lab, "--exit-when-done"), logged_to(log));
-    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kHandBadExit);
+    if (seen.follow(mmcd, kFollowSeconds, [] { return false; }) != 0) return static_cast<int>(kHandBadExit);
     const auto& plans = seen.plans.messages();
     if (plans.empty() || plans.front().success || plans.front().failure.find("not a node") == std::string::npos) {
       return static_cast<int>(kNoOffGraphPlan);
@@ -222,7 +227,7 @@ TEST(Mmcd, ARecorderKilledMidRunIsRestartedAndTheLogKeepsWhatCameBefore) {
       return static_cast<int>(kRestartBadExit);
     }
     if (recorder_pid() == first) return static_cast<int>(kNotRestarted);
-    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kRestartBadExit);
+    if (seen.follow(mmcd, kFollowSeconds, [] { return false; }) != 0) return static_cast<int>(kRestartBadExit);
     // The log holds the first plan (recorded before the kill) and what came after the restart.
     bool first_plan = false;
     std::int64_t after_restart = 0;
@@ -310,7 +315,7 @@ TEST(Mmcd, ACoilDriverKilledMidPlanIsRestartedAndTheGoalIsStillAssembled) {
     kill(first, SIGKILL);
     if (seen.follow(mmcd, 60.0, [&] { return driver_pid() && *driver_pid() != first; })) return static_cast<int>(kCoilBadExit);
     if (driver_pid() == first) return static_cast<int>(kCoilNotRestarted);
-    if (seen.follow(mmcd, 200.0, [] { return false; }) != 0) return static_cast<int>(kCoilBadExit);
+    if (seen.follow(mmcd, kFollowSeconds, [] { return false; }) != 0) return static_cast<int>(kCoilBadExit);
     if (!truth_holds_domino(seen)) return static_cast<int>(kCoilTruthWithout);
     return static_cast<int>(kCoilOk);
   });

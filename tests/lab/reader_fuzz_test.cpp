@@ -88,7 +88,7 @@ void collect(const nlohmann::json& j, const nlohmann::json::json_pointer& at, st
 std::string mutate_json(nlohmann::json doc, std::mt19937_64& rng) {
   const auto pick = [&](std::size_t n) { return static_cast<std::size_t>(planner::uniform_index(rng, n)); };
   std::vector<nlohmann::json::json_pointer> places;
-  collect(doc, {}, places);
+  collect(doc, nlohmann::json::json_pointer(), places);
   const nlohmann::json::json_pointer at = places[1 + pick(places.size() - 1)];
   const std::array<nlohmann::json, 14> values = {1e308, -1e308, -1, 0, 1e-300, 2147483648.0, -2147483649.0,
                                                  1e18, "x", nullptr, true, nlohmann::json::array(),

@@ -17,15 +17,17 @@ namespace {
 
 int decode_status(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
 
-// Between fork and exec only async-signal-safe calls: everything is prepared before the fork,
-// and a failure is reported to the parent as an errno on the close-on-exec pipe.
+// Ends the child, its errno reported to the parent on the close-on-exec pipe.
+[[noreturn]] void fail_child(int report) {
+  const int error = errno;
+  (void)!write(report, &error, sizeof error);
+  _exit(127);
+}
+
+// Between fork and exec only async-signal-safe calls: everything is prepared before the fork.
 [[noreturn]] void exec_child(char* const* args, const char* log_file, const SpawnOptions& options, pid_t parent,
                              int report) {
-  const auto fail = [report]() {
-    const int error = errno;
-    (void)!write(report, &error, sizeof error);
-    _exit(127);
-  };
+  const auto fail = [report] { fail_child(report); };
   if (options.own_process_group && setpgid(0, 0) != 0) fail();
   if (options.parent_death_signal != 0) {
     if (prctl(PR_SET_PDEATHSIG, options.parent_death_signal) != 0) fail();
@@ -39,7 +41,7 @@ int decode_status(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) :
     if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) fail();
   }
   execv(args[0], args);
-  fail();
+  fail_child(report);
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ class Hand {
       cubes.push_back(c);
     }
     if (cubes.empty()) throw std::invalid_argument("separation request names no cube");
-    pending_.push_back({table_.time() + delay_, std::move(cubes), m.whole});
+    pending_.push_back({table_.time() + delay_, std::move(cubes), m.whole != 0});
   }
   /// Does what is due by the table's time.
   void act() {
