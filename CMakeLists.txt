@@ -14,6 +14,13 @@ option(MMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(MMC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MMC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
+# With ccache installed (not required), a new build folder or a reconfigure reuses earlier compiles.
+find_program(MMC_CCACHE ccache)
+if(MMC_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${MMC_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MMC_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MMC_SANITIZE)
   # -O1 -g1: what the sanitizers' reports need (line tables), at half the compile time of -O2 -g.
@@ -21,6 +28,9 @@ if(MMC_SANITIZE)
   set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   # Stop on the first UB report so a sanitized test run fails instead of printing and passing.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # At -O1 GCC takes engaged std::optionals and libstdc++'s regex states for uninitialised; the
+  # normal build keeps the warning.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(MMC_SANITIZED=1)
 endif()

@@ -13,7 +13,6 @@
 #include "planner/plan_robustness.hpp"
 #include "planner/fork_join.hpp"
 #include "planner/results_file.hpp"
-#include "planner/tcsa_graph.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -108,10 +107,6 @@ std::vector<Instance> shard_instances(const std::vector<Instance>& instances, Sh
 
 ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings& settings) {
   const std::vector<Structure> structures = find_structures(instance.start, settings.sim.connection);
-  // A start of single cubes is the graph's last node; only a start with sub-assemblies needs
-  // the graph to tell.
-  const bool in_graph = structures.size() == instance.start.cubes.size() ||
-                        TcsaGraph(instance.target.shape).contains(shapes_of(structures));
   GlobalPlannerOptions options;
   options.strategy = instance.strategy;
   options.timeout_s = settings.timeout_s;
@@ -119,7 +114,9 @@ ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings&
   options.robustness = settings.robustness;
   options.jobs = settings.lookahead_jobs;
   const GlobalPlan plan = plan_global(instance.start, instance.target.shape, options, settings.sim);
-  ExperimentRecord record = make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), in_graph, plan);
+  // Whether the start is a node comes from the planner's graph, built within the time limit.
+  ExperimentRecord record =
+      make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), plan.start_in_graph, plan);
   if (!plan.success) return record;
   const Polyomino& target = instance.target.shape;
   const PlanReplay truth = replay_segments(instance.start, plan_segments(plan), settings.sim);

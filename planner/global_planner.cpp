@@ -89,7 +89,10 @@ class GlobalSearch {
   GlobalPlan run(const Configuration& start) {
     result_.final_state = start;
     if (!graph_) return done(graph_stopped_->cancelled() ? kCancelled : kTimeLimit);
-    if (!node_of(start)) return off_graph(start, "the initial structures are not a node of the assembly graph");
+    if (!node_of(start)) {
+      result_.start_in_graph = false;
+      return off_graph(start, "the initial structures are not a node of the assembly graph");
+    }
     // Let the joins the magnets make anyway happen first.
     Configuration settled = start;
     if (options_.settle_s > 0.0) {

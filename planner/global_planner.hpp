@@ -100,6 +100,7 @@ struct GlobalPlan {
   std::vector<PlanStep> steps;  // the plan stack, first join first
   std::vector<Motion> motions;  // everything in order: the settling wait, then each step's motions
   Configuration final_state;
+  bool start_in_graph = true;  // false: the start is no node of the graph (true when never built)
   std::size_t tcsa_nodes = 0;  // of the target's graph; how far its build got when time ran out
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;  // how the local plans tried ended, by reason

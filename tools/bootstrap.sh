@@ -34,12 +34,15 @@ install_missing() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 }
 
-build() {  # build DIR [cmake args...]
+build() {  # build DIR [cmake args...] [-- TARGET...]: every target unless some are named
   local dir=$1
   shift
-  echo "== building $dir"
-  cmake -S "$root" -B "$root/$dir" -G Ninja "$@" >/dev/null
-  cmake --build "$root/$dir" -j "$jobs"
+  local args=() targets=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do args+=("$1"); shift; done
+  [ $# -gt 0 ] && { shift; targets=(--target "$@"); }
+  echo "== building $dir${targets:+ (${*})}"
+  cmake -S "$root" -B "$root/$dir" -G Ninja "${args[@]}" >/dev/null
+  cmake --build "$root/$dir" -j "$jobs" "${targets[@]}"
 }
 
 run_tests() {  # run_tests DIR [ctest args...]
@@ -79,7 +82,7 @@ main_job() {
 case "${1:-}" in
   main)
     install_missing
-    build build
+    build build -- mmc mmcd  # what the main job runs; the nodes are `mmc` commands
     main_job
     ;;
   test)

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "planner/results_file.hpp"
+#include "planner/shape_library.hpp"
 #include "tests/support/shapes.hpp"
 #include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -230,6 +231,28 @@ TEST_F(ExperimentRun, ResumeRefusesAnotherInstanceUnderTheSameKey) {
   } catch (const UserError& e) {
     EXPECT_THAT(e.what(), HasSubstr("another instance"));
   }
+}
+
+TEST(PlanInstance, TheTimeLimitCoversTellingWhetherTheStartIsANode) {
+  // The 8x8 checkerboard's graph takes minutes and tens of GB to build; a start with a pair in
+  // it needs the graph to tell whether it is a node, and that too must stop at the time limit.
+  const double r = kDefaultCubeRadius;
+  Instance instance;
+  instance.point = {0, "n=64", {64, 32, 100.0, 100.0, "", ""}};
+  instance.target = {named_shape("8x8", Colouring::kCheckerboard).shape, "8x8"};
+  instance.start.workspace = {100 * r, 100 * r};
+  instance.start.cube_radius = r;
+  instance.start.cubes = testing::place_shape(testing::shape_from_rows({"RB"}), Pose2{Vec2(5 * r, 5 * r), 0.0}, r);
+  for (int k = 0; k < 62; ++k) {
+    const Vec2 at((5 + 5 * (k % 16)) * r, (15 + 5 * (k / 16)) * r);
+    instance.start.cubes.push_back({k % 2 == 0 ? CubeType::kRed : CubeType::kBlue, Pose2{at, 0.0}, std::nullopt});
+  }
+  PlanningSettings settings;
+  settings.timeout_s = 0.0;
+  const ExperimentRecord record = plan_instance(instance, settings);
+  EXPECT_EQ(record.start_structures, 63);
+  EXPECT_FALSE(record.success);
+  EXPECT_TRUE(record.timeout);
 }
 
 TEST(PlanInstance, AStartOutsideTheGraphIsCountedApart) {

@@ -104,6 +104,7 @@ TEST(GlobalPlanner, FailsAtOnceWhenTheStartIsNotInTheAssemblyGraph) {
   EXPECT_FALSE(plan.success);
   EXPECT_NE(plan.failure.find("not a node of the assembly graph"), std::string::npos) << plan.failure;
   EXPECT_EQ(plan.n_local, 0);
+  EXPECT_FALSE(plan.start_in_graph);
   // The pair is no part of the target: a hand must pull both of its cubes apart.
   EXPECT_EQ(plan.to_separate, (std::vector<int>{0, 1}));
   // And cube counts that cannot make the target say so.
