@@ -1,4 +1,4 @@
-# mmc_core: the vocabulary every module shares. Plain C++ with Eigen and nlohmann::json;
+# mmc_core: the vocabulary every module shares. Plain C++ with Eigen, nlohmann::json and fmt;
 # never Box2D, OpenCV or LCM.
 add_library(mmc_core
   configuration.cpp
@@ -14,4 +14,4 @@ add_library(mmc_core
   structures.cpp
 )
 target_include_directories(mmc_core PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(mmc_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

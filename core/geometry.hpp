@@ -4,13 +4,20 @@
 // All quantities are SI (metres, radians). Angles are counter-clockwise, world frame x east,
 // y north (docs/architecture.md, "Frames and conventions").
 
+#include <numbers>
+
 #include <Eigen/Core>
 
 namespace mmc {
 
 using Vec2 = Eigen::Vector2d;
 
-inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kPi = std::numbers::pi;
+
+/// Degrees to radians, for values people write (the code works in radians).
+constexpr double radians(double degrees) { return degrees * kPi / 180.0; }
+/// Radians to degrees, for what people read.
+constexpr double degrees(double radians) { return radians * 180.0 / kPi; }
 
 /// Wraps an angle to (−π, π].
 double wrap_angle(double angle);

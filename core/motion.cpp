@@ -1,20 +1,14 @@
 #include "core/motion.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "core/overloaded.hpp"
 
 namespace mmc {
 namespace {
 
-double degrees(double rad) { return rad * 180.0 / kPi; }
-
-std::string format(const char* pattern, double a, double b = 0.0) {
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, a, b);
-  return text;
-}
 
 }  // namespace
 
@@ -37,11 +31,11 @@ double total_cost(const std::vector<Motion>& motions) {
 std::string describe(const Motion& motion) {
   return std::visit(
       Overloaded{
-          [](const Rotate& r) { return format("rotate %.1f deg", degrees(r.angle)); },
+          [](const Rotate& r) { return fmt::format("rotate {:.1f} deg", degrees(r.angle)); },
           [](const PivotWalk& w) {
-            return format("walk %.0f x %.1f deg", static_cast<double>(w.cycles), degrees(w.alpha));
+            return fmt::format("walk {} x {:.1f} deg", w.cycles, degrees(w.alpha));
           },
-          [](const Wait& w) { return format("wait %.2f s", w.seconds); },
+          [](const Wait& w) { return fmt::format("wait {:.2f} s", w.seconds); },
           [](const SetElevation& e) { return std::string(to_string(e.elevation)); },
       },
       motion);

@@ -22,7 +22,7 @@ struct ConnectionTolerance {
   /// be, as a fraction of r_C.
   double position = 0.25;
   /// Largest heading difference of two connected cubes, rad.
-  double heading = 10.0 * kPi / 180.0;
+  double heading = radians(10.0);
 };
 
 /// Cube `b` touches face `face_a` of cube `a` (and so `a` touches the opposite face of `b`).

@@ -19,8 +19,8 @@ struct LocalPlannerOptions {
   /// more than touching, so A slides in level with B before the magnets close the gap.
   double offset = 2.3;
   /// Pivot-walking angle far from the aim, and near it.
-  double alpha_far = 40.0 * kPi / 180.0;
-  double alpha_near = 15.0 * kPi / 180.0;
+  double alpha_far = radians(40.0);
+  double alpha_near = radians(15.0);
   /// Wait after each walk near the aim (s).
   double wait_near = 0.5;
   /// Once the faces join, hold the field this long (s) before the plan ends: on a table a
@@ -32,7 +32,7 @@ struct LocalPlannerOptions {
   /// ...and at most this many cycles.
   int max_cycles_per_walk = 12;
   /// Rotations smaller than this (rad) are skipped: realigning would cost more than it gains.
-  double min_rotation = 2.0 * kPi / 180.0;
+  double min_rotation = radians(2.0);
   /// Stuck: neither connection cube moved more than `stuck_distance` (r_C) over the last
   /// `stuck_window` walks. The planner then aligns straight and waits `stuck_wait` before
   /// giving up.

@@ -19,6 +19,16 @@
 // The staircase may pass through holes and bays of the polyomino, where it separates nothing; a
 // ring, for example, is cut in two by a staircase that crosses it twice.
 //
+// The literature's implementation grows its cutting paths along cube sides from each connection
+// instead, so a path cannot cross the open middle of a hole wider than one cube: it misses the
+// two straight cuts of the 4x4 ring (named shape O), whose halves meet by a straight translation
+// like any other. That is the one difference among the named shapes (O: 3010 graph nodes here,
+// 3008 there); both cuts are kept. The other way, its paths may begin inside a notch, so it also
+// cuts out pieces that sit in a notch of the rest under an overhang, which only a flat slide
+// along a face puts in place (its local planner has a failure for such caves). No staircase
+// makes such a cut, and the graph here leaves them out: about 1 random 8-12-cube target in 7 has
+// them, with 1-2 % more nodes there.
+//
 // Why monotone. The side of a rising staircase that lies north-west of it can be translated
 // north-west (and the other side south-east) without ever overlapping, and similarly for a
 // falling one; so the two pieces of a monotone cut can be brought together by a translation, the

@@ -1,23 +1,17 @@
 #include "sim/picture_panel.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "sim/cube_drawing.hpp"
 
 namespace mmc::sim {
 namespace {
 
-constexpr double kIconTilt = 18.0 * kPi / 180.0;  // how far the elevation icon tips its cube
+constexpr double kIconTilt = radians(18.0);  // how far the elevation icon tips its cube
 
-std::string format(const char* pattern, double value) {
-  char text[96];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
-
-double degrees(double radians) { return radians * 180.0 / kPi; }
 
 // Text shortened with "..." until it fits `width` px.
 std::string fitted(std::string text, double width, double height, bool bold) {
@@ -41,13 +35,11 @@ void draw_text_block(cv::Mat& image, const PictureLayout& l, const PictureText& 
     draw_text(image, fitted(text.title, w, 0.6 * l.row, true), left_baseline(l.text, l.row, 0.0),
               0.6 * l.row, palette.ink, TextAlign::kLeft, true);
   }
-  char count[96];
-  std::snprintf(count, sizeof count, "%d cube%s in %d structure%s", facts.cubes, facts.cubes == 1 ? "" : "s",
-                facts.structures, facts.structures == 1 ? "" : "s");
-  line(1.0, count);
-  if (text.time) line(2.0, format("time  %.2f s", *text.time));
+  line(1.0, fmt::format("{} cube{} in {} structure{}", facts.cubes, facts.cubes == 1 ? "" : "s", facts.structures,
+                        facts.structures == 1 ? "" : "s"));
+  if (text.time) line(2.0, fmt::format("time  {:.2f} s", *text.time));
   if (!text.motion.empty()) line(3.0, "motion  " + text.motion);
-  if (text.cost) line(4.0, format("cost  %.3f rad", *text.cost));
+  if (text.cost) line(4.0, fmt::format("cost  {:.3f} rad", *text.cost));
 }
 
 // A dial with the table's directions and a needle along the field azimuth, which is where
@@ -76,7 +68,7 @@ void draw_compass(cv::Mat& image, const PictureLayout& l, const FieldState& fiel
              std::max(2.0, 3.0 * s), 0.32 * radius);
   fill_circle(image, c, std::max(2.0, 0.08 * radius), palette.ink);
   const double caption_y = c.y + radius + 1.65 * l.row;
-  draw_text(image, "field azimuth " + format("%.1f", degrees(wrap_angle(field.azimuth))) + "\xC2\xB0",
+  draw_text(image, "field azimuth " + fmt::format("{:.1f}", degrees(wrap_angle(field.azimuth))) + "\xC2\xB0",
             {c.x, caption_y}, 0.5 * l.row, palette.ink, TextAlign::kCentre);
 }
 
@@ -187,16 +179,15 @@ void draw_scale(cv::Mat& image, const PictureLayout& l, const Configuration& con
   draw_polyline(image, {{x0, y0}, {x0 + bar, y0}, {x0 + bar, y0 + bar_h}, {x0, y0 + bar_h}}, palette.ink,
                 1.0, true);
   const double h = 0.46 * row;
-  draw_text(image, format("%g mm", length * 1e3), {x0 + bar + 0.4 * row, y0 + bar_h}, h, palette.ink);
+  draw_text(image, fmt::format("{:g} mm", length * 1e3), {x0 + bar + 0.4 * row, y0 + bar_h}, h, palette.ink);
 
   const double r = config.cube_radius;
   const Workspace& ws = config.workspace;
-  char line[128];
-  std::snprintf(line, sizeof line, "workspace %g x %g mm", ws.width * 1e3, ws.height * 1e3);
-  draw_text(image, fitted(line, l.scale.width, h, false), left_baseline(l.scale, row, 1.6), h, palette.ink);
-  std::snprintf(line, sizeof line, "%g x %g r_C, r_C = %g mm", std::round(ws.width / r * 10.0) / 10.0,
-                std::round(ws.height / r * 10.0) / 10.0, r * 1e3);
-  draw_text(image, fitted(line, l.scale.width, h, false), left_baseline(l.scale, row, 2.6), h, palette.ink);
+  const std::string size = fmt::format("workspace {:g} x {:g} mm", ws.width * 1e3, ws.height * 1e3);
+  draw_text(image, fitted(size, l.scale.width, h, false), left_baseline(l.scale, row, 1.6), h, palette.ink);
+  const std::string in_radii = fmt::format("{:g} x {:g} r_C, r_C = {:g} mm", std::round(ws.width / r * 10.0) / 10.0,
+                                           std::round(ws.height / r * 10.0) / 10.0, r * 1e3);
+  draw_text(image, fitted(in_radii, l.scale.width, h, false), left_baseline(l.scale, row, 2.6), h, palette.ink);
 }
 
 }  // namespace

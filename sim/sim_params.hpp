@@ -71,7 +71,7 @@ struct BondParams {
 
 struct SettleParams {
   /// A structure is aligned when every cube is within this of the field azimuth (rad)...
-  double angle_tolerance = 0.5 * kPi / 180.0;
+  double angle_tolerance = radians(0.5);
   /// ...and turns slower than this (rad/s).
   double angular_speed_tolerance = 0.02;
   /// Longest wait for alignment after a rotation (s).

@@ -29,6 +29,7 @@ mmc_add_test_suite(mmc_core_tests
   SOURCES
     core/cube_test.cpp
     core/geometry_test.cpp
+    core/include_layers_test.cpp
     core/json_io_test.cpp
     core/motion_test.cpp
     core/multiset_test.cpp

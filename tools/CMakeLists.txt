@@ -48,7 +48,7 @@ target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/join_guard.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
             mmcd/plan_message.cpp mmcd/run_key.cpp mmcd/tracked_state.cpp)
 target_include_directories(mmc_daemon PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads)
+target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads PRIVATE fmt::fmt)
 add_executable(mmcd mmcd/main.cpp)
 target_link_libraries(mmcd PRIVATE mmc_cli mmc_daemon)
 
@@ -71,7 +71,7 @@ endif()
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS})
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS} PRIVATE fmt::fmt)
 
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc

@@ -7,6 +7,7 @@
 #include <climits>
 #include <map>
 #include <set>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -273,6 +274,20 @@ TEST(TcsaGraph, NamedShapesReachTheSingleCubes) {
     const TcsaGraph graph(t.shape);
     check_structure(graph);
     check_joins(graph);
+  }
+}
+
+// The literature's cut definition (paths along cube sides from each connection, kept when they
+// leave two pieces), re-implemented to compare, gives these node counts for the checkerboard
+// named shapes; ours are the same but for O, where two more cuts cross the ring's hole
+// (MonotoneTwoCuts.AWideRingIsCutStraightAcrossItsHole).
+TEST(TcsaGraph, NamedShapesHaveTheLiteraturesNodeCountsButForTheWideRing) {
+  const std::map<std::string, std::size_t> literature = {
+      {"3x3", 1016}, {"5x2", 1663}, {"2x5", 1663}, {"10x1", 132}, {"1x10", 132}, {"C", 641},
+      {"S", 736},    {"A", 2574},   {"O", 3008},   {"I", 1327},   {"H", 1327},   {"plus", 2736}};
+  for (const auto& [name, nodes] : literature) {
+    const TcsaGraph graph(named_shape(name, Colouring::kCheckerboard).shape);
+    EXPECT_EQ(graph.node_count(), name == "O" ? nodes + 2 : nodes) << name;
   }
 }
 

@@ -180,6 +180,40 @@ TEST(MonotoneTwoCuts, RingsAreCutByStaircasesThroughTheHole) {
   check_cuts(shape_from_rows({"RBRB", "B..R", "R..B", "BRBR"}));
 }
 
+// Where this definition and the literature's implementation part: its cutting paths run along
+// cube sides, so they cannot cross the open middle of a hole wider than one cube, and miss the two
+// straight cuts of the 4x4 ring (the named shape O: 3010 graph nodes here, 3008 there; every other
+// named shape agrees). The halves meet by a straight translation, arms tip to tip, so they stay.
+TEST(MonotoneTwoCuts, AWideRingIsCutStraightAcrossItsHole) {
+  const Polyomino ring = shape_from_rows({"RBRB", "B..R", "R..B", "BRBR"});
+  const std::vector<TwoCut> cuts = monotone_two_cuts(ring);
+  const auto has_cut_into = [&](const Polyomino& a, const Polyomino& b) {
+    return std::any_of(cuts.begin(), cuts.end(), [&](const TwoCut& cut) {
+      const Polyomino& p = cut.pieces[0].shape;
+      const Polyomino& q = cut.pieces[1].shape;
+      return (p == a && q == b) || (p == b && q == a);
+    });
+  };
+  EXPECT_TRUE(has_cut_into(shape_from_rows({"RBRB", "B..R"}), shape_from_rows({"R..B", "BRBR"})));
+  EXPECT_TRUE(has_cut_into(shape_from_rows({"RB", "B.", "R.", "BR"}), shape_from_rows({"RB", ".R", ".B", "BR"})));
+}
+
+// The other difference, the other way: the literature's paths may begin at any side of a cube,
+// also inside a notch, so it cuts out a piece that sits in a notch of the rest and can only be
+// slid in flat along a face under an overhang (here the blue cube at (1,1): below the overhang at
+// (1,3), on the cube at (1,0)); its local planner has a failure for such caves. No staircase makes
+// this cut, so the graph here never offers the join (about 1 random 8-12-cube target in 7 has
+// such cuts, and 1-2 % fewer nodes here for it).
+TEST(MonotoneTwoCuts, ACubeInANotchIsNoCut) {
+  const Polyomino notched = shape_from_rows({"RB", "R.", "RB", "RB"});
+  for (const TwoCut& cut : monotone_two_cuts(notched)) {
+    for (const CutPiece& piece : cut.pieces) {
+      EXPECT_FALSE(piece.shape.size() == 1 && piece.to_original({0, 0}) == (GridPos{1, 1}));
+    }
+  }
+  check_cuts(notched);
+}
+
 TEST(MonotoneTwoCuts, MatchBruteForceOnRandomShapes) {
   int shapes = 0;
   for (int n = 2; n <= 11; ++n) {

@@ -61,7 +61,7 @@ int run_calibrate_sim(const Args& args) {
     std::printf("%-28s %12.5g %12.5g %14s   %.4g .. %.4g\n", std::string(calibration::to_string(v.parameter)).c_str(), v.start,
                 v.fitted, error.c_str(), v.plausible_low, v.plausible_high);
   }
-  constexpr double kAlpha = 40.0 * kPi / 180.0;
+  constexpr double kAlpha = radians(40.0);
   std::printf("pivot step of a single cube at 40 deg: %.4f r_C with the start parameters, %.4f r_C fitted\n",
               calibration::single_cube_step(start, kAlpha), calibration::single_cube_step(fit.params, kAlpha));
   std::printf("fitted parameters written to %s\n", p.get("--out").c_str());

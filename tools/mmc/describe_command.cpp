@@ -41,7 +41,7 @@ int run_describe(const Args& args) {
   if (alpha_deg == 0.0 || std::abs(alpha_deg) >= 180.0) {
     throw cli::UsageError("mmc describe: --alpha must be non-zero and within (-180, 180) degrees");
   }
-  const double alpha = alpha_deg * kPi / 180.0;
+  const double alpha = radians(alpha_deg);
   const bool metres = p.has("--cube-radius");
   const double r = metres ? p.get_double("--cube-radius") : 1.0;
   if (!(r > 0.0)) throw cli::UsageError("mmc describe: --cube-radius must be positive");
@@ -67,7 +67,7 @@ int run_describe(const Args& args) {
         {"center_of_mass", vec_json(shape.center_of_mass(r))},
         {"north_pivot", {{"point", vec_json(north.midpoint())}, {"west", vec_json(north.west_end)}, {"east", vec_json(north.east_end)}}},
         {"south_pivot", {{"point", vec_json(south.midpoint())}, {"west", vec_json(south.west_end)}, {"east", vec_json(south.east_end)}}},
-        {"pivot_axis", {{"vector", vec_json(axis)}, {"length", axis.norm()}, {"heading_deg", heading_of(axis) * 180.0 / kPi}}},
+        {"pivot_axis", {{"vector", vec_json(axis)}, {"length", axis.norm()}, {"heading_deg", degrees(heading_of(axis))}}},
         {"walk", {{"alpha_deg", alpha_deg}, {"displacement", vec_json(walk)}, {"length", walk.norm()}}},
     };
     std::cout << out.dump(2) << "\n";
@@ -92,7 +92,7 @@ int run_describe(const Args& args) {
     << " to " << vec_text(south.east_end) << "\n";
   char line[160];
   std::snprintf(line, sizeof line, "  pivot axis a       %s  |a| = %.3f, heading %.1f deg\n",
-                vec_text(axis).c_str(), axis.norm(), heading_of(axis) * 180.0 / kPi);
+                vec_text(axis).c_str(), axis.norm(), degrees(heading_of(axis)));
   s << line;
   std::snprintf(line, sizeof line,
                 "  walk per cycle     %s  |d| = %.3f at alpha = %.1f deg (2 sin(alpha/2) |a|)\n",

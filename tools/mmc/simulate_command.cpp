@@ -27,7 +27,7 @@ std::string describe_structures(const std::vector<Structure>& structures, double
     char line[160];
     std::snprintf(line, sizeof line, "  #%zu  %zu cube%s at (%.2f, %.2f) mm, heading %.1f deg, cubes", k,
                   st.cubes.size(), st.cubes.size() == 1 ? " " : "s", com.x() * 1e3, com.y() * 1e3,
-                  wrap_angle(st.frame.theta) * 180.0 / kPi);
+                  degrees(wrap_angle(st.frame.theta)));
     s << line;
     for (int c : st.cubes) s << ' ' << c;
     s << "\n";

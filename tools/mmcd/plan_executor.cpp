@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 
 #include <sys/resource.h>
 #include <unistd.h>
+
+#include <fmt/format.h>
 
 #include "core/structures.hpp"
 #include "planner/plan_replay.hpp"
@@ -22,12 +23,6 @@ namespace {
 // table, this daemon's own tick —, which must not wait for it: a worker thread (and the threads
 // it starts, which inherit it) gives way to them. On Linux the nice value is per thread.
 void give_way() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
-
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
-  char text[160];
-  std::snprintf(text, sizeof text, pattern, a, b, c);
-  return text;
-}
 
 constexpr int kStrategies = 3;
 
@@ -138,7 +133,7 @@ void PlanExecutor::on_stable(const TrackedState& state) {
   if (phase_ == Phase::kWaitingForCubes) {
     hold_ = FieldState{state.config.field.azimuth, Elevation::kNeutral};
     log_ << "mmcd: the vision node tracks all " << state.config.cubes.size() << " cubes: " << state.shapes.to_string()
-         << format("; holding the field at %.1f°", state.config.field.azimuth * 180.0 / kPi) << std::endl;
+         << fmt::format("; holding the field at {:.1f}°", degrees(state.config.field.azimuth)) << std::endl;
     if (goal_) {
       enter(Phase::kSettling);
     } else {
@@ -204,7 +199,7 @@ void PlanExecutor::check_chunk(const TrackedState& state) {
       }
       why.clear();
     } else {
-      why = format("the two structures are %.2f r_C from the model's prediction", off / lab_.cube_radius());
+      why = fmt::format("the two structures are {:.2f} r_C from the model's prediction", off / lab_.cube_radius());
     }
   }
   start_join_check(state, std::move(rest), why);
@@ -303,7 +298,7 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
   }
   planner::GlobalPlan& plan = planned.plan;
   log_ << "mmcd: plan " << result_.plans << ": " << (plan.success ? "success" : "failure: " + plan.failure)
-       << format(", cost %.1f rad, planned in %.2f s", plan.cost, plan.planning_time_s) << ", " << plan.steps.size()
+       << fmt::format(", cost {:.1f} rad, planned in {:.2f} s", plan.cost, plan.planning_time_s) << ", " << plan.steps.size()
        << " steps, n_local " << plan.n_local << (plan.robust ? "" : ", not robust") << std::endl;
   const bool success = plan.success;
   const std::string failure = plan.failure;
@@ -399,7 +394,7 @@ void PlanExecutor::take_join_decision(CheckedJoin checked) {
     ++result_.local_replans;
     const std::string& why = join_check_why_.empty() ? decision.why : join_check_why_;
     log_ << "mmcd: " << s.label << ": " << why << ": planned again from state " << join_check_from_ << (decision.robust ? "" : ", not robust")
-         << format(", cost %.1f rad", total_cost(decision.motions)) << std::endl;
+         << fmt::format(", cost {:.1f} rad", total_cost(decision.motions)) << std::endl;
   }
   if (!still_there(planned_from_)) {
     checking_ = true;
@@ -417,7 +412,7 @@ void PlanExecutor::start_chunk() {
   trajectory_ = expand(c.motions, *hold_, {lab_.executor.max_angular_speed, 1.0 / lab_.sim_params.time_step});
   chunk_lab_ = clock_.now();
   log_ << "mmcd: " << s.label << ", part " << chunk_ + 1 << "/" << s.chunks.size() << ": " << c.motions.size()
-       << " motions" << format(", %.1f s lab time, cost %.1f rad", trajectory_.duration(), total_cost(c.motions))
+       << " motions" << fmt::format(", {:.1f} s lab time, cost {:.1f} rad", trajectory_.duration(), total_cost(c.motions))
        << std::endl;
   enter(Phase::kExecuting);
 }
@@ -453,7 +448,7 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
   result_.lab_time_s = clock_.now() - goal_lab_;
   if (assembled) {
     log_ << "mmcd: assembled \"" << result_.goal << "\""
-         << format(" in %.1f s wall (%.1f s lab time)", result_.wall_time_s, result_.lab_time_s) << std::endl;
+         << fmt::format(" in {:.1f} s wall ({:.1f} s lab time)", result_.wall_time_s, result_.lab_time_s) << std::endl;
   } else {
     log_ << "mmcd: goal \"" << result_.goal << "\" failed: " << failure << std::endl;
   }
@@ -478,7 +473,7 @@ void PlanExecutor::ask_for_hand(HandRequest request, const std::string& why) {
        << (request.whole ? "asking for the structures to be moved apart by hand, bonds kept"
                          : "no field motion parts bonded cubes; asking for cubes " + cube_list(request.cubes) +
                                " to be pulled apart by hand")
-       << ", on MMC_SEPARATE" << format(" (waiting up to %.0f s lab time)", lab_.executor.separation_wait) << std::endl;
+       << ", on MMC_SEPARATE" << fmt::format(" (waiting up to {:.0f} s lab time)", lab_.executor.separation_wait) << std::endl;
   hand_ = request;
   hand_requests_.push_back(std::move(request));
   enter(Phase::kAwaitingHand);
@@ -493,7 +488,7 @@ std::optional<FieldState> PlanExecutor::tick() {
     case Phase::kWaitingForCubes:
     case Phase::kSettling:
       if (wall - phase_wall_ > lab_.executor.state_timeout) {
-        const std::string why = format("no stable state within %.0f s: ", lab_.executor.state_timeout) +
+        const std::string why = fmt::format("no stable state within {:.0f} s: ", lab_.executor.state_timeout) +
                                 watch_.waiting_for();
         if (goal_ && !result_.finished) {
           finish(false, why, latest_shapes_);
@@ -525,7 +520,7 @@ std::optional<FieldState> PlanExecutor::tick() {
       if (clock_.now() - hand_lab_ > lab_.executor.separation_wait) {
         finish(false,
                "the planner failed: " + hand_why_ +
-                   format("; the cubes asked for were not pulled apart within %.0f s lab time", lab_.executor.separation_wait),
+                   fmt::format("; the cubes asked for were not pulled apart within {:.0f} s lab time", lab_.executor.separation_wait),
                latest_shapes_);
       }
       break;
@@ -548,11 +543,11 @@ std::string PlanExecutor::status() const {
     case Phase::kCheckingJoin: return "checking " + segments_[segment_].label + " from the tracked state";
     case Phase::kExecuting:
       return "executing " + segments_[segment_].label +
-             format(" (%.0f of %.0f s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());
+             fmt::format(" ({:.0f} of {:.0f} s lab time)", clock_.now() - chunk_lab_, trajectory_.duration());
     case Phase::kAwaitingHand:
       return (hand_.whole ? "waiting for the structures to be moved apart by hand"
                           : "waiting for cubes " + cube_list(hand_.cubes) + " to be pulled apart by hand") +
-             format(" (%.0f of %.0f s lab time)", clock_.now() - hand_lab_, lab_.executor.separation_wait);
+             fmt::format(" ({:.0f} of {:.0f} s lab time)", clock_.now() - hand_lab_, lab_.executor.separation_wait);
     case Phase::kDone: return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
   }
   return "";

@@ -1,12 +1,12 @@
 #include "tools/report/experiment_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
@@ -39,15 +39,9 @@ sim::Rgb strategy_colour(Strategy strategy) {
   return {0, 0, 0};
 }
 
-std::string format(const char* pattern, double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, pattern, v);
-  return text;
-}
-
-std::string percent_text(double v) { return format("%.1f", v); }
+std::string percent_text(double v) { return fmt::format("{:.1f}", v); }
 // Three significant digits, without an exponent for the sizes met here.
-std::string value_text(double v) { return std::abs(v) >= 1000.0 ? format("%.0f", v) : format("%.3g", v); }
+std::string value_text(double v) { return std::abs(v) >= 1000.0 ? fmt::format("{:.0f}", v) : fmt::format("{:.3g}", v); }
 std::string median_text(const std::vector<double>& v) { return v.empty() ? "–" : value_text(quantile(v, 0.5)); }
 
 std::string row(const std::vector<std::string>& cells) {
