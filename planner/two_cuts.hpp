@@ -26,8 +26,8 @@
 // 3008 there); both cuts are kept. The other way, its paths may begin inside a notch, so it also
 // cuts out pieces that sit in a notch of the rest under an overhang, which only a flat slide
 // along a face puts in place (its local planner has a failure for such caves). No staircase
-// makes such a cut, and the graph here leaves them out: about 1 random 8-12-cube target in 7 has
-// them, with 1-2 % more nodes there.
+// makes such a cut, and the graph here leaves them out: 6 of 60 random 8-12-cube targets have
+// them, with 0.3-1.4 % more nodes there.
 //
 // Why monotone. The side of a rising staircase that lies north-west of it can be translated
 // north-west (and the other side south-east) without ever overlapping, and similarly for a

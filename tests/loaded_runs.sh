@@ -13,7 +13,7 @@ if ! command -v stress-ng > /dev/null; then
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends stress-ng > /dev/null
 fi
-suites='^(CalibrateCameraCommand|CoilNode|HostileBus|LcmLog|LcmMultiProcess|Mmcd|SimNode|VisionCommand|VisionNode)\.'
+suites='^(CalibrateCameraCommand|CoilNode|HilRun|HostileBus|LcmLog|LcmMultiProcess|Mmcd|SimNode|VisionCommand|VisionNode)\.'
 out=$(mktemp -d)
 failed=0
 for k in $(seq 1 "$runs"); do

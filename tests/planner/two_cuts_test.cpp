@@ -202,8 +202,8 @@ TEST(MonotoneTwoCuts, AWideRingIsCutStraightAcrossItsHole) {
 // also inside a notch, so it cuts out a piece that sits in a notch of the rest and can only be
 // slid in flat along a face under an overhang (here the blue cube at (1,1): below the overhang at
 // (1,3), on the cube at (1,0)); its local planner has a failure for such caves. No staircase makes
-// this cut, so the graph here never offers the join (about 1 random 8-12-cube target in 7 has
-// such cuts, and 1-2 % fewer nodes here for it).
+// this cut, so the graph here never offers the join (6 of 60 random 8-12-cube targets have such
+// cuts, and 0.3-1.4 % fewer nodes here for it).
 TEST(MonotoneTwoCuts, ACubeInANotchIsNoCut) {
   const Polyomino notched = shape_from_rows({"RB", "R.", "RB", "RB"});
   for (const TwoCut& cut : monotone_two_cuts(notched)) {
