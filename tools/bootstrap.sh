@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine and builds mmc, then runs the main job or the tests.
 #
-#   tools/bootstrap.sh main   install what is missing, build, run the main job
+#   tools/bootstrap.sh main   install what is missing, build mmc and mmcd, run the main job
 #   tools/bootstrap.sh test   install what is missing, build, run the whole suite normally
 #                             (build/), then again with ASan+UBSan (build-asan/) but for the
 #                             closed-loop lab runs
