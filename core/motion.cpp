@@ -7,10 +7,6 @@
 #include "core/overloaded.hpp"
 
 namespace mmc {
-namespace {
-
-
-}  // namespace
 
 double cost(const Motion& motion) {
   return std::visit(Overloaded{
@@ -26,6 +22,15 @@ double total_cost(const std::vector<Motion>& motions) {
   double sum = 0.0;
   for (const Motion& m : motions) sum += cost(m);
   return sum;
+}
+
+StepCount count_steps(const std::vector<Motion>& motions) {
+  StepCount steps;
+  for (const Motion& m : motions) {
+    if (std::holds_alternative<Rotate>(m)) ++steps.rotations;
+    if (const auto* w = std::get_if<PivotWalk>(&m)) steps.cycles += w->cycles;
+  }
+  return steps;
 }
 
 std::string describe(const Motion& motion) {

@@ -45,6 +45,16 @@ using Motion = std::variant<Rotate, PivotWalk, Wait, SetElevation>;
 double cost(const Motion& motion);
 double total_cost(const std::vector<Motion>& motions);
 
+/// Steps of a plan, the other measure of its length: each rotation is one step, each
+/// pivot-walking cycle one (waits and elevation changes take none).
+struct StepCount {
+  int rotations = 0;
+  int cycles = 0;
+  int total() const { return rotations + cycles; }
+  bool operator==(const StepCount&) const = default;
+};
+StepCount count_steps(const std::vector<Motion>& motions);
+
 /// A short human-readable form: "rotate 45.0°", "walk 3×20.0°", "wait 0.50 s", "south-up".
 std::string describe(const Motion& motion);
 

@@ -10,6 +10,7 @@ add_library(mmc_planner
   global_planner.cpp
   instance_generators.cpp
   join_checks.cpp
+  local_bound.cpp
   local_planner.cpp
   local_planner_options.cpp
   plan_json.cpp

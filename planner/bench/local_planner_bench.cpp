@@ -1,7 +1,8 @@
 // Local planner benchmark: a fixed, seeded suite of random local problems — two structures of
 // 1–4 cubes at random poses in a 50 × 50 r_C workspace and a random admissible face pair —
-// with the success rate, the failure reasons, median and 90th-percentile wall time and the
-// median cost; and the reference job, two single cubes 10 r_C apart joined east–west.
+// with the success rate, the failure reasons, median and 90th-percentile wall time, the median
+// cost and steps and their ratio to the lower bound; and the reference job, two single cubes
+// 10 r_C apart joined east–west.
 // Usage: mmc_local_planner_bench [PROBLEMS] [SEED]   (defaults 200, 1)
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "core/structures.hpp"
+#include "planner/local_bound.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/thread_cpu_clock.hpp"
 
@@ -125,10 +127,12 @@ void reference_job() {
       times.push_back(plan.stats.wall_time_s);
       cpus.push_back(planner::thread_cpu_seconds() - cpu + plan.stats.helper_cpu_s);
     }
-    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad, wall median %.1f ms "
-                "(min %.1f), CPU median %.1f ms over 20 runs, %lld sim steps (%lld over all variants)\n",
+    const planner::LocalBound bound = planner::local_lower_bound(c, {0, Face::kEast, 1, Face::kWest}, options.alpha_far);
+    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad (bound %.2f), %d steps "
+                "(bound %d), wall median %.1f ms (min %.1f), CPU median %.1f ms over 20 runs, %lld sim steps (%lld over "
+                "all variants)\n",
                 parallel ? "variants on threads" : "one thread", plan.success() ? "success" : plan.failure_reason().c_str(),
-                plan.cost, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
+                plan.cost, bound.cost, count_steps(plan.motions).total(), bound.steps, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
                 static_cast<long long>(plan.stats.sim_steps), static_cast<long long>(plan.stats.sim_steps_total));
   }
 }
@@ -141,7 +145,7 @@ int main(int argc, char** argv) {
   reference_job();
   Draw draw(seed);
   std::map<std::string, int> outcomes;
-  std::vector<double> times, cpus, costs, success_times;
+  std::vector<double> times, cpus, costs, success_times, steps, cost_ratios, step_ratios;
   planner::LocalPlannerOptions options;
   options.parallel = false;  // one core per problem: the figures are single-thread
   for (int k = 0; k < problems; ++k) {
@@ -153,6 +157,12 @@ int main(int argc, char** argv) {
     times.push_back(plan.stats.wall_time_s);
     if (plan.success()) {
       costs.push_back(plan.cost);
+      const StepCount count = count_steps(plan.motions);
+      steps.push_back(count.total());
+      const planner::LocalBound bound = planner::local_lower_bound(
+          problem.start, problem.request, std::max(options.alpha_far, options.alpha_near));
+      if (bound.cost > 0.0) cost_ratios.push_back(plan.cost / bound.cost);
+      if (bound.steps > 0) step_ratios.push_back(count.total() / static_cast<double>(bound.steps));
       success_times.push_back(plan.stats.wall_time_s);
     }
   }
@@ -163,7 +173,10 @@ int main(int argc, char** argv) {
               1e3 * percentile(times, 0.9), 1e3 * percentile(times, 1.0));
   std::printf("CPU time:  median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(cpus, 0.5),
               1e3 * percentile(cpus, 0.9), 1e3 * percentile(cpus, 1.0));
-  std::printf("successes: median cost %.2f rad, median time %.1f ms\n", percentile(costs, 0.5),
-              1e3 * percentile(success_times, 0.5));
+  std::printf("successes: median cost %.2f rad, median steps %.0f, median time %.1f ms\n", percentile(costs, 0.5),
+              percentile(steps, 0.5), 1e3 * percentile(success_times, 0.5));
+  std::printf("plan / lower bound (planner/local_bound.hpp), successes with a bound above 0: cost median %.2f "
+              "(%zu plans), steps median %.2f (%zu plans)\n",
+              percentile(cost_ratios, 0.5), cost_ratios.size(), percentile(step_ratios, 0.5), step_ratios.size());
   return 0;
 }

@@ -19,6 +19,15 @@ TEST(Motion, CostIsTheLiteratureMetric) {
   EXPECT_DOUBLE_EQ(total_cost({Rotate{1.0}, PivotWalk{0.5, 2}, Wait{1.0}}), 3.0);
 }
 
+TEST(Motion, StepsCountRotationsAndCyclesApart) {
+  const StepCount steps = count_steps({Rotate{0.2}, PivotWalk{0.3, 4}, Wait{1.0}, Rotate{-0.1},
+                                       SetElevation{Elevation::kSouthUp}, PivotWalk{-0.2, 1}});
+  EXPECT_EQ(steps.rotations, 2);
+  EXPECT_EQ(steps.cycles, 5);
+  EXPECT_EQ(steps.total(), 7);
+  EXPECT_EQ(count_steps({Wait{2.0}}).total(), 0);
+}
+
 // Consecutive samples with the same elevation, and how far the azimuth moved during them.
 struct Phase {
   Elevation elevation;

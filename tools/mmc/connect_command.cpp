@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
+#include "planner/local_bound.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/plan_json.hpp"
 #include "tools/cli/arg_parser.hpp"
@@ -72,6 +73,11 @@ int run_connect(const Args& args) {
               plan.success() ? "success" : plan.failure_reason().c_str(), plan.cost, plan.stats.wall_time_s * 1e3,
               plan.motions.size(), static_cast<long long>(plan.stats.sim_steps),
               static_cast<long long>(plan.stats.sim_steps_total), plan.stats.variants);
+  const StepCount steps = count_steps(plan.motions);
+  const planner::LocalBound bound = planner::local_lower_bound(
+      start, {cube_a, face_a, cube_b, face_b}, std::max(options.alpha_far, options.alpha_near), params);
+  std::printf("steps %d (%d rotations, %d cycles)  lower bound: cost %.3f rad, %d steps\n", steps.total(),
+              steps.rotations, steps.cycles, bound.cost, bound.steps);
   return plan.success() ? cli::kExitOk : cli::kExitFailure;
 }
 

@@ -1,0 +1,171 @@
+// The local lower bound against what the simulator does: one walking cycle against the length
+// the argument allows, and the bound against the cheapest plan an exhaustive search finds.
+
+#include "planner/local_bound.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <queue>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "core/structures.hpp"
+#include "planner/local_planner.hpp"
+#include "sim/motion_executor.hpp"
+#include "sim/simulator.hpp"
+#include "tests/support/shapes.hpp"
+
+namespace mmc::planner {
+namespace {
+
+using testing::empty_workspace;
+using testing::place_shape;
+using testing::shape_from_rows;
+
+constexpr double kR = 0.0005;
+
+Configuration scene(const std::vector<std::pair<Polyomino, Vec2>>& parts, double width, double height) {
+  Configuration c = empty_workspace(width, height, kR, 0.0);
+  for (const auto& [shape, at] : parts) {
+    const auto cubes = place_shape(shape, {at * kR, 0.0}, kR);
+    c.cubes.insert(c.cubes.end(), cubes.begin(), cubes.end());
+  }
+  return c;
+}
+
+TEST(LocalBound, OneSimulatedCycleWalksNoFartherThanTheMarginAllows) {
+  for (const auto& rows : std::vector<std::vector<std::string>>{{"R"}, {"R", "B"}, {"R.", "BR"}, {"RBR", ".B."}}) {
+    const Polyomino shape = shape_from_rows(rows);
+    for (const double degrees : {5.0, 20.0, 40.0, 60.0}) {
+      sim::Simulator sim(scene({{shape, {25, 25}}}, 50, 50));
+      const Vec2 before = find_structures(sim.snapshot())[0].center_of_mass(kR);
+      sim::execute(sim, {PivotWalk{radians(degrees), 1}, Wait{0.5}});
+      const Vec2 after = find_structures(sim.snapshot())[0].center_of_mass(kR);
+      const double formula = shape.walk_displacement(radians(degrees), kR).norm();
+      EXPECT_LE((after - before).norm(), kWalkMargin * formula) << shape.to_ascii() << degrees << " deg";
+    }
+  }
+}
+
+TEST(LocalBound, IsZeroWithinTheMagnetsReachAndForRefusedRequests) {
+  const Polyomino red = Polyomino::single(CubeType::kRed);
+  const Polyomino blue = Polyomino::single(CubeType::kBlue);
+  const Configuration near = scene({{red, {20, 25}}, {blue, {24, 25}}}, 50, 50);
+  EXPECT_EQ(local_lower_bound(near, {0, Face::kEast, 1, Face::kWest}, radians(40)).cost, 0.0);
+  EXPECT_EQ(local_lower_bound(near, {0, Face::kEast, 7, Face::kWest}, radians(40)).cost, 0.0);
+  const Configuration far = scene({{red, {10, 25}}, {blue, {40, 25}}}, 50, 50);
+  const LocalBound bound = local_lower_bound(far, {0, Face::kEast, 1, Face::kWest}, radians(40));
+  EXPECT_TRUE(bound.needs_wall);  // two single cubes walk alike
+  EXPECT_NEAR(bound.distance, 30.0 - 5.0, 1e-9);
+  EXPECT_GT(bound.cost, bound.distance / 2.0);  // the walk to a wall comes first
+}
+
+// The least cost (or number of steps) of a sequence of `macros`, each followed by a settling
+// wait, that makes the join: uniform-cost search from `start`, states merged when every cube
+// is within 0.05 r_C and 1° of another state's; nothing when none is found below `cap`.
+enum class Measure { kCost, kSteps };
+
+std::optional<double> exhaustive_optimum(const Configuration& start, const LocalRequest& r,
+                                         const std::vector<Motion>& macros, Measure measure, double cap) {
+  using Key = std::vector<long>;
+  const auto key_of = [](const Configuration& c) {
+    Key k;
+    for (const CubeState& cube : c.cubes) {
+      k.push_back(std::lround(cube.pose.position.x() / kR / 0.05));
+      k.push_back(std::lround(cube.pose.position.y() / kR / 0.05));
+      k.push_back(std::lround(degrees(cube.pose.theta)));
+    }
+    return k;
+  };
+  const auto joined = [&](const sim::Simulator& sim) {
+    for (const Connection& c : sim.connections()) {
+      if ((c.a == r.cube_a && c.face_a == r.face_a && c.b == r.cube_b) ||
+          (c.a == r.cube_b && c.face_a == r.face_b && c.b == r.cube_a)) {
+        return true;
+      }
+    }
+    return false;
+  };
+  using Entry = std::tuple<double, long, Configuration>;  // measure so far, push order, state
+  const auto later = [](const Entry& x, const Entry& y) {
+    return std::tie(std::get<0>(x), std::get<1>(x)) > std::tie(std::get<0>(y), std::get<1>(y));
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+  std::map<Key, bool> closed;
+  long pushed = 0;
+  open.emplace(0.0, pushed++, start);
+  while (!open.empty()) {
+    auto [so_far, order, state] = open.top();
+    open.pop();
+    if (closed.contains(key_of(state))) continue;
+    closed[key_of(state)] = true;
+    for (const Motion& m : macros) {
+      const double next = so_far + (measure == Measure::kCost ? cost(m) : count_steps({m}).total());
+      if (next > cap) continue;
+      sim::Simulator sim(state);
+      sim::execute(sim, {m, Wait{0.5}});
+      if (joined(sim)) return next;  // costs are positive: no cheaper join is still open
+      open.emplace(next, pushed++, sim.snapshot());
+    }
+  }
+  return std::nullopt;
+}
+
+// Walks of 1 cycle at ±α for each α, and quarter turns.
+std::vector<Motion> macros(const std::vector<double>& alphas_deg) {
+  std::vector<Motion> m;
+  for (const double a : alphas_deg) {
+    m.push_back(PivotWalk{radians(a), 1});
+    m.push_back(PivotWalk{-radians(a), 1});
+  }
+  m.push_back(Rotate{radians(90)});
+  m.push_back(Rotate{-radians(90)});
+  return m;
+}
+
+struct SmallProblem {
+  const char* name;
+  Configuration start;
+  LocalRequest request;
+};
+
+std::vector<SmallProblem> small_problems() {
+  const Polyomino red = Polyomino::single(CubeType::kRed);
+  const Polyomino blue = Polyomino::single(CubeType::kBlue);
+  const Polyomino column = shape_from_rows({"B", "B"});  // longer pivot axis: walks faster than a cube
+  std::vector<SmallProblem> problems;
+  // A cube west of a column: the pair's distance changes at every cycle, no wall needed.
+  problems.push_back({"cube and column", scene({{red, {12, 15}}, {column, {20, 15}}}, 40, 30), {0, Face::kEast, 1, Face::kWest}});
+  // Two cubes walk alike: only the wall 3 r_C west of the red one lets the blue one catch up.
+  problems.push_back({"two cubes by a wall", scene({{red, {3, 15}}, {blue, {11, 15}}}, 40, 30), {0, Face::kEast, 1, Face::kWest}});
+  return problems;
+}
+
+TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfCost) {
+  for (const SmallProblem& p : small_problems()) {
+    const LocalBound bound = local_lower_bound(p.start, p.request, radians(40));
+    const auto optimum = exhaustive_optimum(p.start, p.request, macros({10, 30}), Measure::kCost, 9.0);
+    ASSERT_TRUE(optimum) << p.name;
+    EXPECT_GT(bound.cost, 0.0) << p.name;
+    EXPECT_LE(bound.cost, *optimum) << p.name;
+    std::printf("%s: cost bound %.2f rad, exhaustive optimum %.2f rad (ratio %.2f)\n", p.name, bound.cost, *optimum,
+                *optimum / bound.cost);
+  }
+}
+
+TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfSteps) {
+  for (const SmallProblem& p : small_problems()) {
+    const LocalBound bound = local_lower_bound(p.start, p.request, radians(60));
+    const auto optimum = exhaustive_optimum(p.start, p.request, macros({30, 60}), Measure::kSteps, 12.0);
+    ASSERT_TRUE(optimum) << p.name;
+    EXPECT_GT(bound.steps, 0) << p.name;
+    EXPECT_LE(bound.steps, *optimum) << p.name;
+    std::printf("%s: step bound %d, exhaustive optimum %.0f steps\n", p.name, bound.steps, *optimum);
+  }
+}
+
+}  // namespace
+}  // namespace mmc::planner
