@@ -144,27 +144,27 @@ std::vector<SmallProblem> small_problems() {
   return problems;
 }
 
-TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfCost) {
+// Checks the bound of one measure on every small problem and prints how tight it is.
+void expect_below_exhaustive_optimum(Measure measure, double alpha_max, const std::vector<double>& alphas_deg,
+                                     double cap) {
   for (const SmallProblem& p : small_problems()) {
-    const LocalBound bound = local_lower_bound(p.start, p.request, radians(40));
-    const auto optimum = exhaustive_optimum(p.start, p.request, macros({10, 30}), Measure::kCost, 9.0);
+    const LocalBound bound = local_lower_bound(p.start, p.request, alpha_max);
+    const double value = measure == Measure::kCost ? bound.cost : bound.steps;
+    const auto optimum = exhaustive_optimum(p.start, p.request, macros(alphas_deg), measure, cap);
     ASSERT_TRUE(optimum) << p.name;
-    EXPECT_GT(bound.cost, 0.0) << p.name;
-    EXPECT_LE(bound.cost, *optimum) << p.name;
-    std::printf("%s: cost bound %.2f rad, exhaustive optimum %.2f rad (ratio %.2f)\n", p.name, bound.cost, *optimum,
-                *optimum / bound.cost);
+    EXPECT_GT(value, 0.0) << p.name;
+    EXPECT_LE(value, *optimum) << p.name;
+    std::printf("%s: %s bound %.2f, exhaustive optimum %.2f (ratio %.2f)\n", p.name,
+                measure == Measure::kCost ? "cost (rad)" : "steps", value, *optimum, *optimum / value);
   }
 }
 
+TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfCost) {
+  expect_below_exhaustive_optimum(Measure::kCost, radians(40), {10, 30}, 9.0);
+}
+
 TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfSteps) {
-  for (const SmallProblem& p : small_problems()) {
-    const LocalBound bound = local_lower_bound(p.start, p.request, radians(60));
-    const auto optimum = exhaustive_optimum(p.start, p.request, macros({30, 60}), Measure::kSteps, 12.0);
-    ASSERT_TRUE(optimum) << p.name;
-    EXPECT_GT(bound.steps, 0) << p.name;
-    EXPECT_LE(bound.steps, *optimum) << p.name;
-    std::printf("%s: step bound %d, exhaustive optimum %.0f steps\n", p.name, bound.steps, *optimum);
-  }
+  expect_below_exhaustive_optimum(Measure::kSteps, radians(60), {30, 60}, 12.0);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ std::pair<int, Face> parse_cube_face(const std::string& text, const std::string&
 
 int run_connect(const Args& args) {
   cli::ArgParser p("mmc connect", "Join face FACE of cube I to face FACE of cube J with the local planner "
-                                  "(Align-Walk-Realign), and print the outcome, cost and planning time.");
+                                  "(Align-Walk-Realign), and print the outcome, cost, steps, their lower bound and planning time.");
   p.add_option("--config", "C.json", "the configuration (metres, radians)");
   p.add_option("--a", "I:FACE", "cube index and face (N, E, S, W) of structure A");
   p.add_option("--b", "J:FACE", "cube index and face of structure B");
