@@ -13,6 +13,7 @@ add_library(mmc_planner
   local_bound.cpp
   local_planner.cpp
   local_planner_options.cpp
+  local_search.cpp
   plan_json.cpp
   plan_replay.cpp
   plan_robustness.cpp

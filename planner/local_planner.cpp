@@ -7,10 +7,12 @@
 #include <cmath>
 #include <deque>
 #include <optional>
+#include <tuple>
 
 #include "core/structures.hpp"
 #include "planner/alignment.hpp"
 #include "planner/fork_join.hpp"
+#include "planner/local_search.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 
@@ -273,9 +275,25 @@ std::string LocalPlan::failure_reason() const {
   return text;
 }
 
+bool better_plan(const LocalPlan& a, const LocalPlan& b, LocalObjective objective) {
+  const int steps_a = count_steps(a.motions).total();
+  const int steps_b = count_steps(b.motions).total();
+  if (objective == LocalObjective::kSteps) return std::tie(steps_a, a.cost) < std::tie(steps_b, b.cost);
+  return std::tie(a.cost, steps_a) < std::tie(b.cost, steps_b);
+}
+
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request, const LocalPlannerOptions& options,
                      const sim::SimParams& sim_params, const MultisetFilter& accept,
                      const PlanningLimits& limits) {
+  const LocalPlan awr = plan_align_walk_realign(start, request, options, sim_params, accept, limits,
+                                                std::numeric_limits<double>::infinity());
+  if (options.planner == LocalPlannerKind::kAwr) return awr;
+  return search_local(start, request, awr, options, sim_params, accept, limits);
+}
+
+LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest& request,
+                                  const LocalPlannerOptions& options, const sim::SimParams& sim_params,
+                                  const MultisetFilter& accept, const PlanningLimits& limits, double cost_limit) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto with_time = [&](LocalPlan plan) {
     plan.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -305,10 +323,10 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
   }
   if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));
   std::vector<LocalPlan> plans(variants.size());
-  std::atomic<double> best_success{std::numeric_limits<double>::infinity()};
+  std::atomic<double> best_success{cost_limit};
   const auto run_one = [&](std::size_t k) {
     plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept, best_success, limits).run();
-    if (plans[k].success()) {
+    if (plans[k].success() && options.objective == LocalObjective::kCost) {
       // Lower the bound to this cost unless another variant already beat it.
       double current = best_success.load();
       while (plans[k].cost < current && !best_success.compare_exchange_weak(current, plans[k].cost)) {
@@ -316,12 +334,12 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
     }
   };
   const double helper_cpu = fork_join(variants.size(), options.parallel ? static_cast<int>(variants.size()) : 1, run_one);
-  // Cheapest success, else the most useful failure; ties go to the earlier variant.
+  // The best success (options.objective), else the most useful failure; ties go to the earlier variant.
   std::size_t best = 0;
   for (std::size_t k = 1; k < plans.size(); ++k) {
     const LocalPlan& a = plans[k];
     const LocalPlan& b = plans[best];
-    const bool better = a.success() && b.success() ? a.cost < b.cost : usefulness(a) < usefulness(b);
+    const bool better = a.success() && b.success() ? better_plan(a, b, options.objective) : usefulness(a) < usefulness(b);
     if (better) best = k;
   }
   LocalPlan chosen = plans[best];

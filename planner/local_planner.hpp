@@ -7,9 +7,11 @@
 // up) × each admissible slide-in direction — runs in its own simulator from the same
 // snapshot: align by rotating the field, walk part of the estimated way, realign, repeat;
 // near the aim walk small and wait for the magnets; give up when stuck or over the movement
-// budget. The cheapest success wins; without one, the most useful failure. A variant stops as
-// soon as it costs more than a success already found: it could not have won. The choice never
-// depends on which variant finished first, so the plan is the same with or without threads.
+// budget. The best success wins (the cheapest, or with the steps objective the shortest);
+// without one, the most useful failure. Under the cost objective a variant stops as soon as it
+// costs more than a success already found: it could not have won. The choice never depends on
+// which variant finished first, so the plan is the same with or without threads. The search
+// planner (planner/local_search.hpp) builds on this one.
 
 #include <chrono>
 #include <cstdint>
@@ -50,7 +52,7 @@ enum class LocalOutcome {
   kBudget,              // movement budget spent
   kTimeout,             // the caller's deadline passed
   kCancelled,           // the caller asked to stop
-  kOutbid,              // a variant stopped once it cost more than another's success (never returned)
+  kOutbid,              // a variant stopped once it cost more than another's success or the caller's limit
 };
 
 struct LocalStats {
@@ -61,6 +63,7 @@ struct LocalStats {
   std::size_t motions = 0;     // of the returned plan
   double distance_walked = 0.0;  // m, path of cube A in the returned plan
   int variants = 0;
+  int openings = 0;            // opening moves the search completed (0 for Align–Walk–Realign)
 };
 
 struct LocalPlan {
@@ -89,10 +92,19 @@ struct PlanningLimits {
   std::stop_token stop;
 };
 
-/// Plans the join.
+/// Plans the join with the planner `options.planner` names.
 LocalPlan plan_local(const Configuration& start, const LocalRequest& request,
                      const LocalPlannerOptions& options = {}, const sim::SimParams& sim_params = {},
                      const MultisetFilter& accept = {}, const PlanningLimits& limits = {});
+
+/// Align–Walk–Realign alone, whatever `options.planner` says. Variants stop (kOutbid) once
+/// they cost more than `cost_limit`; the result is kOutbid when every variant did.
+LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest& request,
+                                  const LocalPlannerOptions& options, const sim::SimParams& sim_params,
+                                  const MultisetFilter& accept, const PlanningLimits& limits, double cost_limit);
+
+/// Whether success `a` is a better plan than success `b` under `objective` (ties: not better).
+bool better_plan(const LocalPlan& a, const LocalPlan& b, LocalObjective objective);
 
 std::string_view to_string(LocalOutcome outcome);
 

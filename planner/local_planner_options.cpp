@@ -4,11 +4,50 @@
 
 namespace mmc::planner {
 
+std::string_view to_string(LocalPlannerKind kind) { return kind == LocalPlannerKind::kAwr ? "awr" : "search"; }
+std::string_view to_string(LocalObjective objective) { return objective == LocalObjective::kCost ? "cost" : "steps"; }
+
+std::optional<LocalPlannerKind> local_planner_kind_from(std::string_view text) {
+  for (const LocalPlannerKind k : {LocalPlannerKind::kAwr, LocalPlannerKind::kSearch}) {
+    if (text == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
+std::optional<LocalObjective> local_objective_from(std::string_view text) {
+  for (const LocalObjective o : {LocalObjective::kCost, LocalObjective::kSteps}) {
+    if (text == to_string(o)) return o;
+  }
+  return std::nullopt;
+}
+
 LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   LocalPlannerOptions o;
-  in.expect_keys({}, {"critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "join_hold", "walk_fraction",
+  in.expect_keys({}, {"planner", "objective", "opening_cycles", "opening_turns", "critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "join_hold", "walk_fraction",
                       "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
                       "budget_factor", "max_rounds", "parallel"});
+  if (const auto v = in.find("planner")) {
+    const auto kind = local_planner_kind_from(v->string());
+    if (!kind) v->fail("the local planner must be \"awr\" or \"search\"");
+    o.planner = *kind;
+  }
+  if (const auto v = in.find("objective")) {
+    const auto objective = local_objective_from(v->string());
+    if (!objective) v->fail("the objective must be \"cost\" or \"steps\"");
+    o.objective = *objective;
+  }
+  if (const auto v = in.find("opening_cycles")) {
+    o.opening_cycles.clear();
+    for (const JsonReader& e : v->elements()) {
+      const int cycles = e.int32();
+      if (cycles < 1 || cycles > 1000) e.fail("an opening walk has 1 to 1000 cycles");
+      o.opening_cycles.push_back(cycles);
+    }
+  }
+  if (const auto v = in.find("opening_turns")) {
+    o.opening_turns.clear();
+    for (const JsonReader& e : v->elements()) o.opening_turns.push_back(e.number_in(0.0, kPi, "rad"));
+  }
   read_optional_positive(in, "critical_distance", o.critical_distance);
   read_optional_positive(in, "offset", o.offset);
   read_optional_positive(in, "alpha_far", o.alpha_far);
@@ -35,7 +74,9 @@ LocalPlannerOptions read_local_planner_options_file(const std::filesystem::path&
 }
 
 nlohmann::json to_json(const LocalPlannerOptions& o) {
-  return {{"critical_distance", o.critical_distance}, {"offset", o.offset},
+  return {{"planner", to_string(o.planner)},            {"objective", to_string(o.objective)},
+          {"opening_cycles", o.opening_cycles},          {"opening_turns", o.opening_turns},
+          {"critical_distance", o.critical_distance}, {"offset", o.offset},
           {"alpha_far", o.alpha_far},                 {"alpha_near", o.alpha_near},
           {"wait_near", o.wait_near},                 {"join_hold", o.join_hold},
           {"walk_fraction", o.walk_fraction},

@@ -3,6 +3,9 @@
 // Lengths are in cube radii r_C, angles in radians, times in seconds.
 
 #include <filesystem>
+#include <vector>
+#include <optional>
+#include <string_view>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -11,7 +14,23 @@
 
 namespace mmc::planner {
 
+/// Align–Walk–Realign alone, or a search that also completes each of a set of opening moves
+/// with it and keeps the best plan (planner/local_search.hpp).
+enum class LocalPlannerKind { kAwr, kSearch };
+/// What "best" means among successes: the lowest cost (rad) first, or the fewest steps first.
+enum class LocalObjective { kCost, kSteps };
+std::string_view to_string(LocalPlannerKind kind);    // "awr", "search"
+std::string_view to_string(LocalObjective objective);  // "cost", "steps"
+std::optional<LocalPlannerKind> local_planner_kind_from(std::string_view text);
+std::optional<LocalObjective> local_objective_from(std::string_view text);
+
 struct LocalPlannerOptions {
+  LocalPlannerKind planner = LocalPlannerKind::kAwr;
+  LocalObjective objective = LocalObjective::kCost;
+  /// The search's opening moves: walks of this many cycles at ±alpha_far...
+  std::vector<int> opening_cycles = {2, 5};
+  /// ...and rotations by ± each of these angles (rad; π once).
+  std::vector<double> opening_turns = {radians(45.0), radians(90.0), radians(180.0)};
   /// Within this distance (r_C) of the aim the planner walks in small steps and waits, so
   /// that the magnets pull the faces together.
   double critical_distance = 5.0;

@@ -76,6 +76,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/instance_generators_test.cpp
     planner/join_checks_test.cpp
     planner/local_bound_test.cpp
+    planner/local_search_test.cpp
     planner/local_planner_test.cpp
     planner/plan_json_test.cpp
     planner/plan_robustness_test.cpp

@@ -18,6 +18,8 @@
 #include "planner/local_bound.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/thread_cpu_clock.hpp"
+#include "sim/simulator.hpp"
+#include "sim/motion_executor.hpp"
 
 namespace {
 
@@ -109,6 +111,15 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
 }
 
+planner::LocalPlannerOptions options_for(planner::LocalPlannerKind kind, bool parallel) {
+  planner::LocalPlannerOptions options;
+  options.planner = kind;
+  options.parallel = parallel;
+  return options;
+}
+
+constexpr planner::LocalPlannerKind kPlanners[] = {planner::LocalPlannerKind::kAwr, planner::LocalPlannerKind::kSearch};
+
 void reference_job() {
   Configuration c;
   c.workspace = {kWorkspace * kR, kWorkspace * kR};
@@ -116,26 +127,37 @@ void reference_job() {
   c.field = {0.0, Elevation::kNeutral};
   c.cubes = {{CubeType::kRed, {{20 * kR, 25 * kR}, 0.0}, std::nullopt},
              {CubeType::kBlue, {{30 * kR, 25 * kR}, 0.0}, std::nullopt}};
-  for (const bool parallel : {false, true}) {
-    planner::LocalPlannerOptions options;
-    options.parallel = parallel;
-    std::vector<double> times, cpus;
-    planner::LocalPlan plan;
-    for (int k = 0; k < 20; ++k) {
-      const double cpu = planner::thread_cpu_seconds();
-      plan = planner::plan_local(c, {0, Face::kEast, 1, Face::kWest}, options);
-      times.push_back(plan.stats.wall_time_s);
-      cpus.push_back(planner::thread_cpu_seconds() - cpu + plan.stats.helper_cpu_s);
+  const planner::LocalRequest request{0, Face::kEast, 1, Face::kWest};
+  const planner::LocalBound bound = planner::local_lower_bound(c, request, planner::LocalPlannerOptions{}.alpha_far);
+  std::printf("reference: two single cubes 10 r_C apart, east-west; lower bound %.2f rad, %d steps\n", bound.cost,
+              bound.steps);
+  for (const planner::LocalPlannerKind kind : kPlanners) {
+    for (const bool parallel : {false, true}) {
+      const planner::LocalPlannerOptions options = options_for(kind, parallel);
+      std::vector<double> times, cpus;
+      planner::LocalPlan plan;
+      for (int k = 0; k < 20; ++k) {
+        const double cpu = planner::thread_cpu_seconds();
+        plan = planner::plan_local(c, request, options);
+        times.push_back(plan.stats.wall_time_s);
+        cpus.push_back(planner::thread_cpu_seconds() - cpu + plan.stats.helper_cpu_s);
+      }
+      const StepCount steps = count_steps(plan.motions);
+      std::printf("  %-6s %-19s %s, cost %.2f rad, %d steps (%d rotations, %d cycles), wall median %.1f ms (min %.1f), "
+                  "CPU median %.1f ms over 20 runs, %lld sim steps (%lld in all)\n",
+                  std::string(to_string(kind)).c_str(), parallel ? "on threads:" : "one thread:",
+                  plan.success() ? "success" : plan.failure_reason().c_str(), plan.cost, steps.total(), steps.rotations,
+                  steps.cycles, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
+                  static_cast<long long>(plan.stats.sim_steps), static_cast<long long>(plan.stats.sim_steps_total));
     }
-    const planner::LocalBound bound = planner::local_lower_bound(c, {0, Face::kEast, 1, Face::kWest}, options.alpha_far);
-    std::printf("reference: two single cubes 10 r_C apart, east-west, %s: %s, cost %.2f rad (bound %.2f), %d steps "
-                "(bound %d), wall median %.1f ms (min %.1f), CPU median %.1f ms over 20 runs, %lld sim steps (%lld over "
-                "all variants)\n",
-                parallel ? "variants on threads" : "one thread", plan.success() ? "success" : plan.failure_reason().c_str(),
-                plan.cost, bound.cost, count_steps(plan.motions).total(), bound.steps, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
-                static_cast<long long>(plan.stats.sim_steps), static_cast<long long>(plan.stats.sim_steps_total));
   }
 }
+
+// One planner's figures over the suite.
+struct Tally {
+  std::map<std::string, int> outcomes;
+  std::vector<double> times, cpus;
+};
 
 }  // namespace
 
@@ -144,39 +166,57 @@ int main(int argc, char** argv) {
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
   reference_job();
   Draw draw(seed);
-  std::map<std::string, int> outcomes;
-  std::vector<double> times, cpus, costs, success_times, steps, cost_ratios, step_ratios;
-  planner::LocalPlannerOptions options;
-  options.parallel = false;  // one core per problem: the figures are single-thread
+  Tally tally[2];
+  // On problems both planners solve: costs, steps, ratios to the bound and planning-time ratios.
+  std::vector<double> costs[2], steps[2], cost_ratio[2], step_ratio[2], time_ratio;
   for (int k = 0; k < problems; ++k) {
     const Problem problem = random_problem(draw);
-    const double cpu = planner::thread_cpu_seconds();
-    const planner::LocalPlan plan = planner::plan_local(problem.start, problem.request, options);
-    cpus.push_back(planner::thread_cpu_seconds() - cpu);
-    ++outcomes[plan.success() ? "success" : plan.failure_reason()];
-    times.push_back(plan.stats.wall_time_s);
-    if (plan.success()) {
-      costs.push_back(plan.cost);
-      const StepCount count = count_steps(plan.motions);
-      steps.push_back(count.total());
-      const planner::LocalBound bound = planner::local_lower_bound(
-          problem.start, problem.request, std::max(options.alpha_far, options.alpha_near));
-      if (bound.cost > 0.0) cost_ratios.push_back(plan.cost / bound.cost);
-      if (bound.steps > 0) step_ratios.push_back(count.total() / static_cast<double>(bound.steps));
-      success_times.push_back(plan.stats.wall_time_s);
+    planner::LocalPlan plans[2];
+    for (int p = 0; p < 2; ++p) {
+      // One core per problem: the figures are single-thread.
+      const double cpu = planner::thread_cpu_seconds();
+      plans[p] = planner::plan_local(problem.start, problem.request, options_for(kPlanners[p], false));
+      tally[p].cpus.push_back(planner::thread_cpu_seconds() - cpu);
+      tally[p].times.push_back(plans[p].stats.wall_time_s);
+      ++tally[p].outcomes[plans[p].success() ? "success" : plans[p].failure_reason()];
     }
+    if (!plans[0].success() || !plans[1].success()) continue;
+    const planner::LocalBound bound = planner::local_lower_bound(
+        problem.start, problem.request, std::max(planner::LocalPlannerOptions{}.alpha_far, planner::LocalPlannerOptions{}.alpha_near));
+    for (int p = 0; p < 2; ++p) {
+      const int n = count_steps(plans[p].motions).total();
+      costs[p].push_back(plans[p].cost);
+      steps[p].push_back(n);
+      if (bound.cost > 0.0) cost_ratio[p].push_back(plans[p].cost / bound.cost);
+      if (bound.steps > 0) step_ratio[p].push_back(n / static_cast<double>(bound.steps));
+    }
+    time_ratio.push_back(plans[1].stats.wall_time_s / plans[0].stats.wall_time_s);
   }
   std::printf("\nsuite: %d random problems (seed %llu), structures of 1-4 cubes, %g x %g r_C, one thread\n", problems,
               static_cast<unsigned long long>(seed), kWorkspace, kWorkspace);
-  for (const auto& [what, n] : outcomes) std::printf("  %-40s %4d  (%.1f %%)\n", what.c_str(), n, 100.0 * n / problems);
-  std::printf("wall time: median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(times, 0.5),
-              1e3 * percentile(times, 0.9), 1e3 * percentile(times, 1.0));
-  std::printf("CPU time:  median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(cpus, 0.5),
-              1e3 * percentile(cpus, 0.9), 1e3 * percentile(cpus, 1.0));
-  std::printf("successes: median cost %.2f rad, median steps %.0f, median time %.1f ms\n", percentile(costs, 0.5),
-              percentile(steps, 0.5), 1e3 * percentile(success_times, 0.5));
-  std::printf("plan / lower bound (planner/local_bound.hpp), successes with a bound above 0: cost median %.2f "
-              "(%zu plans), steps median %.2f (%zu plans)\n",
-              percentile(cost_ratios, 0.5), cost_ratios.size(), percentile(step_ratios, 0.5), step_ratios.size());
+  for (int p = 0; p < 2; ++p) {
+    std::printf("%s:\n", std::string(to_string(kPlanners[p])).c_str());
+    for (const auto& [what, n] : tally[p].outcomes) {
+      std::printf("  %-40s %4d  (%.1f %%)\n", what.c_str(), n, 100.0 * n / problems);
+    }
+    std::printf("  wall time: median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(tally[p].times, 0.5),
+                1e3 * percentile(tally[p].times, 0.9), 1e3 * percentile(tally[p].times, 1.0));
+    std::printf("  CPU time:  median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n", 1e3 * percentile(tally[p].cpus, 0.5),
+                1e3 * percentile(tally[p].cpus, 0.9), 1e3 * percentile(tally[p].cpus, 1.0));
+  }
+  std::printf("on the %zu problems both solve (median; plan / lower bound of planner/local_bound.hpp where it is above 0):\n",
+              costs[0].size());
+  for (int p = 0; p < 2; ++p) {
+    std::printf("  %-6s cost %.2f rad, steps %.0f, cost / bound %.2f, steps / bound %.2f\n",
+                std::string(to_string(kPlanners[p])).c_str(), percentile(costs[p], 0.5), percentile(steps[p], 0.5),
+                percentile(cost_ratio[p], 0.5), percentile(step_ratio[p], 0.5));
+  }
+  std::vector<double> cost_gain, step_gain;
+  for (std::size_t i = 0; i < costs[0].size(); ++i) {
+    cost_gain.push_back(costs[1][i] / costs[0][i]);
+    step_gain.push_back(steps[1][i] / steps[0][i]);
+  }
+  std::printf("  search / awr: cost %.3f, steps %.3f, planning wall time %.1fx (medians of per-problem ratios)\n",
+              percentile(cost_gain, 0.5), percentile(step_gain, 0.5), percentile(time_ratio, 0.5));
   return 0;
 }

@@ -105,6 +105,10 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
   o.offset = 2.5;
   o.max_rounds = 50;
   o.parallel = false;
+  o.planner = LocalPlannerKind::kSearch;
+  o.objective = LocalObjective::kSteps;
+  o.opening_cycles = {3};
+  o.opening_turns = {0.5, kPi};
   const nlohmann::json j = to_json(o);
   const LocalPlannerOptions back = local_planner_options_from_json(JsonReader(j, "local.json"));
   EXPECT_EQ(to_json(back), j);
@@ -116,6 +120,10 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
     FAIL();
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key \"ofset\""), std::string::npos);
+  }
+  for (const nlohmann::json& wrong : {nlohmann::json{{"planner", "optimal"}}, nlohmann::json{{"objective", "time"}},
+                                      nlohmann::json{{"opening_cycles", {0}}}, nlohmann::json{{"opening_turns", {4.0}}}}) {
+    EXPECT_THROW(local_planner_options_from_json(JsonReader(wrong, "local.json")), UserError) << wrong;
   }
 }
 

@@ -40,11 +40,13 @@ std::pair<int, Face> parse_cube_face(const std::string& text, const std::string&
 
 int run_connect(const Args& args) {
   cli::ArgParser p("mmc connect", "Join face FACE of cube I to face FACE of cube J with the local planner "
-                                  "(Align-Walk-Realign), and print the outcome, cost, steps, their lower bound and planning time.");
+                                  "(Align-Walk-Realign, or the search that builds on it), and print the outcome, cost, steps, their lower bound and planning time.");
   p.add_option("--config", "C.json", "the configuration (metres, radians)");
   p.add_option("--a", "I:FACE", "cube index and face (N, E, S, W) of structure A");
   p.add_option("--b", "J:FACE", "cube index and face of structure B");
   p.add_option("--options", "LOCAL.json", "local planner options (planner/local_planner_options.hpp)");
+  p.add_option("--planner", "awr|search", "Align-Walk-Realign, or the search over opening moves (overrides --options)");
+  p.add_option("--objective", "cost|steps", "what the best plan minimises first (overrides --options)");
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--out", "PLAN.json", "write the plan: success, failure, cost, planning_time_s, start, motions, final");
   add_media_options(p, "video of the plan, with the paths of cubes I and J", "4");
@@ -57,6 +59,16 @@ int run_connect(const Args& args) {
   planner::LocalPlannerOptions options =
       p.has("--options") ? planner::read_local_planner_options_file(p.get("--options")) : planner::LocalPlannerOptions{};
   if (p.flag("--serial")) options.parallel = false;
+  if (p.has("--planner")) {
+    const auto kind = planner::local_planner_kind_from(p.get("--planner"));
+    if (!kind) throw cli::UsageError("mmc connect: --planner expects awr or search, got \"" + p.get("--planner") + "\"");
+    options.planner = *kind;
+  }
+  if (p.has("--objective")) {
+    const auto objective = planner::local_objective_from(p.get("--objective"));
+    if (!objective) throw cli::UsageError("mmc connect: --objective expects cost or steps, got \"" + p.get("--objective") + "\"");
+    options.objective = *objective;
+  }
   const sim::SimParams params = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
 
   const MediaRequest media = media_request(p);
@@ -69,10 +81,10 @@ int run_connect(const Args& args) {
     recorder.play(plan.motions, {cube_a, cube_b});
     recorder.finish();
   }
-  std::printf("%s  cost %.3f rad  planning %.1f ms  %zu motions  %lld sim steps (%lld over %d variants)\n",
+  std::printf("%s  cost %.3f rad  planning %.1f ms  %zu motions  %lld sim steps (%lld over %d variants, %d openings)\n",
               plan.success() ? "success" : plan.failure_reason().c_str(), plan.cost, plan.stats.wall_time_s * 1e3,
               plan.motions.size(), static_cast<long long>(plan.stats.sim_steps),
-              static_cast<long long>(plan.stats.sim_steps_total), plan.stats.variants);
+              static_cast<long long>(plan.stats.sim_steps_total), plan.stats.variants, plan.stats.openings);
   const StepCount steps = count_steps(plan.motions);
   const planner::LocalBound bound = planner::local_lower_bound(
       start, {cube_a, face_a, cube_b, face_b}, std::max(options.alpha_far, options.alpha_near), params);
