@@ -23,8 +23,9 @@ std::optional<LocalObjective> local_objective_from(std::string_view text) {
 
 LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   LocalPlannerOptions o;
-  in.expect_keys({}, {"planner", "objective", "opening_cycles", "opening_turns", "critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "join_hold", "walk_fraction",
-                      "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
+  in.expect_keys({}, {"planner", "objective", "opening_cycles", "opening_turns", "opening_offsets",
+                      "critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "join_hold",
+                      "walk_fraction", "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
                       "budget_factor", "max_rounds", "parallel"});
   if (const auto v = in.find("planner")) {
     const auto kind = local_planner_kind_from(v->string());
@@ -47,6 +48,10 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   if (const auto v = in.find("opening_turns")) {
     o.opening_turns.clear();
     for (const JsonReader& e : v->elements()) o.opening_turns.push_back(e.number_in(0.0, kPi, "rad"));
+  }
+  if (const auto v = in.find("opening_offsets")) {
+    o.opening_offsets.clear();
+    for (const JsonReader& e : v->elements()) o.opening_offsets.push_back(e.number_in(2.0, 10.0, "r_C"));
   }
   read_optional_positive(in, "critical_distance", o.critical_distance);
   read_optional_positive(in, "offset", o.offset);
@@ -76,6 +81,7 @@ LocalPlannerOptions read_local_planner_options_file(const std::filesystem::path&
 nlohmann::json to_json(const LocalPlannerOptions& o) {
   return {{"planner", to_string(o.planner)},            {"objective", to_string(o.objective)},
           {"opening_cycles", o.opening_cycles},          {"opening_turns", o.opening_turns},
+          {"opening_offsets", o.opening_offsets},
           {"critical_distance", o.critical_distance}, {"offset", o.offset},
           {"alpha_far", o.alpha_far},                 {"alpha_near", o.alpha_near},
           {"wait_near", o.wait_near},                 {"join_hold", o.join_hold},

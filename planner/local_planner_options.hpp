@@ -29,8 +29,11 @@ struct LocalPlannerOptions {
   LocalObjective objective = LocalObjective::kCost;
   /// The search's opening moves: walks of this many cycles at ±alpha_far...
   std::vector<int> opening_cycles = {2, 5};
-  /// ...and rotations by ± each of these angles (rad; π once).
+  /// ...and rotations by ± each of these angles (rad; π once)...
   std::vector<double> opening_turns = {radians(45.0), radians(90.0), radians(180.0)};
+  /// ...and, from the start itself, Align–Walk–Realign with each of these `offset`s (r_C): where
+  /// a sideways slide-in passes other faces too closely, a wider one may not.
+  std::vector<double> opening_offsets = {2.6, 3.0};
   /// Within this distance (r_C) of the aim the planner walks in small steps and waits, so
   /// that the magnets pull the faces together.
   double critical_distance = 5.0;

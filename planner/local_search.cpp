@@ -18,17 +18,27 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-std::vector<Motion> opening_moves(const LocalPlannerOptions& o) {
-  std::vector<Motion> moves;
+// An opening: a move from the start, or none with another slide-in offset.
+struct Opening {
+  std::optional<Motion> move;
+  double offset = 0.0;  // r_C, for the completion
+};
+
+// `sideways`: the join is north–south, so its slide-ins use the offset.
+std::vector<Opening> openings_of(const LocalPlannerOptions& o, bool sideways) {
+  std::vector<Opening> openings;
   for (const int cycles : o.opening_cycles) {
-    moves.push_back(PivotWalk{o.alpha_far, cycles});
-    moves.push_back(PivotWalk{-o.alpha_far, cycles});
+    openings.push_back({PivotWalk{o.alpha_far, cycles}, o.offset});
+    openings.push_back({PivotWalk{-o.alpha_far, cycles}, o.offset});
   }
   for (const double turn : o.opening_turns) {
-    moves.push_back(Rotate{turn});
-    if (std::abs(turn - kPi) > 1e-9) moves.push_back(Rotate{-turn});
+    openings.push_back({Rotate{turn}, o.offset});
+    if (std::abs(turn - kPi) > 1e-9) openings.push_back({Rotate{-turn}, o.offset});
   }
-  return moves;
+  for (const double offset : o.opening_offsets) {
+    if (sideways && offset != o.offset) openings.push_back({std::nullopt, offset});
+  }
+  return openings;
 }
 
 // Outcomes after which no opening can help: the grid forbids the join, the request is wrong,
@@ -60,22 +70,22 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
                        const MultisetFilter& accept, const PlanningLimits& limits) {
   if (final_before_search(warm)) return warm;
   const auto began = std::chrono::steady_clock::now();
-  const std::vector<Motion> openings = opening_moves(options);
+  const bool sideways = request.face_a == Face::kNorth || request.face_a == Face::kSouth;
+  const std::vector<Opening> openings = openings_of(options, sideways);
   const double alpha_max = std::max(options.alpha_far, options.alpha_near);
   const int warm_steps = count_steps(warm.motions).total();
-  LocalPlannerOptions serial = options;
-  serial.parallel = false;
 
   // Each opening with its completion, when it was completed.
   std::vector<std::optional<LocalPlan>> attempts(openings.size());
   const auto attempt = [&](std::size_t k) {
     sim::Simulator sim(start, sim_params);
     const Vec2 a_before = sim.cube(static_cast<std::size_t>(request.cube_a)).pose.position;
-    const sim::Execution opened = sim::execute(sim, {openings[k]});
+    const sim::Execution opened =
+        openings[k].move ? sim::execute(sim, {*openings[k].move}) : sim::Execution{};
     const double spent = total_cost(opened.executed);
     const Configuration state = sim.snapshot();
     const double opening_walked =
-        std::holds_alternative<PivotWalk>(openings[k])
+        openings[k].move && std::holds_alternative<PivotWalk>(*openings[k].move)
             ? (sim.cube(static_cast<std::size_t>(request.cube_a)).pose.position - a_before).norm()
             : 0.0;
     if (!usable(state, sim_params, accept)) return;
@@ -88,7 +98,10 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
       if (hopeless) return;
       if (options.objective == LocalObjective::kCost) limit = warm.cost - spent;
     }
-    LocalPlan rest = plan_align_walk_realign(state, request, serial, sim_params, accept, limits, limit);
+    LocalPlannerOptions completion = options;
+    completion.parallel = false;
+    completion.offset = openings[k].offset;
+    LocalPlan rest = plan_align_walk_realign(state, request, completion, sim_params, accept, limits, limit);
     LocalPlan whole = rest;
     whole.motions = opened.executed;
     whole.motions.insert(whole.motions.end(), rest.motions.begin(), rest.motions.end());

@@ -109,6 +109,7 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
   o.objective = LocalObjective::kSteps;
   o.opening_cycles = {3};
   o.opening_turns = {0.5, kPi};
+  o.opening_offsets = {2.4, 3.5};
   const nlohmann::json j = to_json(o);
   const LocalPlannerOptions back = local_planner_options_from_json(JsonReader(j, "local.json"));
   EXPECT_EQ(to_json(back), j);
@@ -122,7 +123,8 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
     EXPECT_NE(std::string(e.what()).find("unknown key \"ofset\""), std::string::npos);
   }
   for (const nlohmann::json& wrong : {nlohmann::json{{"planner", "optimal"}}, nlohmann::json{{"objective", "time"}},
-                                      nlohmann::json{{"opening_cycles", {0}}}, nlohmann::json{{"opening_turns", {4.0}}}}) {
+                                      nlohmann::json{{"opening_cycles", {0}}}, nlohmann::json{{"opening_turns", {4.0}}},
+                                      nlohmann::json{{"opening_offsets", {1.0}}}}) {
     EXPECT_THROW(local_planner_options_from_json(JsonReader(wrong, "local.json")), UserError) << wrong;
   }
 }
