@@ -21,19 +21,12 @@
 namespace mmc::planner {
 namespace {
 
-using testing::empty_workspace;
-using testing::place_shape;
 using testing::shape_from_rows;
 
 constexpr double kR = 0.0005;
 
 Configuration scene(const std::vector<std::pair<Polyomino, Vec2>>& parts, double width, double height) {
-  Configuration c = empty_workspace(width, height, kR, 0.0);
-  for (const auto& [shape, at] : parts) {
-    const auto cubes = place_shape(shape, {at * kR, 0.0}, kR);
-    c.cubes.insert(c.cubes.end(), cubes.begin(), cubes.end());
-  }
-  return c;
+  return testing::scene_of(parts, width, height, kR);
 }
 
 TEST(LocalBound, OneSimulatedCycleWalksNoFartherThanTheMarginAllows) {

@@ -11,20 +11,13 @@
 namespace mmc::planner {
 namespace {
 
-using testing::empty_workspace;
-using testing::place_shape;
 using testing::shape_from_rows;
 
 constexpr double kR = 0.0005;
 
 // A 50 × 50 r_C workspace with the given shapes placed (positions in r_C), field at 0.
 Configuration scene(const std::vector<std::pair<Polyomino, Vec2>>& parts, double size = 50.0) {
-  Configuration c = empty_workspace(size, size, kR, 0.0);
-  for (const auto& [shape, at] : parts) {
-    const auto cubes = place_shape(shape, {at * kR, 0.0}, kR);
-    c.cubes.insert(c.cubes.end(), cubes.begin(), cubes.end());
-  }
-  return c;
+  return testing::scene_of(parts, size, size, kR);
 }
 
 bool connected_in(const Configuration& final_state, const LocalRequest& r) {

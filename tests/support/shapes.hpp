@@ -2,6 +2,7 @@
 // Writing polyominoes in tests as rows of text, north first: 'R' red, 'B' blue, '.' empty.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/configuration.hpp"
@@ -37,6 +38,18 @@ inline Configuration empty_workspace(double width_rc, double height_rc, double c
   c.workspace = {width_rc * cube_radius, height_rc * cube_radius};
   c.cube_radius = cube_radius;
   c.field = {azimuth, Elevation::kNeutral};
+  return c;
+}
+
+/// A workspace of width × height cube radii, field at 0, holding each shape with its frame at
+/// a position given in cube radii.
+inline Configuration scene_of(const std::vector<std::pair<Polyomino, Vec2>>& parts, double width_rc,
+                              double height_rc, double cube_radius) {
+  Configuration c = empty_workspace(width_rc, height_rc, cube_radius, 0.0);
+  for (const auto& [shape, at] : parts) {
+    const auto cubes = place_shape(shape, {at * cube_radius, 0.0}, cube_radius);
+    c.cubes.insert(c.cubes.end(), cubes.begin(), cubes.end());
+  }
   return c;
 }
 
