@@ -155,8 +155,8 @@ mmc_add_test_suite(mmc_lab_tests
     lab/table_field_test.cpp
     lab/test_lab.cpp
     lab/tracked_state_test.cpp
-  LIBS mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json
-  CLOSED_LOOP "Mmcd.ACoilDriverKilled*:Mmcd.AJoin*:Mmcd.ARecorderKilled*:Mmcd.StructuresInNoAssembly*:HilRun.*")
+  LIBS mmc_calibration mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json
+  CLOSED_LOOP "Mmcd.ACoilDriverKilled*:Mmcd.AJoin*:Mmcd.ARecorderKilled*:Mmcd.StructuresInNoAssembly*:Mmcd.ARecordedCalibration*:HilRun.*")
 target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>")
 add_dependencies(mmc_lab_tests mmcd)
 

@@ -31,6 +31,9 @@
 #include "tools/lcm_bridge/convert.hpp"
 #include "tools/lcm_bridge/message_auth.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
+#include "tools/calibration/calibration_routine.hpp"
+#include "tools/calibration/log_fit_problem.hpp"
+#include "tools/calibration/sim_fit.hpp"
 #include "tools/lcm_log/event_log.hpp"
 
 namespace mmc {
@@ -419,6 +422,55 @@ TEST(Mmcd, ARecordFolderThatHoldsARunIsRefused) {
   EXPECT_NE(r.err.find("already holds a recorded run"), std::string::npos) << r.err;
   std::ifstream in(dir.path() / "run" / "lab.lcm");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "an earlier run");
+}
+
+// The calibration loop of a lab: mmcd plays the calibration routine on a table with the
+// literature's friction (nominal fraction 0.35; the planner's model has 0.02) and records it;
+// the fit from that recording — the commands sent and the poses the vision tracked — finds the
+// table's friction. The recording's lab times must match the table's for that: the lab runs
+// slower than its time scale, and the camera's frames lag the table.
+TEST(Mmcd, ARecordedCalibrationRoutineFitsTheTablesFriction) {
+  const testing::TempDir dir;
+  testing::TestLabOptions o;
+  o.initial = {{"random_seed", 2}, {"allow_contacts", false}};
+  o.physics = {{"friction", {{"nominal_fraction", 0.35}}}};
+  const std::filesystem::path lab = testing::write_test_lab(dir.path(), o);
+  const auto routine = dir.path() / "routine.json";
+  const std::vector<Motion> motions = calibration::calibration_routine(3, 1);
+  write_json_file(routine, to_json(motions));
+  const auto log = dir.path() / "mmcd.log";
+  const auto record = dir.path() / "run";
+  const auto run = testing::run_in_private_network([&] {
+    LabRun seen;
+    testing::ChildProcess mmcd({MMC_MMCD, "--config", lab.string(), "--run-motions", routine.string(), "--exit-when-done",
+                                "--timeout", kGoalTimeLimit, "--record", record.string()},
+                               logged_to(log));
+    return seen.follow(mmcd, kFollowSeconds, [] { return false; }).value_or(100);
+  });
+  MMC_REQUIRE_PRIVATE_NETWORK(run);
+  if (run.exit_code != 0) print_file(log);
+  ASSERT_EQ(run.exit_code, 0) << "mmcd's exit code (100: still running at the test's limit)";
+  EXPECT_TRUE(read_json_file(record / "result.json").at("played").get<bool>());
+  const calibration::FitProblem problem = calibration::fit_problem_from_log(record / "lab.lcm");
+  // Every command is placed at the lab time it was for: the field changes over as long a time
+  // as the routine's does (a lab that ran slower than its time scale would stretch it).
+  const auto changing_for = [](const auto& samples) {
+    std::optional<double> first, last;
+    for (std::size_t k = 1; k < samples.size(); ++k) {
+      if (samples[k].field == samples[k - 1].field) continue;
+      if (!first) first = samples[k - 1].time;
+      last = samples[k].time;
+    }
+    return last.value_or(0.0) - first.value_or(0.0);
+  };
+  const FieldTrajectory routine_field = expand(motions, {}, sim::SimParams{}.trajectory_options());
+  EXPECT_NEAR(changing_for(problem.commands), changing_for(routine_field.samples()), 0.1);
+  calibration::FitOptions options;
+  options.parameters = {calibration::FitParameter::kNominalFraction};
+  options.max_evaluations = 40;
+  const calibration::FitResult fit = calibration::fit_sim_params(problem, {}, options);
+  EXPECT_NEAR(fit.values.at(0).fitted, 0.35, 0.035);
+  EXPECT_LT(fit.rms_fitted, 0.5 * fit.rms_start);
 }
 
 // Processes other than this one whose command line mentions `text`.

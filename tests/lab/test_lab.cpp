@@ -43,6 +43,7 @@ std::filesystem::path write_test_lab(const std::filesystem::path& dir, const Tes
   table["initial"] = o.initial;
   if (!o.disturbance.is_null()) table["disturbance"] = o.disturbance;
   if (!o.hand.is_null()) table["hand"] = o.hand;
+  if (!o.physics.is_null()) table["physics"] = o.physics;
   for (const auto& [key, value] : o.executor.items()) lab["executor"][key] = value;
   for (const auto& [key, value] : o.planner.items()) lab["planner"][key] = value;
   write(dir / "lab.json", lab);

@@ -23,6 +23,7 @@ struct TestLabOptions {
   nlohmann::json initial = {{"random_seed", 1}, {"allow_contacts", false}};
   nlohmann::json disturbance;  // null for none
   nlohmann::json hand;         // the table's "hand"; null: the example lab's
+  nlohmann::json physics;      // the table's own "physics"; null: the planner's
   nlohmann::json executor = nlohmann::json::object();
   nlohmann::json planner = nlohmann::json::object();  // keys over the example lab's
 };

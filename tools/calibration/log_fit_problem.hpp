@@ -3,9 +3,12 @@
 // the poses the vision node tracked (MMC_STATE) — never the simulator's truth, which a real
 // lab does not have.
 //
-// Times are the recorder's receive times, turned into lab time by `time_scale` (1 for a real
-// table). The problem starts at the last complete tracked state before the field first turns
-// or tilts, with the cubes at rest.
+// Times are lab times. A simulated table's log holds its clock (MMC_LAB_CLOCK): a command is
+// placed at the lab time it is for, a tracked state at its frame's (the table's camera stamps
+// frames in lab time), so that a lab that ran slower than its time scale, or a camera's latency,
+// does not shift one against the other. A real table's messages carry wall-clock stamps (capture
+// time, send time), scaled by `time_scale` (1 for a real table). The problem starts at the last
+// complete tracked state before the field first turns or tilts, with the cubes at rest.
 
 #include <filesystem>
 

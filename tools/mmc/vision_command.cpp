@@ -35,7 +35,8 @@ class VisionNode {
     const tag_detections_t tags = lcm_bridge::to_lcm(report.detections, {node::now_utime(), tags_seq_.next()},
                                                      frame, pipeline_.config().tags.family, report.detect_ms);
     lcm_.publish("MMC_TAGS", &tags);
-    const workspace_state_t state = lcm_bridge::to_lcm(report, elevation_, {node::now_utime(), state_seq_.next()});
+    // Stamped with the frame's capture time: the time the tracked poses are for.
+    const workspace_state_t state = lcm_bridge::to_lcm(report, elevation_, {frame.utime, state_seq_.next()});
     lcm_.publish("MMC_STATE", &state);
     ++frames_;
     detect_ms_ += report.detect_ms;

@@ -88,7 +88,7 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
   if (r.goal.empty() && !r.finished) {
     out << "none was given\n";
   } else if (r.finished) {
-    out << (r.assembled ? "assembled" : "not assembled: " + r.failure) << "\n";
+    out << (r.played ? "played" : r.assembled ? "assembled" : "not assembled: " + r.failure) << "\n";
   } else if (!ending.node_failure.empty()) {
     out << "stopped: a node failed: " << ending.node_failure << "\n";
   } else {
@@ -120,7 +120,8 @@ nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wal
   return {{"goal", r.goal},
           {"finished", r.finished},
           {"assembled", r.assembled},
-          {"failure", r.finished && !r.assembled ? nlohmann::json(r.failure) : nlohmann::json(nullptr)},
+          {"played", r.played},
+          {"failure", r.finished && !r.assembled && !r.played ? nlohmann::json(r.failure) : nlohmann::json(nullptr)},
           {"plans", r.plans},
           {"replans", r.replans},
           {"local_replans", r.local_replans},
@@ -139,7 +140,7 @@ nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wal
 }  // namespace
 
 int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ostream& out, std::ostream& log) {
-  if (options.goal) {
+  if (options.goal && options.goal->run.empty()) {
     if (const auto why = goal_problem(options.goal->target.shape, lab.cube_types())) {
       throw UserError("mmcd: goal \"" + options.goal->target.name + "\": " + *why + " (" + lab.vision_file.string() + ")");
     }
@@ -230,7 +231,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   }
   loop.every(1.0, [&] {
     const GoalResult& r = executor.result();
-    loop.set_status(r.finished && !r.assembled ? heartbeat_t::STATUS_ERROR : heartbeat_t::STATUS_OK, executor.status());
+    loop.set_status(r.finished && !r.assembled && !r.played ? heartbeat_t::STATUS_ERROR : heartbeat_t::STATUS_OK, executor.status());
   });
 
   ending.signal = loop.run();
@@ -243,9 +244,10 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   if (options.record_dir) write_json_file(*options.record_dir / "result.json", result_json(result, ending, wall_s));
 
   if (!ending.node_failure.empty() || ending.timed_out || !clean) return 1;
-  if (result.finished && !result.assembled) return 1;
+  const bool done = result.assembled || result.played;
+  if (result.finished && !done) return 1;
   if (ending.signal != 0) return 0;
-  return result.assembled ? 0 : 1;
+  return done ? 0 : 1;
 }
 
 }  // namespace mmc::mmcd

@@ -35,7 +35,7 @@ struct DaemonOptions {
 };
 
 /// Runs the lab; returns the exit code: 0 when stopped by a signal with every node stopping
-/// cleanly, or when the goal was assembled (--exit-when-done); 1 when the goal failed, the time
+/// cleanly, or when the goal was assembled or its run played (--exit-when-done); 1 when the goal failed, the time
 /// limit passed or a node failed. Throws UserError for a goal the lab's cubes cannot make or
 /// when LCM or a node cannot be started. The summary goes to `out`, progress to `log`.
 int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ostream& out, std::ostream& log);

@@ -1,6 +1,8 @@
 #pragma once
 // A goal of the daemon: a target polyomino to assemble from the lab's cubes, with how to plan
-// it. Goals come from `mmcd --goal target.json` or as goal_t messages on MMC_GOAL.
+// it — or a fixed run of motions to play (the calibration routine, whose recording
+// `mmc calibrate-sim` fits). Goals come from `mmcd --goal target.json`, `mmcd --run-motions
+// M.json` or as goal_t messages on MMC_GOAL (targets only).
 
 #include <cstdint>
 #include <optional>
@@ -10,13 +12,17 @@
 #include <mmc/goal_t.hpp>
 
 #include "core/cube.hpp"
+#include "core/motion.hpp"
 #include "core/json_io.hpp"
 #include "tools/lab/lab_config.hpp"
 
 namespace mmc::mmcd {
 
 struct Goal {
-  Target target;
+  Target target;  // its name names the goal; its shape is empty for a run of motions
+  /// A run: played open loop once the cubes are tracked and still, no plan and no checks; done
+  /// when every motion is streamed and the table is still again.
+  std::vector<Motion> run;
   std::int64_t seq = -1;  // of its goal_t message; −1 for a goal given on the command line
   lab::PlannerSettings planner;
 };

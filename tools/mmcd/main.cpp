@@ -20,15 +20,19 @@ int run(const std::vector<std::string>& args) {
                            "when the world departs from the plan.");
   p.add_option("--config", "LAB.json", "lab configuration (see tools/examples/lab/sim_lab.json)");
   p.add_option("--goal", "TARGET.json", "assemble this target (goals also come as goal_t on MMC_GOAL)");
-  p.add_flag("--exit-when-done", "stop once the goal is assembled or has failed");
+  p.add_option("--run-motions", "M.json", "instead of a goal, play these motions open loop once the cubes are "
+                                          "still (the calibration routine of mmc calibration-routine, recorded "
+                                          "with --record for mmc calibrate-sim)");
+  p.add_flag("--exit-when-done", "stop once the goal is assembled (or its run played) or has failed");
   p.add_option("--timeout", "S", "stop after S wall-clock seconds");
   p.add_option("--record", "DIR", "record DIR/lab.lcm (every message), DIR/truth.mp4, DIR/result.json, DIR/logs/");
   p.add_option("--seed", "N", "random start seed of the simulated table, instead of the lab's");
   p.add_flag("--private-network", "run the whole lab in a private network namespace (loopback only)");
   p.add_option("--mmc", "PATH", "the mmc executable the nodes run (default: next to mmcd)");
   p.set_epilog(
-      "Exit codes: 0 stopped by SIGINT/SIGTERM with every node stopped cleanly, or the goal assembled\n"
-      "(--exit-when-done); 1 the goal failed, the time limit passed or a node failed; 2 bad input.\n"
+      "Exit codes: 0 stopped by SIGINT/SIGTERM with every node stopped cleanly, or the goal assembled or\n"
+      "its run played (--exit-when-done); 1 the goal failed, the time limit passed or a node failed; 2 bad\n"
+      "input.\n"
       "On SIGINT/SIGTERM the field commands stop, the coil driver ramps the coils to zero, and every\n"
       "node is stopped and waited for.");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
@@ -39,6 +43,14 @@ int run(const std::vector<std::string>& args) {
   }
   const lab::LabConfig lab = lab::read_lab_config(p.get("--config"));
   mmcd::DaemonOptions options;
+  if (p.has("--goal") && p.has("--run-motions")) throw cli::UsageError("mmcd: give --goal or --run-motions, not both");
+  if (p.has("--run-motions")) {
+    mmcd::Goal run;
+    run.run = read_motions_file(p.get("--run-motions"));
+    if (run.run.empty()) throw UserError("mmcd: " + p.get("--run-motions") + " holds no motions");
+    run.target.name = std::filesystem::path(p.get("--run-motions")).stem().string();
+    options.goal = std::move(run);
+  }
   if (p.has("--goal")) {
     mmcd::Goal goal;
     goal.target = read_target_file(p.get("--goal"));

@@ -91,7 +91,8 @@ void PlanExecutor::enter(Phase phase) {
 }
 
 void PlanExecutor::set_goal(Goal goal) {
-  if (const auto why = goal_problem(goal.target.shape, lab_.cube_types())) {
+  const std::optional<std::string> problem = goal.run.empty() ? goal_problem(goal.target.shape, lab_.cube_types()) : std::nullopt;
+  if (const auto& why = problem) {
     log_ << "mmcd: goal \"" << goal.target.name << "\" refused: " << *why << std::endl;
     result_ = {};
     result_.goal = goal.target.name;
@@ -99,8 +100,13 @@ void PlanExecutor::set_goal(Goal goal) {
     result_.failure = *why;
     return;
   }
-  log_ << "mmcd: goal \"" << goal.target.name << "\": " << goal.target.shape.size() << " cubes, strategy "
-       << planner::to_string(goal.planner.strategy) << std::endl;
+  if (goal.run.empty()) {
+    log_ << "mmcd: goal \"" << goal.target.name << "\": " << goal.target.shape.size() << " cubes, strategy "
+         << planner::to_string(goal.planner.strategy) << std::endl;
+  } else {
+    log_ << "mmcd: goal \"" << goal.target.name << "\": a run of " << goal.run.size() << " motions"
+         << fmt::format(", cost {:.1f} rad", total_cost(goal.run)) << std::endl;
+  }
   goal_ = std::move(goal);
   if (phase_ == Phase::kPlanning || phase_ == Phase::kCheckingJoin) {
     planning_stale_ = true;  // begins once the running plan has stopped
@@ -141,6 +147,15 @@ void PlanExecutor::on_stable(const TrackedState& state) {
     }
     return;
   }
+  if (!goal_->run.empty()) {
+    if (!checking_) {
+      start_run(state);
+    } else {
+      result_.played = true;
+      finish(false, "", state.shapes);
+    }
+    return;
+  }
   if (state.shapes.contains(goal_->target.shape)) {
     finish(true, "", state.shapes);
     return;
@@ -158,6 +173,13 @@ void PlanExecutor::on_stable(const TrackedState& state) {
     return;
   }
   check_chunk(state);
+}
+
+void PlanExecutor::start_run(const TrackedState& state) {
+  segments_ = {Segment{"the run", std::nullopt, {Chunk{goal_->run, state.config}}, state.shapes, state.shapes}};
+  segment_ = 0;
+  chunk_ = 0;
+  start_chunk();
 }
 
 void PlanExecutor::check_chunk(const TrackedState& state) {
@@ -446,8 +468,8 @@ void PlanExecutor::finish(bool assembled, const std::string& failure, const Poly
   result_.final_shapes = shapes;
   result_.wall_time_s = lab::LabClock::wall_seconds() - goal_wall_;
   result_.lab_time_s = clock_.now() - goal_lab_;
-  if (assembled) {
-    log_ << "mmcd: assembled \"" << result_.goal << "\""
+  if (assembled || result_.played) {
+    log_ << "mmcd: " << (assembled ? "assembled" : "played") << " \"" << result_.goal << "\""
          << fmt::format(" in {:.1f} s wall ({:.1f} s lab time)", result_.wall_time_s, result_.lab_time_s) << std::endl;
   } else {
     log_ << "mmcd: goal \"" << result_.goal << "\" failed: " << failure << std::endl;
@@ -548,7 +570,9 @@ std::string PlanExecutor::status() const {
       return (hand_.whole ? "waiting for the structures to be moved apart by hand"
                           : "waiting for cubes " + cube_list(hand_.cubes) + " to be pulled apart by hand") +
              fmt::format(" ({:.0f} of {:.0f} s lab time)", clock_.now() - hand_lab_, lab_.executor.separation_wait);
-    case Phase::kDone: return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
+    case Phase::kDone:
+      if (result_.played) return "done: played";
+      return result_.assembled ? "done: assembled" : "done: failed: " + result_.failure;
   }
   return "";
 }

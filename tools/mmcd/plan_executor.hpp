@@ -43,7 +43,9 @@
 // simulated world from the state they were checked or planned for. A plan is used only for
 // the state it was made for: if the table moved while it was computed, it is made again. Every tick returns the
 // field to command now — also while holding and planning, because the coil driver's watchdog
-// ramps the coils down when commands stop. Plans in flight are stopped when the goal changes or
+// ramps the coils down when commands stop. A goal that is a run of motions (the calibration
+// routine) skips planning and checking: the motions are streamed as one chunk from the first
+// stable state, and the goal is done at the next. Plans in flight are stopped when the goal changes or
 // the executor is destroyed. Nothing here knows LCM: the daemon feeds states and goals in and
 // publishes what comes out.
 
@@ -89,7 +91,8 @@ struct GoalResult {
   std::string goal;           // the target's name
   bool finished = false;
   bool assembled = false;
-  std::string failure;        // why not, once finished without assembling
+  bool played = false;        // a run of motions: streamed to the end, the table still after
+  std::string failure;        // why not, once finished without assembling or playing
   int plans = 0;              // global plans made
   int replans = 0;            // global plans after departures
   int local_replans = 0;      // joins planned again from the tracked state
@@ -159,6 +162,8 @@ class PlanExecutor {
   void enter(Phase phase);
   void begin_goal();
   void on_stable(const TrackedState& state);
+  /// Streams the goal's run of motions from `state`, as one chunk with no check.
+  void start_run(const TrackedState& state);
   void check_chunk(const TrackedState& state);
   /// Plans the goal from `state` on a worker thread: with the goal's strategy, or on a retry
   /// after a plan that ran out of time or options, the `attempt`-th of the others (in enum order).

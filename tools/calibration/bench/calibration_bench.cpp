@@ -68,13 +68,20 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     const double cpu = cpu_seconds() - c0;
     std::printf("\n== table \"%s\": %d simulations, %.1f s CPU (%.1f s wall)\n", t.name, fit.evaluations, cpu, wall);
-    std::printf("   residual RMS %.4f r_C from the defaults, %.4f fitted; at the truth %.4f\n", fit.rms_start, fit.rms_fitted,
-                [&] {
-                  double s = 0;
-                  const auto r = calibration::residuals(problem, truth);
-                  for (const double v : r) s += v * v;
-                  return std::sqrt(s / static_cast<double>(r.size()));
-                }());
+    const auto rms = [&](const sim::SimParams& params) {
+      double s = 0;
+      const auto r = calibration::residuals(problem, params);
+      for (const double v : r) s += v * v;
+      return std::sqrt(s / static_cast<double>(r.size()));
+    };
+    sim::SimParams doubled = truth;
+    doubled.magnet.strength *= 2.0;
+    doubled.friction.rate *= 2.0;
+    sim::SimParams stronger = truth;
+    stronger.magnet.strength *= 1.1;
+    std::printf("   residual RMS %.4f r_C from the defaults, %.4f fitted; at the truth %.4f, with its strength and friction "
+                "rate both doubled %.4f, with its strength alone 10%% higher %.4f\n",
+                fit.rms_start, fit.rms_fitted, rms(truth), rms(doubled), rms(stronger));
     std::printf("   %-26s %10s %10s %8s %12s   %s\n", "parameter", "true", "fitted", "error", "std. error", "plausible");
     for (const calibration::FittedValue& v : fit.values) {
       const double true_value = calibration::value_of(truth, v.parameter);
