@@ -3,6 +3,8 @@
 // every parameter is recovered is measured by a benchmark, not here:
 // tools/calibration/bench/calibration_bench.cpp (build/tools/mmc_calibration_bench).
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -69,6 +71,22 @@ TEST(SimFit, RecoversTheNominalFrictionFractionOfASyntheticTable) {
   const double step = single_cube_step(truth, kAlpha);
   EXPECT_NEAR(single_cube_step(fit.params, kAlpha), step, 0.03 * step);
   EXPECT_GT(std::abs(single_cube_step({}, kAlpha) - step), 0.3 * step);  // the default model is far off
+}
+
+// Read back from a noiseless log, the problem is the run itself: the truth's parameters replay
+// every tracked pose exactly (the start, the commands' times and the observations' line up).
+TEST(SimFit, TheTruthReplaysANoiselessLogExactly) {
+  const testing::TempDir dir;
+  const auto log = dir.path() / "run.lcm";
+  sim::SimParams truth;
+  truth.friction.nominal_fraction = 0.2;
+  truth.magnet.strength = 1.2;
+  write_synthetic_log(log, start(), calibration_routine(2, 1), truth, {10.0, 0.0, 4});
+  const FitProblem problem = fit_problem_from_log(log);
+  const std::vector<double> r = residuals(problem, truth);
+  ASSERT_FALSE(r.empty());
+  EXPECT_LT(*std::max_element(r.begin(), r.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }), 1e-9);
+  EXPECT_GT(std::abs(residuals(problem, {}).front()) + std::abs(residuals(problem, {}).back()), 0.01);
 }
 
 TEST(SimFit, ALogWithoutMotionsIsRefused) {

@@ -89,7 +89,10 @@ FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_sc
   const Seen* start = nullptr;
   for (const Seen& s : states) {
     if (s.time > t0) break;
-    if (s.complete) start = &s;
+    if (s.complete) {
+      start = &s;
+      break;
+    }
   }
   if (!start) throw UserError(log.string() + ": no complete tracked state (MMC_STATE) before the motions began");
   FitProblem problem;
@@ -99,7 +102,7 @@ FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_sc
   for (std::size_t k = begin; k < commands.size(); ++k) problem.commands.push_back({commands[k].time - start->time, commands[k].field});
   const std::size_t n = problem.start.cubes.size();
   for (const Seen& s : states) {
-    if (s.time <= t0 || s.config.cubes.size() != n) continue;
+    if (s.time <= start->time || s.config.cubes.size() != n) continue;
     TrackedPoses poses{s.time - start->time, std::vector<std::optional<Vec2>>(n)};
     for (std::size_t i = 0; i < n; ++i) poses.cubes[i] = s.config.cubes[i].pose.position;
     problem.observations.push_back(std::move(poses));

@@ -7,8 +7,9 @@
 // placed at the lab time it is for, a tracked state at its frame's (the table's camera stamps
 // frames in lab time), so that a lab that ran slower than its time scale, or a camera's latency,
 // does not shift one against the other. A real table's messages carry wall-clock stamps (capture
-// time, send time), scaled by `time_scale` (1 for a real table). The problem starts at the last
-// complete tracked state before the field first turns or tilts, with the cubes at rest.
+// time, send time), scaled by `time_scale` (1 for a real table). The problem starts at the first
+// complete tracked state, the cubes taken to be at rest there (as they are when a lab starts a
+// run: mmcd waits for them to be still), and holds every later one.
 
 #include <filesystem>
 

@@ -43,14 +43,57 @@ double& field_of(sim::SimParams& params, FitParameter p) {
   return params.friction.rate;
 }
 
-// The optimiser's coordinate of a value, and back.
-double coordinate(FitParameter p, double value) { return bounds_of(p).logarithmic ? std::log(value) : value; }
-double value_at(FitParameter p, double x) { return bounds_of(p).logarithmic ? std::exp(x) : x; }
+// The optimiser's coordinates: each parameter's logarithm (the nominal fraction as it is) —
+// except that when the magnet strength and the friction rate are both fitted, the strength's
+// coordinate is log(strength / rate). Slow pulls go at strength / rate, which the data fix far
+// better than either alone; searching one coordinate at a time then moves along that ridge
+// (the rate, the ratio held) instead of off it.
+class Coordinates {
+ public:
+  explicit Coordinates(const std::vector<FitParameter>& which) : which_(which) {
+    const auto strength = std::find(which.begin(), which.end(), FitParameter::kMagnetStrength);
+    const auto rate = std::find(which.begin(), which.end(), FitParameter::kFrictionRate);
+    if (strength != which.end() && rate != which.end()) {
+      ratio_ = static_cast<std::size_t>(strength - which.begin());
+      rate_ = static_cast<std::size_t>(rate - which.begin());
+    }
+  }
+  std::size_t size() const { return which_.size(); }
+  bool logarithmic(std::size_t k) const { return bounds_of(which_[k]).logarithmic; }
+  double low(std::size_t k) const { return ratio_ == k ? std::log(kRatioLow) : to(k, bounds_of(which_[k]).low); }
+  double high(std::size_t k) const { return ratio_ == k ? std::log(kRatioHigh) : to(k, bounds_of(which_[k]).high); }
+  /// The coordinates of `params`, each within its bounds.
+  std::vector<double> of(const sim::SimParams& params) const {
+    std::vector<double> x(size());
+    for (std::size_t k = 0; k < size(); ++k) {
+      const Bounds b = bounds_of(which_[k]);
+      x[k] = to(k, std::clamp(value_of(params, which_[k]), b.low, b.high));
+    }
+    if (ratio_) x[*ratio_] = std::clamp(x[*ratio_] - x[*rate_], low(*ratio_), high(*ratio_));
+    return x;
+  }
+  sim::SimParams apply(sim::SimParams params, const std::vector<double>& x) const {
+    for (std::size_t k = 0; k < size(); ++k) field_of(params, which_[k]) = logarithmic(k) ? std::exp(x[k]) : x[k];
+    if (ratio_) params.magnet.strength = std::exp(x[*ratio_] + x[*rate_]);
+    return params;
+  }
+  /// How parameter k's coordinate-free value (its logarithm, or itself) changes with each coordinate.
+  std::vector<double> gradient(std::size_t k) const {
+    std::vector<double> g(size(), 0.0);
+    g[k] = 1.0;
+    if (ratio_ == k) g[*rate_] = 1.0;
+    return g;
+  }
 
-sim::SimParams with(sim::SimParams params, const std::vector<FitParameter>& which, const std::vector<double>& x) {
-  for (std::size_t k = 0; k < which.size(); ++k) field_of(params, which[k]) = value_at(which[k], x[k]);
-  return params;
-}
+ private:
+  static constexpr double kRatioLow = 0.005;  // 1/s², strength / rate: 40× below the default to 25× above
+  static constexpr double kRatioHigh = 5.0;
+  double to(std::size_t k, double value) const { return logarithmic(k) ? std::log(value) : value; }
+
+  std::vector<FitParameter> which_;
+  std::optional<std::size_t> ratio_;  // the strength's index when it is fitted as the ratio
+  std::optional<std::size_t> rate_;
+};
 
 double sum_of_squares(const std::vector<double>& r) {
   double s = 0.0;
@@ -116,20 +159,19 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   }
   const std::vector<FitParameter>& which = options.parameters;
   const auto n = static_cast<unsigned>(which.size());
+  const Coordinates coordinates(which);
   FitResult result;
-  std::vector<double> x(n), low(n), high(n);
+  std::vector<double> x = coordinates.of(start), low(n), high(n);
   for (unsigned k = 0; k < n; ++k) {
-    const Bounds b = bounds_of(which[k]);
-    x[k] = coordinate(which[k], std::clamp(value_of(start, which[k]), b.low, b.high));
-    low[k] = coordinate(which[k], b.low);
-    high[k] = coordinate(which[k], b.high);
+    low[k] = coordinates.low(k);
+    high[k] = coordinates.high(k);
   }
   const std::vector<double> first = residuals(problem, start);
   result.residuals = static_cast<int>(first.size());
   result.rms_start = std::sqrt(sum_of_squares(first) / std::max<std::size_t>(1, first.size()));
   const auto objective = [&](const std::vector<double>& v) {
     ++result.evaluations;
-    return sum_of_squares(residuals(problem, with(start, which, v)));
+    return sum_of_squares(residuals(problem, coordinates.apply(start, v)));
   };
   double best = sum_of_squares(first);
   // BOBYQA over `free` coordinates (the others held), within [lo, hi]; keeps the best point.
@@ -201,18 +243,18 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   std::vector<unsigned> all(n);
   for (unsigned k = 0; k < n; ++k) all[k] = k;
   if (n > 0) bobyqa(all, low, high, 2 * budget);
-  result.params = with(start, which, x);
+  result.params = coordinates.apply(start, x);
   const std::vector<double> fitted = residuals(problem, result.params);
   const double ssr = sum_of_squares(fitted);
   result.rms_fitted = std::sqrt(ssr / std::max<std::size_t>(1, fitted.size()));
   // The covariance 2σ²H⁻¹ in the optimiser's coordinates, H the Hessian of the sum of squares
   // by central differences over steps wide enough to step over the kinks (5 % of a value).
   std::vector<double> d(n);
-  for (unsigned k = 0; k < n; ++k) d[k] = bounds_of(which[k]).logarithmic ? 0.05 : 0.02;
+  for (unsigned k = 0; k < n; ++k) d[k] = coordinates.logarithmic(k) ? 0.05 : 0.02;
   const auto f = [&](std::vector<std::pair<unsigned, double>> moves) {
     std::vector<double> v = x;
     for (const auto& [k, by] : moves) v[k] += by;
-    return sum_of_squares(residuals(problem, with(start, which, v)));
+    return sum_of_squares(residuals(problem, coordinates.apply(start, v)));
   };
   Eigen::MatrixXd hessian(n, n);
   for (unsigned i = 0; i < n; ++i) {
@@ -224,36 +266,38 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
     }
   }
   const double dof = std::max(1.0, static_cast<double>(fitted.size()) - n);
-  // Variance of coordinate k: Σ_j V(k, j)²/h_j over the Hessian's eigenpairs (h_j, V(:, j)); a
-  // direction the data do not constrain (h_j ≤ 0, or tiny) makes it infinite.
+  // Variance of parameter k's log (or value): Σ_j (g·V(:, j))²/h_j over the Hessian's eigenpairs
+  // (h_j, V(:, j)), g its gradient in the coordinates; a direction the data do not constrain
+  // (h_j ≤ 0, or tiny) makes it infinite.
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(hessian);
   const double largest = n > 0 ? eigen.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
-  std::vector<double> variance(n, 0.0);
   for (unsigned k = 0; k < n; ++k) {
+    const std::vector<double> g = coordinates.gradient(k);
+    const Eigen::VectorXd gradient = Eigen::Map<const Eigen::VectorXd>(g.data(), n);
+    double variance = 0.0;
     for (unsigned j = 0; j < n; ++j) {
-      const double weight = eigen.eigenvectors()(k, j) * eigen.eigenvectors()(k, j);
+      const double weight = std::pow(gradient.dot(eigen.eigenvectors().col(j)), 2);
       const double h_j = eigen.eigenvalues()(j);
       if (weight < 1e-9) continue;
-      variance[k] += h_j > 1e-9 * largest && h_j > 0.0 ? weight / h_j : std::numeric_limits<double>::infinity();
+      variance += h_j > 1e-9 * largest && h_j > 0.0 ? weight / h_j : std::numeric_limits<double>::infinity();
     }
-    variance[k] *= 2.0 * ssr / dof;
-  }
-  for (unsigned k = 0; k < n; ++k) {
-    const double value = value_at(which[k], x[k]);
-    const double sd = std::sqrt(variance[k]);
-    // Plausible values: steps out from the fit (the others held) while the sum of squares
-    // stays within 10 % of the fit's.
+    const double sd = std::sqrt(variance * 2.0 * ssr / dof);
+    const double value = value_of(result.params, which[k]);
+    // Plausible values: steps out from the fit along coordinate k (the others held) while the
+    // sum of squares stays within 10 % of the fit's.
     double lo = value, hi = value;
     for (const double sign : {-1.0, 1.0}) {
       for (const double by : {0.05, 0.1, 0.2, 0.35, 0.5, 0.7}) {
-        const double offset = sign * (bounds_of(which[k]).logarithmic ? by : 0.2 * by);
+        const double offset = sign * (coordinates.logarithmic(k) ? by : 0.2 * by);
         if (f({{k, offset}}) > 1.1 * ssr) break;
-        const double v = value_at(which[k], std::clamp(x[k] + offset, low[k], high[k]));
+        std::vector<double> moved = x;
+        moved[k] = std::clamp(x[k] + offset, low[k], high[k]);
+        const double v = value_of(coordinates.apply(start, moved), which[k]);
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
     }
-    result.values.push_back({which[k], value_of(start, which[k]), value, bounds_of(which[k]).logarithmic ? value * sd : sd, lo, hi});
+    result.values.push_back({which[k], value_of(start, which[k]), value, coordinates.logarithmic(k) ? value * sd : sd, lo, hi});
   }
   return result;
 }

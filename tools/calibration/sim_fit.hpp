@@ -13,9 +13,10 @@
 //
 // What a camera can tell apart: motions this slow are quasi-static, so the pivot step fixes
 // the nominal friction fraction, and the pull of two nearby cubes the magnet strength against
-// the friction rate; the friction rate alone, the alignment stiffness and the angular drag
-// only set time constants of milliseconds, which frames 100 ms apart do not see. Their
-// intervals say so (a wide interval is an unidentified parameter, not a measured one).
+// the friction rate (slow pulls go at strength / rate: fitted together, the optimiser searches
+// that ratio and the rate); the friction rate alone, the alignment stiffness and the angular
+// drag only set time constants of tens of milliseconds, which frames 100 ms apart barely see.
+// Their intervals say so (a wide interval is an unidentified parameter, not a measured one).
 
 #include <optional>
 #include <string>
