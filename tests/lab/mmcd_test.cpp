@@ -25,15 +25,17 @@
 
 #include "core/json_io.hpp"
 #include "tests/lab/test_lab.hpp"
+#include "tests/support/mmc_command.hpp"
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/lcm_bridge/message_auth.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
 #include "tools/calibration/calibration_routine.hpp"
 #include "tools/calibration/log_fit_problem.hpp"
 #include "tools/calibration/sim_fit.hpp"
+#include "tools/lab/lab_config.hpp"
+#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lcm_bridge/message_auth.hpp"
+#include "tools/lcm_bridge/subscription.hpp"
 #include "tools/lcm_log/event_log.hpp"
 
 namespace mmc {
@@ -471,6 +473,15 @@ TEST(Mmcd, ARecordedCalibrationRoutineFitsTheTablesFriction) {
   const calibration::FitResult fit = calibration::fit_sim_params(problem, {}, options);
   EXPECT_NEAR(fit.values.at(0).fitted, 0.35, 0.035);
   EXPECT_LT(fit.rms_fitted, 0.5 * fit.rms_start);
+  // ...and mmc calibrate-sim's file is the physics the lab then plans with.
+  const auto fitted = dir.path() / "fitted.json";
+  const testing::ProcessResult cli = testing::run_mmc({"calibrate-sim", (record / "lab.lcm").string(), "--out", fitted.string(),
+                                                       "--fit", "friction.nominal_fraction", "--max-evaluations", "40"});
+  ASSERT_EQ(cli.exit_code, 0) << cli.err;
+  nlohmann::json calibrated = read_json_file(lab);
+  calibrated["sim_params"] = fitted.string();
+  write_json_file(dir.path() / "calibrated.json", calibrated);
+  EXPECT_NEAR(lab::read_lab_config(dir.path() / "calibrated.json").sim_params.friction.nominal_fraction, 0.35, 0.035);
 }
 
 // Processes other than this one whose command line mentions `text`.

@@ -48,7 +48,11 @@ int run_calibrate_sim(const Args& args) {
   const sim::SimParams start = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
   const calibration::FitProblem problem = calibration::fit_problem_from_log(p.positionals("RUN.lcm").front(), time_scale);
   const calibration::FitResult fit = calibration::fit_sim_params(problem, start, options);
-  write_json_file(p.get("--out"), sim::to_json(fit.params));
+  // The table's physics only: the speed limit is the lab's (executor.max_angular_speed), and a
+  // lab file refuses a physics file that sets it.
+  nlohmann::json fitted = sim::to_json(fit.params);
+  fitted.erase("max_angular_speed");
+  write_json_file(p.get("--out"), fitted);
 
   std::printf("%zu cubes, %zu field commands, %zu tracked states over %.1f s of lab time; %d simulations\n",
               problem.start.cubes.size(), problem.commands.size(), problem.observations.size(),
