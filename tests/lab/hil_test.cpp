@@ -24,17 +24,20 @@ using ::testing::HasSubstr;
 
 std::filesystem::path example(const char* name) { return testing::example_lab_dir() / name; }
 
-TEST(HilSuite, InstancesAreSeededByProfileSizeAndSample) {
+TEST(HilSuite, InstancesAreSeededBySizeAndSampleTheSameOnEveryProfile) {
   const auto all = hil_instances({example("sim_lab.json"), example("sim_lab_lab_like.json")}, {3, 4}, 2, 1);
   ASSERT_EQ(all.size(), 8u);
   EXPECT_EQ(all[0].key(), "hil/sim_lab/n=3/0/seed=1");
   EXPECT_EQ(all[7].key(), "hil/sim_lab_lab_like/n=4/1/seed=1");
   EXPECT_EQ(all[3].target.shape.size(), 4u);
   EXPECT_EQ(all[3].target.shape.count(CubeType::kRed), 2u);
-  // The same instance whatever else is asked for; another profile, another seed.
+  // The same instance whatever else is asked for; the same problem on another profile, another
+  // for another sample.
   const auto one = hil_instances({example("sim_lab_lab_like.json")}, {4}, 2, 1);
   EXPECT_EQ(one[1], all[7]);
-  EXPECT_NE(all[3].seed, all[7].seed);
+  EXPECT_EQ(all[3].seed, all[7].seed);
+  EXPECT_EQ(all[3].target, all[7].target);
+  EXPECT_NE(all[2].seed, all[3].seed);
   EXPECT_THROW(hil_instances({example("nothing.json")}, {3}, 1, 1), UserError);
   EXPECT_THROW(hil_instances({example("sim_lab.json")}, {1}, 1, 1), UserError);
 }

@@ -57,7 +57,7 @@ std::vector<HilInstance> hil_instances(const std::vector<std::filesystem::path>&
         i.cubes = n;
         i.sample = sample;
         i.base_seed = base_seed;
-        i.seed = planner::derive_seed(base_seed, i.key());
+        i.seed = planner::derive_seed(base_seed, "hil/n=" + std::to_string(n) + "/" + std::to_string(sample));
         i.target = {planner::random_target(n, n / 2, i.seed), "random n=" + std::to_string(n)};
         instances.push_back(std::move(i));
       }

@@ -7,7 +7,8 @@
 // An instance is a lab profile (a lab file such as tools/examples/lab/sim_lab_lab_like.json) ×
 // a target size n × a sample: a random target of n cubes (n_red = ⌊n/2⌋), and the profile's lab
 // with those cubes in its tag table and a random start, both drawn from seeds that depend only
-// on the base seed, the profile, n and the sample.
+// on the base seed, n and the sample — not on the profile, so that every table of a suite gets
+// the same problems and profiles compare run by run (on labs of the same workspace).
 
 #include <cstdint>
 #include <filesystem>
@@ -24,7 +25,7 @@ struct HilInstance {
   int cubes = 0;                 // n
   int sample = 0;
   std::uint64_t base_seed = 1;
-  std::uint64_t seed = 0;        // of the target and the start
+  std::uint64_t seed = 0;        // of the target and the start: the same for every profile
   Target target;
 
   /// "hil/sim_lab_lab_like/n=6/3/seed=1": stable and unique, the resume key of results files.
