@@ -1,8 +1,8 @@
 #include "coil_driver/coil_config.hpp"
 
-#include <cstdio>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "coil_driver/calibration_file.hpp"
@@ -69,13 +69,10 @@ CoilSpec read_coil(const JsonReader& j, double supply_voltage) {
   c.channel.thermal = read_thermal(j.at("thermal"));
   const double headroom = supply_voltage - c.channel.resistance * c.channel.max_current;
   if (!(headroom > 0.0)) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "the %.6g V supply cannot drive max_current %.6g A through %.6g ohm "
-                  "(needs more than %.6g V)",
-                  supply_voltage, c.channel.max_current, c.channel.resistance,
-                  c.channel.resistance * c.channel.max_current);
-    j.at("max_current").fail(text);
+    j.at("max_current").fail(fmt::format("the {:.6g} V supply cannot drive max_current {:.6g} A through {:.6g} ohm "
+                                         "(needs more than {:.6g} V)",
+                                         supply_voltage, c.channel.max_current, c.channel.resistance,
+                                         c.channel.resistance * c.channel.max_current));
   }
   // The slowest the coil can follow at full current: di/dt = (V − R·I_max)/L.
   c.max_rate = headroom / c.channel.inductance;

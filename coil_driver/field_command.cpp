@@ -2,7 +2,8 @@
 
 #include <cassert>
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "core/cube.hpp"
 #include "core/geometry.hpp"
@@ -11,13 +12,10 @@ namespace mmc::coil {
 
 std::optional<std::string> field_command_problem(const FieldCommand& command,
                                                  const FieldCommandSettings& settings) {
-  char text[160];
   if (!std::isfinite(command.azimuth)) return "azimuth is not a finite number";
   if (!std::isfinite(command.magnitude)) return "magnitude is not a finite number";
   if (command.magnitude < 0.0 || command.magnitude > settings.max_magnitude) {
-    std::snprintf(text, sizeof text, "magnitude %.6g T is outside [0, %.6g] T", command.magnitude,
-                  settings.max_magnitude);
-    return text;
+    return fmt::format("magnitude {:.6g} T is outside [0, {:.6g}] T", command.magnitude, settings.max_magnitude);
   }
   switch (command.elevation) {
     case ElevationMode::kNeutral:
@@ -27,9 +25,7 @@ std::optional<std::string> field_command_problem(const FieldCommand& command,
     case ElevationMode::kExplicit:
       if (!std::isfinite(command.elevation_angle)) return "elevation angle is not a finite number";
       if (std::abs(command.elevation_angle) > kPi / 2.0) {
-        std::snprintf(text, sizeof text, "elevation angle %.6g rad is outside [-pi/2, pi/2]",
-                      command.elevation_angle);
-        return text;
+        return fmt::format("elevation angle {:.6g} rad is outside [-pi/2, pi/2]", command.elevation_angle);
       }
       return std::nullopt;
   }

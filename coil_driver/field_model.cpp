@@ -1,12 +1,12 @@
 #include "coil_driver/field_model.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <fmt/format.h>
 
 namespace mmc::coil {
 
@@ -27,11 +27,8 @@ std::optional<std::string> field_model_problem(const Mat3& actuation, const Vec3
   const double cond = condition_number(actuation);
   if (std::isinf(cond)) return "the actuation matrix is singular (condition number infinite)";
   if (cond > kMaxConditionNumber) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "the actuation matrix is ill-conditioned: condition number %.3g exceeds %.0f",
-                  cond, kMaxConditionNumber);
-    return text;
+    return fmt::format("the actuation matrix is ill-conditioned: condition number {:.3g} exceeds {:.0f}", cond,
+                       kMaxConditionNumber);
   }
   return std::nullopt;
 }

@@ -1,8 +1,9 @@
 #include "coil_driver/firmware_link.hpp"
 
-#include <cstdio>
 #include <variant>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "coil_driver/serial_port.hpp"
 #include "core/overloaded.hpp"
@@ -59,10 +60,7 @@ LinkEvent FirmwareLink::service(double now) {
     if (state_ == State::kClosed) return LinkEvent::kNone;  // refused the device's version
   }
   if (now - last_heard_ > settings_.link_timeout) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%s: no answer from the device for %.3g s",
-                  settings_.device.c_str(), now - last_heard_);
-    return drop(text, now);
+    return drop(fmt::format("{}: no answer from the device for {:.3g} s", settings_.device, now - last_heard_), now);
   }
   return !was_up && up() ? LinkEvent::kUp : LinkEvent::kNone;
 }

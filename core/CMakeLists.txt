@@ -14,4 +14,4 @@ add_library(mmc_core
   structures.cpp
 )
 target_include_directories(mmc_core PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(mmc_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)

@@ -2,12 +2,13 @@
 
 #include <cassert>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "planner/portable_random.hpp"
@@ -40,9 +41,7 @@ const T& pick(std::mt19937_64& rng, const std::vector<T>& options) {
 }
 
 std::string metres(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g m", value);
-  return text;
+  return fmt::format("{:.6g} m", value);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ add_library(mmc_sim
   video.cpp
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} apriltag::apriltag PRIVATE box2d::box2d fmt::fmt)
+target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} apriltag::apriltag PRIVATE box2d::box2d)
 
 if(MMC_BUILD_BENCHMARKS)
   # Wall time per motion for 2-20 cubes, and the cost of the magnet-pair count k.

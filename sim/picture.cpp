@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/json_reader.hpp"
@@ -56,9 +56,7 @@ void draw_walls_and_floor(cv::Mat& image, const PictureLayout& layout, const Pic
 }
 
 std::string millimetres(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", metres * 1e3);
-  return text;
+  return fmt::format("{:g}", metres * 1e3);
 }
 
 // Grid lines at a round number of millimetres, and their values along the south and west walls.

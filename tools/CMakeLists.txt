@@ -14,7 +14,7 @@ add_library(mmc_process process/child_process.cpp process/private_network.cpp)
 target_include_directories(mmc_process PUBLIC ${MMC_SOURCE_ROOT})
 
 # The event loop, heartbeat and stop-signal handling shared by every LCM node.
-add_library(mmc_node node/node_loop.cpp node/stop_signal.cpp)
+add_library(mmc_node node/node_bus.cpp node/node_loop.cpp node/stop_signal.cpp)
 target_include_directories(mmc_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_node PUBLIC mmc_lcm_types)
 
@@ -48,7 +48,7 @@ target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 add_library(mmc_daemon mmcd/daemon.cpp mmcd/goal.cpp mmcd/join_guard.cpp mmcd/node_supervisor.cpp mmcd/plan_executor.cpp
             mmcd/plan_message.cpp mmcd/run_key.cpp mmcd/tracked_state.cpp)
 target_include_directories(mmc_daemon PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads PRIVATE fmt::fmt)
+target_link_libraries(mmc_daemon PUBLIC mmc_lab mmc_lcm_bridge mmc_node mmc_process Threads::Threads)
 add_executable(mmcd mmcd/main.cpp)
 target_link_libraries(mmcd PRIVATE mmc_cli mmc_daemon)
 
@@ -71,7 +71,7 @@ endif()
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS} PRIVATE fmt::fmt)
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS})
 
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
 add_executable(mmc

@@ -1,9 +1,9 @@
 #include "vision/overlay.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
+#include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -84,13 +84,10 @@ cv::Mat draw_overlay(const cv::Mat& image, const FrameReport& report, const Pipe
   }
 
   const DetectionTally& t = report.observations.tally;
-  char summary[200];
-  std::snprintf(summary, sizeof summary,
-                "tags %zu: cubes %d, reference %d, unknown %d, low margin %d, duplicate %d | "
-                "tracks %zu, structures %zu | detect %.1f ms",
-                report.detections.size(), t.cubes, t.reference, t.unknown_id, t.low_margin,
-                t.duplicate, report.tracks.size(), ws.structures.size(), report.detect_ms);
-  draw_summary(out, summary);
+  draw_summary(out, fmt::format("tags {}: cubes {}, reference {}, unknown {}, low margin {}, duplicate {} | "
+                                 "tracks {}, structures {} | detect {:.1f} ms",
+                                 report.detections.size(), t.cubes, t.reference, t.unknown_id, t.low_margin,
+                                 t.duplicate, report.tracks.size(), ws.structures.size(), report.detect_ms));
   return out;
 }
 
@@ -105,10 +102,8 @@ cv::Mat draw_calibration_overlay(const cv::Mat& image, const std::vector<TagDete
       cv::drawMarker(out, point(fit.calibration.to_image(corner, 0.0)), kStructure, cv::MARKER_CROSS, 9, 1);
     }
   }
-  char summary[160];
-  std::snprintf(summary, sizeof summary, "reference tags %zu used, %zu missing | reprojection RMS %.3f px, max %.3f px",
-                fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px);
-  draw_summary(out, summary);
+  draw_summary(out, fmt::format("reference tags {} used, {} missing | reprojection RMS {:.3f} px, max {:.3f} px",
+                                 fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px));
   return out;
 }
 

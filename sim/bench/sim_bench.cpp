@@ -71,7 +71,7 @@ void scaling(bool quick) {
     for (const bool clump : {false, true}) {
       const Configuration start = grid_of(n, clump ? 4.0 : 12.0, 70.0);
       sim::Simulator s(start);
-      const Timing walk = timed(s, [&] { sim::execute(s, {PivotWalk{40.0 * kPi / 180.0, cycles}}); });
+      const Timing walk = timed(s, [&] { sim::execute(s, {PivotWalk{radians(40.0), cycles}}); });
       const Timing turn = timed(s, [&] {
         for (int k = 0; k < turns; ++k) sim::execute(s, {Rotate{kPi / 2}});
       });
@@ -93,7 +93,7 @@ void magnet_pairs(bool quick) {
     p.magnet.nearest_pairs = k;
     const int cycles = quick ? 2 : 10;
     sim::Simulator clump(grid_of(10, 4.0, 70.0), p);
-    const Timing walk = timed(clump, [&] { sim::execute(clump, {PivotWalk{40.0 * kPi / 180.0, cycles}}); });
+    const Timing walk = timed(clump, [&] { sim::execute(clump, {PivotWalk{radians(40.0), cycles}}); });
     const auto connect_time = [&](CubeType b, Vec2 offset) {
       Configuration c = grid_of(1, 1.0, 40.0);
       c.cubes.push_back({b, {c.cubes[0].pose.position + offset * kR, 0.0}, std::nullopt});

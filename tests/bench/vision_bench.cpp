@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
         for (const mmc::vision::CubeObservation& o : report.observations.cubes) {
           const mmc::CubeState& truth = l.lab.truth().cubes[static_cast<std::size_t>(o.cube)];
           sum_sq += (o.pose.position - truth.pose.position).squaredNorm();
-          const double e = std::abs(mmc::wrap_angle(o.pose.theta - truth.pose.theta)) * 180.0 / mmc::kPi;
+          const double e = mmc::degrees(std::abs(mmc::wrap_angle(o.pose.theta - truth.pose.theta)));
           heading_sq += e * e;
           heading_max = std::max(heading_max, e);
           ++found;

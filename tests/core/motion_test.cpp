@@ -8,7 +8,7 @@
 namespace mmc {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = radians(1.0);
 
 TEST(Motion, CostIsTheLiteratureMetric) {
   EXPECT_DOUBLE_EQ(cost(Rotate{-0.5}), 0.5);

@@ -164,7 +164,7 @@ TEST(Polyomino, WalkDisplacementMatchesTheFormulaAndTheRotations) {
       shape_from_rows({"B.B", "RBR"}), shape_from_rows({"..R", "RBR"})};
   for (const Polyomino& p : shapes) {
     for (double alpha_deg : {10.0, 20.0, 40.0, -30.0}) {
-      const double alpha = alpha_deg * kPi / 180.0;
+      const double alpha = radians(alpha_deg);
       const Vec2 a = p.pivot_axis(0.5);
       const Vec2 d = p.walk_displacement(alpha, 0.5);
       EXPECT_NEAR(d.norm(), 2.0 * std::sin(std::abs(alpha) / 2) * a.norm(), 1e-12);
@@ -174,9 +174,9 @@ TEST(Polyomino, WalkDisplacementMatchesTheFormulaAndTheRotations) {
     }
   }
   // Positive α walks a single upright cube west.
-  const Vec2 d = Polyomino::single(CubeType::kRed).walk_displacement(40.0 * kPi / 180.0, 1.0);
+  const Vec2 d = Polyomino::single(CubeType::kRed).walk_displacement(radians(40.0), 1.0);
   EXPECT_LT(d.x(), 0.0);
-  EXPECT_NEAR(d.x(), -4.0 * std::sin(20.0 * kPi / 180.0), 1e-12);
+  EXPECT_NEAR(d.x(), -4.0 * std::sin(radians(20.0)), 1e-12);
 }
 
 TEST(Join, PlacesBAcrossTheFaceOfA) {

@@ -76,7 +76,7 @@ TEST(LabConfig, ExampleTablesThatAreNotTheModel) {
   const coil::Vec3 current(1.0, -0.5, 0.2);
   const coil::Vec3 nominal = like.coils->model.field(current) - like.coils->model.offset();
   EXPECT_NEAR((truth.field(current) - truth.offset() - 1.05 * nominal).norm(), 0.0, 1e-15);
-  EXPECT_NEAR(like.sim->field.azimuth_offset, 2.0 * kPi / 180.0, 1e-4);
+  EXPECT_NEAR(like.sim->field.azimuth_offset, radians(2.0), 1e-4);
   EXPECT_EQ(like.sim->camera.errors.pose_noise, 5e-5);
   EXPECT_EQ(like.sim->camera.errors.dropped, 0.05);
   EXPECT_EQ(like.sim->camera.errors.latency, 0.1);

@@ -33,7 +33,7 @@
 namespace mmc {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
+constexpr double kDegree = radians(1.0);
 
 // Handles messages for `seconds` of wall time, calling `each` every `period` seconds.
 template <class Each>

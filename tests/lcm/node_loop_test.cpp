@@ -6,7 +6,9 @@
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/heartbeat_t.hpp>
 
+#include "core/error.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 
 namespace mmc {
@@ -44,6 +46,18 @@ TEST(NodeLoop, ReturnsTheStopSignal) {
   node::NodeLoop loop(bus, stop, "test-node");
   loop.every(0.01, [] { raise(SIGTERM); });
   EXPECT_EQ(loop.run(), SIGTERM);
+}
+
+TEST(NodeBus, ALcmUrlThatCannotBeOpenedNamesTheNodeAndTheUrl) {
+  try {
+    node::NodeBus bus("mmc test", "nosuchprovider://nowhere");
+    FAIL() << "opened LCM at an unknown provider";
+  } catch (const UserError& e) {
+    EXPECT_STREQ(e.what(), "mmc test: cannot open LCM at \"nosuchprovider://nowhere\"");
+  }
+  node::NodeBus bus("mmc test", "memq://");
+  EXPECT_TRUE(bus.lcm().good());
+  EXPECT_EQ(bus.stop().poll(), 0);
 }
 
 }  // namespace

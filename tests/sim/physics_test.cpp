@@ -18,7 +18,7 @@ using testing::place_shape;
 using testing::shape_from_rows;
 
 constexpr double kR = 0.0005;  // 0.5 mm cube radius
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = radians(1.0);
 
 // The 19 fixed tetrominoes, in a checkerboard colouring (always valid).
 std::vector<Polyomino> fixed_tetrominoes() {

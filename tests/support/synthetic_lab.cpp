@@ -47,7 +47,7 @@ Configuration random_configuration(int cubes, std::uint64_t seed, const Workspac
     if (++attempts > 100000) throw std::runtime_error("random_configuration: no room for the cubes");
     const Polyomino& s = catalogue[static_cast<std::size_t>(rng() % catalogue.size())];
     if (static_cast<int>(config.cubes.size() + s.size()) > cubes) continue;
-    const double theta = config.field.azimuth + (2.0 * unit(rng) - 1.0) * 3.0 * kPi / 180.0;
+    const double theta = config.field.azimuth + (2.0 * unit(rng) - 1.0) * radians(3.0);
     const Pose2 frame{{unit(rng) * workspace.width, unit(rng) * workspace.height}, theta};
     std::vector<CubeState> placed;
     bool fits = true;

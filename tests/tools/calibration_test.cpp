@@ -67,7 +67,7 @@ TEST(SimFit, RecoversTheNominalFrictionFractionOfASyntheticTable) {
   EXPECT_NEAR(fit.values[0].fitted, 0.35, 0.035);
   EXPECT_LT(fit.rms_fitted, 0.2 * fit.rms_start);
   EXPECT_LT(fit.rms_fitted, 0.15);  // about the camera's noise, r_C
-  constexpr double kAlpha = 40.0 * kPi / 180.0;
+  constexpr double kAlpha = radians(40.0);
   const double step = single_cube_step(truth, kAlpha);
   EXPECT_NEAR(single_cube_step(fit.params, kAlpha), step, 0.03 * step);
   EXPECT_GT(std::abs(single_cube_step({}, kAlpha) - step), 0.3 * step);  // the default model is far off

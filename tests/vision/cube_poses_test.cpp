@@ -15,7 +15,7 @@ namespace {
 using testing::LabOptions;
 using testing::SyntheticLab;
 
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = radians(1.0);
 
 struct PoseErrors {
   int found = 0;

@@ -17,7 +17,7 @@ using testing::LabOptions;
 using testing::SyntheticLab;
 
 constexpr std::int64_t kFrame = 100000;  // µs, 10 frames per second
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = radians(1.0);
 
 const CubeTrack* track_of(const FrameReport& report, int cube) {
   for (const CubeTrack& t : report.tracks) {

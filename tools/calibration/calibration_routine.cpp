@@ -8,7 +8,7 @@ namespace mmc::calibration {
 
 std::vector<Motion> calibration_routine(std::uint64_t seed, int rounds) {
   std::mt19937_64 rng(seed);
-  constexpr double kDeg = kPi / 180.0;
+  constexpr double kDeg = radians(1.0);
   std::vector<Motion> motions = {Wait{3.0}};
   for (int round = 0; round < rounds; ++round) {
     for (const double direction : {1.0, -1.0}) {

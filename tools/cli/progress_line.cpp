@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include <fmt/format.h>
+
 namespace mmc::cli {
 
 ProgressLine::ProgressLine() : enabled_(::isatty(STDERR_FILENO) != 0) {}
@@ -21,13 +23,8 @@ void ProgressLine::show(const std::string& text) {
 
 std::string duration_text(double seconds) {
   const long long s = static_cast<long long>(seconds + 0.5);
-  char text[32];
-  if (s >= 3600) {
-    std::snprintf(text, sizeof text, "%lldh%02lldm", s / 3600, s / 60 % 60);
-  } else {
-    std::snprintf(text, sizeof text, "%lldm%02llds", s / 60, s % 60);
-  }
-  return text;
+  if (s >= 3600) return fmt::format("{}h{:02}m", s / 3600, s / 60 % 60);
+  return fmt::format("{}m{:02}s", s / 60, s % 60);
 }
 
 }  // namespace mmc::cli

@@ -18,6 +18,7 @@
 #include "tools/coil_node/coil_messages.hpp"
 #include "tools/lcm_bridge/printable.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 
 namespace mmc::coil_node {
@@ -158,12 +159,11 @@ class CoilDriverNode {
 
 int run_coil_node(const coil::CoilDriverConfig& config, const std::string& lcm_url, std::ostream& log,
                   std::optional<lcm_bridge::AuthKey> key) {
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(lcm_url);
-  if (!lcm.good()) throw UserError("coil-driver: cannot open LCM at \"" + lcm_url + "\"");
+  node::NodeBus bus("coil-driver", lcm_url);
+  lcm::LCM& lcm = bus.lcm();
   lcm_bridge::Rejections rejections(log, "coil-driver");
   CoilDriverNode driver(config, lcm, log, rejections);
-  node::NodeLoop loop(lcm, stop, "coil-driver");
+  node::NodeLoop loop(lcm, bus.stop(), "coil-driver");
   std::optional<lcm_bridge::MessageVerifier> command_verifier, reset_verifier;
   if (key) {
     command_verifier.emplace(*key);

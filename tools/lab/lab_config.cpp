@@ -1,9 +1,9 @@
 #include "tools/lcm_bridge/message_auth.hpp"
 #include "tools/lab/lab_config.hpp"
 
-#include <cstdio>
 #include <random>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
@@ -307,12 +307,10 @@ LabConfig read_lab_config(const std::filesystem::path& path) {
     const double step = lab.sim_params.time_step;
     const auto too_coarse = [&](double period_lab, const std::string& what) {
       if (period_lab <= step * (1.0 + 1e-9)) return;
-      char text[320];
-      std::snprintf(text, sizeof text,
-                    "at time_scale %g the %s reaches the simulated table every %.1f ms of lab time, coarser than the "
-                    "planner's step of %.1f ms: lower time_scale or shorten the period",
-                    lab.time_scale, what.c_str(), 1e3 * period_lab, 1e3 * step);
-      (in.find("time_scale") ? in.at("time_scale") : in).fail(text);
+      (in.find("time_scale") ? in.at("time_scale") : in)
+          .fail(fmt::format("at time_scale {:g} the {} reaches the simulated table every {:.1f} ms of lab time, coarser "
+                            "than the planner's step of {:.1f} ms: lower time_scale or shorten the period",
+                            lab.time_scale, what, 1e3 * period_lab, 1e3 * step));
     };
     too_coarse(lab.time_scale / lab.executor.command_rate, "executor's command_rate");
     if (lab.coils && lab.sim->input == SimInput::kCoilCommands) {

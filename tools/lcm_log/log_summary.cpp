@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include <fmt/format.h>
 #include <mmc/coil_status_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
@@ -111,9 +111,7 @@ class Summarizer {
 };
 
 void print_change(std::ostream& out, const StateChange& c) {
-  char line[96];
-  std::snprintf(line, sizeof line, "  %8.2f s  state %-6lld %2d cubes  ", c.at_s, static_cast<long long>(c.seq), c.cubes);
-  out << line << c.shapes.to_string() << "\n";
+  out << fmt::format("  {:8.2f} s  state {:<6} {:2} cubes  ", c.at_s, c.seq, c.cubes) << c.shapes.to_string() << "\n";
 }
 
 }  // namespace
@@ -134,24 +132,17 @@ LogSummary summarize_log(const std::filesystem::path& path) {
 }
 
 void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_changes) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%lld messages over %.1f s\n", static_cast<long long>(s.events), s.duration_s());
-  out << line;
+  out << fmt::format("{} messages over {:.1f} s\n", s.events, s.duration_s());
   out << "\nchannel                  messages      rate       bytes\n";
   for (const ChannelStats& c : s.channels) {
-    std::snprintf(line, sizeof line, "%-22s %10lld %7.1f Hz %11lld\n", c.channel.c_str(),
-                  static_cast<long long>(c.messages), c.rate_hz(), static_cast<long long>(c.bytes));
-    out << line;
+    out << fmt::format("{:<22} {:10} {:7.1f} Hz {:11}\n", c.channel, c.messages, c.rate_hz(), c.bytes);
   }
   out << "\nplans (MMC_PLAN): " << s.plans.size() << "\n";
   for (const PlanRecord& p : s.plans) {
-    std::snprintf(line, sizeof line,
-                  "  %8.2f s  plan %lld for goal %lld from state %lld: %s, cost %.1f rad, %d motions, "
-                  "planned in %.2f s (n_local %d)\n",
-                  p.at_s, static_cast<long long>(p.seq), static_cast<long long>(p.goal_seq),
-                  static_cast<long long>(p.state_seq), p.success ? "success" : ("failure: " + p.failure).c_str(),
-                  p.cost, p.motions, p.planning_time_s, p.n_local);
-    out << line;
+    out << fmt::format("  {:8.2f} s  plan {} for goal {} from state {}: {}, cost {:.1f} rad, {} motions, "
+                       "planned in {:.2f} s (n_local {})\n",
+                       p.at_s, p.seq, p.goal_seq, p.state_seq, p.success ? "success" : "failure: " + p.failure, p.cost,
+                       p.motions, p.planning_time_s, p.n_local);
   }
   out << "\ntracked workspace (MMC_STATE): " << s.states << " states, " << s.state_changes.size()
       << " distinct in a row (cubes tracked, structures)\n";
@@ -168,16 +159,12 @@ void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_chang
   if (!s.nodes.empty()) {
     out << "\nnodes (last MMC_HEARTBEAT)\n";
     for (const auto& [name, node] : s.nodes) {
-      std::snprintf(line, sizeof line, "  %-12s %5lld beats  %-5s ", name.c_str(), static_cast<long long>(node.beats),
-                    status_name(node.status));
-      out << line << node.message << "\n";
+      out << fmt::format("  {:<12} {:5} beats  {:<5} ", name, node.beats, status_name(node.status)) << node.message << "\n";
     }
   }
   if (s.last_coil_currents) {
     const std::vector<double>& i = *s.last_coil_currents;
-    std::snprintf(line, sizeof line, "\nlast measured coil currents (MMC_COIL_STATUS): %.4f %.4f %.4f A\n", i[0], i[1],
-                  i[2]);
-    out << line;
+    out << fmt::format("\nlast measured coil currents (MMC_COIL_STATUS): {:.4f} {:.4f} {:.4f} A\n", i[0], i[1], i[2]);
   }
   if (s.undecodable > 0) out << "\n" << s.undecodable << " messages did not decode as their channel's type\n";
   if (s.skipped_bytes > 0) {

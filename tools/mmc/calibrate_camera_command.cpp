@@ -1,11 +1,11 @@
 // mmc calibrate-camera --setup camera_setup.json --frame FRAME --out calibration.json: fits the
 // camera-to-table homography to the reference tags seen in one frame and writes it.
 
-#include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -65,15 +65,12 @@ int run_calibrate_camera(const Args& args) {
     vision::write_image_file(p.get("--overlay"), vision::draw_calibration_overlay(frame, detections, fit, setup.references));
   }
 
-  char line[256];
-  std::snprintf(line, sizeof line, "reference tags: %zu found, %zu missing\nreprojection error: RMS %.3f px, max %.3f px\n",
-                fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px);
-  std::cout << line;
+  std::cout << fmt::format("reference tags: {} found, {} missing\nreprojection error: RMS {:.3f} px, max {:.3f} px\n",
+                           fit.used.size(), fit.missing.size(), fit.rms_px, fit.max_px);
   for (int id : fit.missing) std::cout << "  missing reference tag " << id << "\n";
   if (const auto& c = fit.calibration.camera_center()) {
-    std::snprintf(line, sizeof line, "camera centre: (%.4f, %.4f, %.4f) m%s\n", c->x(), c->y(), c->z(),
-                  setup.camera_center ? " (given)" : " (from the lens model)");
-    std::cout << line;
+    std::cout << fmt::format("camera centre: ({:.4f}, {:.4f}, {:.4f}) m{}\n", c->x(), c->y(), c->z(),
+                             setup.camera_center ? " (given)" : " (from the lens model)");
   } else {
     std::cout << "camera centre: unknown (give a lens model or camera_center to correct the tag height)\n";
   }

@@ -1,9 +1,8 @@
 // mmc calibrate-coils samples.csv: least-squares fit of the field model B = M·I + b0.
 
-#include <cstdio>
 #include <iostream>
-#include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "coil_driver/calibration_file.hpp"
@@ -17,25 +16,17 @@ namespace mmc::tools {
 namespace {
 
 std::string fit_text(const coil::CalibrationFit& fit) {
-  std::ostringstream s;
-  char line[200];
-  s << "actuation matrix M (mT/A), rows x y z:\n";
+  std::string s = "actuation matrix M (mT/A), rows x y z:\n";
   for (int r = 0; r < 3; ++r) {
-    std::snprintf(line, sizeof line, "  %10.5f %10.5f %10.5f\n", fit.actuation(r, 0) * 1e3,
-                  fit.actuation(r, 1) * 1e3, fit.actuation(r, 2) * 1e3);
-    s << line;
+    s += fmt::format("  {:10.5f} {:10.5f} {:10.5f}\n", fit.actuation(r, 0) * 1e3, fit.actuation(r, 1) * 1e3,
+                     fit.actuation(r, 2) * 1e3);
   }
-  std::snprintf(line, sizeof line, "offset b0 (uT): %.3f %.3f %.3f\n", fit.offset(0) * 1e6,
-                fit.offset(1) * 1e6, fit.offset(2) * 1e6);
-  s << line;
-  std::snprintf(line, sizeof line, "condition number of M: %.3g\n", fit.condition_number);
-  s << line;
-  std::snprintf(line, sizeof line,
-                "residuals over %zu samples (uT): rms x %.3f, y %.3f, z %.3f; largest %.3f\n",
-                fit.residuals.size(), fit.rms_residual(0) * 1e6, fit.rms_residual(1) * 1e6,
-                fit.rms_residual(2) * 1e6, fit.max_residual * 1e6);
-  s << line;
-  return s.str();
+  s += fmt::format("offset b0 (uT): {:.3f} {:.3f} {:.3f}\n", fit.offset(0) * 1e6, fit.offset(1) * 1e6, fit.offset(2) * 1e6);
+  s += fmt::format("condition number of M: {:.3g}\n", fit.condition_number);
+  s += fmt::format("residuals over {} samples (uT): rms x {:.3f}, y {:.3f}, z {:.3f}; largest {:.3f}\n",
+                   fit.residuals.size(), fit.rms_residual(0) * 1e6, fit.rms_residual(1) * 1e6,
+                   fit.rms_residual(2) * 1e6, fit.max_residual * 1e6);
+  return s;
 }
 
 }  // namespace

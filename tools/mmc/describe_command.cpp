@@ -1,10 +1,10 @@
 // mmc describe TARGET.json: what a target polyomino is and how it walks.
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
@@ -17,9 +17,7 @@ namespace {
 nlohmann::json vec_json(const Vec2& v) { return {v.x(), v.y()}; }
 
 std::string vec_text(const Vec2& v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "(%.3f, %.3f)", v.x(), v.y());
-  return text;
+  return fmt::format("({:.3f}, {:.3f})", v.x(), v.y());
 }
 
 }  // namespace
@@ -90,14 +88,10 @@ int run_describe(const Args& args) {
     << " to " << vec_text(north.east_end) << "\n";
   s << "  south pivot point  " << vec_text(south.midpoint()) << "  edge " << vec_text(south.west_end)
     << " to " << vec_text(south.east_end) << "\n";
-  char line[160];
-  std::snprintf(line, sizeof line, "  pivot axis a       %s  |a| = %.3f, heading %.1f deg\n",
-                vec_text(axis).c_str(), axis.norm(), degrees(heading_of(axis)));
-  s << line;
-  std::snprintf(line, sizeof line,
-                "  walk per cycle     %s  |d| = %.3f at alpha = %.1f deg (2 sin(alpha/2) |a|)\n",
-                vec_text(walk).c_str(), walk.norm(), alpha_deg);
-  s << line;
+  s << fmt::format("  pivot axis a       {}  |a| = {:.3f}, heading {:.1f} deg\n", vec_text(axis), axis.norm(),
+                   degrees(heading_of(axis)));
+  s << fmt::format("  walk per cycle     {}  |d| = {:.3f} at alpha = {:.1f} deg (2 sin(alpha/2) |a|)\n", vec_text(walk),
+                   walk.norm(), alpha_deg);
   std::cout << s.str();
   return cli::kExitOk;
 }

@@ -10,6 +10,7 @@
 #include "tools/cli/arg_parser.hpp"
 #include "tools/lcm_log/recorder.hpp"
 #include "tools/mmc/commands.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 
 namespace mmc::tools {
@@ -33,13 +34,12 @@ int run_record(const Args& args) {
     if (!(*duration > 0.0)) throw cli::UsageError("mmc record: --duration must be positive");
   }
 
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(p.get("--lcm-url"));
-  if (!lcm.good()) throw UserError("mmc record: cannot open LCM at \"" + p.get("--lcm-url") + "\"");
+  node::NodeBus bus("mmc record", p.get("--lcm-url"));
+  lcm::LCM& lcm = bus.lcm();
   lcm_log::LogRecorder recorder(lcm, p.get("--out"), channels,
                                 p.flag("--append") ? lcm_log::EventLogWriter::Mode::kAppend
                                                   : lcm_log::EventLogWriter::Mode::kReplace);
-  node::NodeLoop loop(lcm, stop, "record");
+  node::NodeLoop loop(lcm, bus.stop(), "record");
   const auto began = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(); };
   loop.every(0.02, [&] {

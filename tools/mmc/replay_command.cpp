@@ -12,7 +12,7 @@
 #include "tools/cli/arg_parser.hpp"
 #include "tools/lcm_log/replayer.hpp"
 #include "tools/mmc/commands.hpp"
-#include "tools/node/stop_signal.hpp"
+#include "tools/node/node_bus.hpp"
 
 namespace mmc::tools {
 
@@ -30,14 +30,13 @@ int run_replay(const Args& args) {
   if (p.has("--channels")) options.channels = lcm_log::ChannelFilter(p.get("--channels"), "--channels");
   lcm_log::EventLogReader log(p.positional("log"));
 
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(p.get("--lcm-url"));
-  if (!lcm.good()) throw UserError("mmc replay: cannot open LCM at \"" + p.get("--lcm-url") + "\"");
+  node::NodeBus bus("mmc replay", p.get("--lcm-url"));
+  lcm::LCM& lcm = bus.lcm();
   // Waits on the stop signal, so SIGINT/SIGTERM ends a replay at once.
   const auto wait = [&](double seconds) {
-    pollfd fd{stop.fd(), POLLIN, 0};
+    pollfd fd{bus.stop().fd(), POLLIN, 0};
     poll(&fd, 1, static_cast<int>(std::ceil(seconds * 1000.0)));
-    return stop.poll() == 0;
+    return bus.stop().poll() == 0;
   };
   const lcm_log::ReplayStats stats = lcm_log::replay_log(log, lcm, options, wait);
   std::fprintf(stderr, "mmc replay: %lld messages published, %lld on other channels skipped%s\n",

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
@@ -24,11 +25,8 @@ std::string describe_structures(const std::vector<Structure>& structures, double
   for (std::size_t k = 0; k < structures.size(); ++k) {
     const Structure& st = structures[k];
     const Vec2 com = st.center_of_mass(cube_radius);
-    char line[160];
-    std::snprintf(line, sizeof line, "  #%zu  %zu cube%s at (%.2f, %.2f) mm, heading %.1f deg, cubes", k,
-                  st.cubes.size(), st.cubes.size() == 1 ? " " : "s", com.x() * 1e3, com.y() * 1e3,
-                  degrees(wrap_angle(st.frame.theta)));
-    s << line;
+    s << fmt::format("  #{}  {} cube{} at ({:.2f}, {:.2f}) mm, heading {:.1f} deg, cubes", k, st.cubes.size(),
+                     st.cubes.size() == 1 ? " " : "s", com.x() * 1e3, com.y() * 1e3, degrees(wrap_angle(st.frame.theta)));
     for (int c : st.cubes) s << ' ' << c;
     s << "\n";
   }

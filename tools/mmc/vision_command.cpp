@@ -2,11 +2,11 @@
 // camera, a video, a directory of images, or camera_frame_t messages on MMC_CAMERA) become tag
 // detections on MMC_TAGS and the tracked workspace on MMC_STATE.
 
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include <fmt/format.h>
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/camera_frame_t.hpp>
 #include <mmc/field_cmd_t.hpp>
@@ -17,6 +17,7 @@
 #include "tools/lcm_bridge/subscription.hpp"
 #include "tools/lcm_bridge/vision_convert.hpp"
 #include "tools/mmc/commands.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 #include "vision/overlay.hpp"
 #include "vision/vision_config.hpp"
@@ -60,13 +61,10 @@ class VisionNode {
   long frames() const { return frames_; }
 
   void print_summary(std::ostream& out) const {
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "mmc vision: %ld frames (%ld rejected), detection %.2f ms mean; tags: cubes %d, "
-                  "reference %d, unknown id %d, low margin %d, duplicate %d\n",
-                  frames_, rejected_, frames_ > 0 ? detect_ms_ / static_cast<double>(frames_) : 0.0, tally_.cubes,
-                  tally_.reference, tally_.unknown_id, tally_.low_margin, tally_.duplicate);
-    out << line;
+    out << fmt::format("mmc vision: {} frames ({} rejected), detection {:.2f} ms mean; tags: cubes {}, "
+                       "reference {}, unknown id {}, low margin {}, duplicate {}\n",
+                       frames_, rejected_, frames_ > 0 ? detect_ms_ / static_cast<double>(frames_) : 0.0, tally_.cubes,
+                       tally_.reference, tally_.unknown_id, tally_.low_margin, tally_.duplicate);
   }
 
  private:
@@ -103,10 +101,9 @@ int run_vision(const Args& args) {
   if (p.has("--lcm-url")) config.lcm_url = p.get("--lcm-url");
   const long max_frames = p.has("--max-frames") ? p.get_int("--max-frames") : -1;
 
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(config.lcm_url);
-  if (!lcm.good()) throw UserError("mmc vision: cannot open LCM at \"" + config.lcm_url + "\"");
-  node::NodeLoop loop(lcm, stop, "vision");
+  node::NodeBus bus("mmc vision", config.lcm_url);
+  lcm::LCM& lcm = bus.lcm();
+  node::NodeLoop loop(lcm, bus.stop(), "vision");
   VisionNode vision_node(lcm, loop, config);
   const auto count_frame = [&] {
     if (max_frames >= 0 && vision_node.frames() >= max_frames) loop.request_stop();

@@ -1,9 +1,9 @@
 #include "tools/mmcd/daemon.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include <fmt/format.h>
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
@@ -23,6 +23,7 @@
 #include "tools/mmcd/plan_executor.hpp"
 #include "tools/mmcd/plan_message.hpp"
 #include "tools/mmcd/run_key.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 
 namespace mmc::mmcd {
@@ -83,7 +84,6 @@ struct Ending {
 
 void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending, double wall_s, double time_scale,
                    const std::optional<std::filesystem::path>& record_dir, bool sim) {
-  char line[256];
   out << "mmcd: goal \"" << r.goal << "\": ";
   if (r.goal.empty() && !r.finished) {
     out << "none was given\n";
@@ -95,19 +95,15 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
     out << (ending.timed_out ? "stopped at the time limit" : "stopped by signal " + std::to_string(ending.signal))
         << " before the end\n";
   }
-  std::snprintf(line, sizeof line,
-                "  plans %d (replans after departures: %d), joins planned again after a drift: %d, structures "
-                "pulled apart by hand: %d, executed plan cost %.1f rad\n",
-                r.plans, r.replans, r.local_replans, r.separations, r.executed_cost);
-  out << line;
+  out << fmt::format("  plans {} (replans after departures: {}), joins planned again after a drift: {}, structures "
+                     "pulled apart by hand: {}, executed plan cost {:.1f} rad\n",
+                     r.plans, r.replans, r.local_replans, r.separations, r.executed_cost);
   if (r.finished) {
-    std::snprintf(line, sizeof line, "  goal time %.1f s wall, %.1f s lab time (time scale %g)\n", r.wall_time_s,
-                  r.lab_time_s, time_scale);
-    out << line;
+    out << fmt::format("  goal time {:.1f} s wall, {:.1f} s lab time (time scale {:g})\n", r.wall_time_s, r.lab_time_s,
+                       time_scale);
     out << "  tracked structures at the end: " << r.final_shapes.to_string() << "\n";
   }
-  std::snprintf(line, sizeof line, "  mmcd ran %.1f s wall\n", wall_s);
-  out << line;
+  out << fmt::format("  mmcd ran {:.1f} s wall\n", wall_s);
   if (record_dir) {
     out << "  files: " << (*record_dir / "lab.lcm").string() << " (LCM log), "
         << (sim ? (*record_dir / "truth.mp4").string() + " (video of the true table), " : "")
@@ -158,13 +154,12 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
     if (error) throw UserError("mmcd: cannot make " + log_dir->string() + ": " + error.message());
   }
   const RunKey key(lab.auth_key_file);  // outlives the nodes that read it
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(lab.lcm_url);
-  if (!lcm.good()) throw UserError("mmcd: cannot open LCM at \"" + lab.lcm_url + "\"");
+  node::NodeBus bus("mmcd", lab.lcm_url);
+  lcm::LCM& lcm = bus.lcm();
   NodeSupervisor nodes(log_dir, lab.supervision.max_restarts, lab.supervision.stop_timeout, log);
   for (NodeSpec& spec : lab_nodes(lab, options, key)) nodes.start(std::move(spec));
 
-  node::NodeLoop loop(lcm, stop, "mmcd");
+  node::NodeLoop loop(lcm, bus.stop(), "mmcd");
   PlanExecutor executor(lab, log);
   if (options.goal) executor.set_goal(*options.goal);
   lcm_bridge::Rejections rejections(log, "mmcd");

@@ -1,8 +1,9 @@
 #include "tools/mmcd/tracked_state.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "tools/lcm_bridge/convert.hpp"
 
@@ -41,10 +42,8 @@ void StabilityWatch::restart() {
 }
 
 bool StabilityWatch::add(const TrackedState& state) {
-  char why[160];
   if (!state.complete) {
-    std::snprintf(why, sizeof why, "the vision node tracks %d of %zu cubes", state.tracked, lab_cubes_);
-    waiting_for_ = why;
+    waiting_for_ = fmt::format("the vision node tracks {} of {} cubes", state.tracked, lab_cubes_);
     previous_.reset();
     run_ = 0;
     return false;
@@ -61,11 +60,9 @@ bool StabilityWatch::add(const TrackedState& state) {
   if (previous_ && !same_shapes) {
     waiting_for_ = "the structures keep changing";
   } else if (previous_ && !continues) {
-    std::snprintf(why, sizeof why, "cubes still move (%.2f r_C between states)", moved / state.config.cube_radius);
-    waiting_for_ = why;
+    waiting_for_ = fmt::format("cubes still move ({:.2f} r_C between states)", moved / state.config.cube_radius);
   } else {
-    std::snprintf(why, sizeof why, "%d of %d steady states", run_, states_);
-    waiting_for_ = why;
+    waiting_for_ = fmt::format("{} of {} steady states", run_, states_);
   }
   previous_ = state;
   return run_ >= states_;

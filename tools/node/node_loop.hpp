@@ -2,10 +2,9 @@
 // The event loop of an LCM node: incoming messages, periodic work, a heartbeat on
 // MMC_HEARTBEAT, and a clean stop on SIGINT/SIGTERM.
 //
-//   mmc::node::StopSignal stop;            // first, before LCM starts threads
-//   lcm::LCM lcm(url);
-//   mmc::node::NodeLoop loop(lcm, stop, "coil-driver");
-//   mmc::lcm_bridge::Subscription<mmc::field_cmd_t> sub(lcm, "MMC_FIELD_CMD", on_command);
+//   mmc::node::NodeBus bus("coil-driver", url);   // tools/node/node_bus.hpp: signals, then LCM
+//   mmc::node::NodeLoop loop(bus.lcm(), bus.stop(), "coil-driver");
+//   mmc::lcm_bridge::Subscription<mmc::field_cmd_t> sub(bus.lcm(), "MMC_FIELD_CMD", on_command);
 //   loop.every(0.01, [&] { driver.tick(); });
 //   int signal = loop.run();              // returns when stopped
 //   ... ramp down, publish a last status ...

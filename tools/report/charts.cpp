@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
+
+#include <fmt/format.h>
 
 #include "tools/report/experiment_statistics.hpp"
 
@@ -38,9 +39,7 @@ Rgb blend_with_white(Rgb c, double keep) {
 }
 
 std::string number_text(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
+  return fmt::format("{:g}", v);
 }
 
 std::vector<std::string> split_at_dashes(const std::string& label) {

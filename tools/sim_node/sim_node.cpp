@@ -1,9 +1,9 @@
 #include "tools/sim_node/sim_node.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
+#include <fmt/format.h>
 #include <lcm/lcm-cpp.hpp>
 #include <mmc/coil_cmd_t.hpp>
 #include <mmc/field_cmd_t.hpp>
@@ -18,6 +18,7 @@
 #include "tools/lab/lab_clock.hpp"
 #include "tools/lcm_bridge/convert.hpp"
 #include "tools/lcm_bridge/subscription.hpp"
+#include "tools/node/node_bus.hpp"
 #include "tools/node/node_loop.hpp"
 #include "tools/sim_node/camera_errors.hpp"
 #include "tools/sim_node/camera_feed.hpp"
@@ -136,10 +137,9 @@ class Hand {
 int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::ostream& log) {
   const lab::SimTable& config = sim_table(lab);
   const Configuration start = lab::initial_configuration(lab, options.seed);
-  node::StopSignal stop;  // before LCM starts its threads
-  lcm::LCM lcm(lab.lcm_url);
-  if (!lcm.good()) throw UserError("sim-node: cannot open LCM at \"" + lab.lcm_url + "\"");
-  node::NodeLoop loop(lcm, stop, "sim");
+  node::NodeBus bus("sim-node", lab.lcm_url);
+  lcm::LCM& lcm = bus.lcm();
+  node::NodeLoop loop(lcm, bus.stop(), "sim");
   SimulatedTable table(start, lab::table_physics(lab), {config.separate_first_join}, log);
   CameraErrors camera_errors(config.camera.errors);
   if (camera_errors.has_latency()) camera_errors.record(0.0, start);
@@ -229,22 +229,17 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
     camera.submit(std::move(seen.config), utime_at(seen.time), std::move(seen.hidden));
   });
   loop.every(1.0, [&] {
-    char status[96];
-    std::snprintf(status, sizeof status, "t = %.1f s lab time, x%.1f", table.time(), lab.time_scale);
-    loop.set_status(slipped ? heartbeat_t::STATUS_WARN : heartbeat_t::STATUS_OK, status);
+    loop.set_status(slipped ? heartbeat_t::STATUS_WARN : heartbeat_t::STATUS_OK,
+                    fmt::format("t = {:.1f} s lab time, x{:.1f}", table.time(), lab.time_scale));
   });
 
   loop.run();
   if (video) video->hold(1.0);
-  char summary[256];
-  std::snprintf(summary, sizeof summary,
-                "sim-node: %.1f s simulated (%lld steps), %lld field updates applied, %lld ignored (too weak), "
-                "%lld camera frames (%lld states skipped), %d pulled apart by hand, %s\n",
-                table.time(), static_cast<long long>(table.steps()), static_cast<long long>(follower.applied()),
-                static_cast<long long>(follower.ignored()), static_cast<long long>(camera.frames_published()),
-                static_cast<long long>(camera.states_skipped()), table.hand_separations(),
-                shapes_of(table.structures()).to_string().c_str());
-  log << summary << std::flush;
+  log << fmt::format("sim-node: {:.1f} s simulated ({} steps), {} field updates applied, {} ignored (too weak), "
+                     "{} camera frames ({} states skipped), {} pulled apart by hand, {}\n",
+                     table.time(), table.steps(), follower.applied(), follower.ignored(), camera.frames_published(),
+                     camera.states_skipped(), table.hand_separations(), shapes_of(table.structures()).to_string())
+      << std::flush;
   return 0;
 }
 

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   };
   const Table tables[] = {{"reference friction", 0.35, 2.0, 10.0}, {"strong, sticky", 0.15, 3.0, 15.0}, {"weak, slippery", 0.25, 1.2, 7.0}};
   const std::filesystem::path log = std::filesystem::temp_directory_path() / "mmc_calibration_bench.lcm";
-  constexpr double kAlpha = 40.0 * kPi / 180.0;
+  constexpr double kAlpha = radians(40.0);
   std::printf("calibration routine of %d rounds, 4 cubes, camera at 10 Hz with 0.05 r_C noise per axis; fit from the defaults\n", rounds);
   for (const Table& t : tables) {
     sim::SimParams truth;
