@@ -15,12 +15,14 @@ add_library(mmc_sim
   picture_panel.cpp
   sim_params.cpp
   simulator.cpp
+  png_encoder.cpp
+  ffmpeg_encoder.cpp
   table_friction.cpp
   tag_render.cpp
   video.cpp
 )
 target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_sim PUBLIC mmc_core ${OpenCV_LIBS} apriltag::apriltag PRIVATE box2d::box2d)
+target_link_libraries(mmc_sim PUBLIC mmc_core opencv_core opencv_imgproc apriltag::apriltag PRIVATE box2d::box2d PNG::PNG)
 
 if(MMC_BUILD_BENCHMARKS)
   # Wall time per motion for 2-20 cubes, and the cost of the magnet-pair count k.

@@ -7,11 +7,11 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/json_reader.hpp"
 #include "sim/cube_drawing.hpp"
 #include "sim/picture_panel.hpp"
+#include "sim/png_encoder.hpp"
 
 namespace mmc::sim {
 namespace {
@@ -203,10 +203,7 @@ void write_png(const std::filesystem::path& path, const cv::Mat& image) {
   if (!ends_with_png(path)) {
     throw UserError(path.string() + ": a picture file must end in .png");
   }
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) {
-    throw std::runtime_error("write_png: OpenCV could not encode the image as PNG");
-  }
+  const std::vector<std::uint8_t> bytes = encode_png(image);
   write_text_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 

@@ -6,44 +6,31 @@
 #include <stdexcept>
 #include <string>
 
-#include <opencv2/videoio.hpp>
-#include <opencv2/videoio/registry.hpp>
+#include <fmt/format.h>
 
 #include "core/error.hpp"
 
 namespace mmc::sim {
 namespace {
 
-struct Container {
-  int backend = 0;
-  int fourcc = 0;
-  const char* codec = "";
-  const char* backend_name = "";
-};
+enum class Container { kMp4, kAvi };
 
 Container container_for(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".mp4") return {cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), "mp4v", "FFmpeg"};
-  if (ext == ".avi") return {cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), "MJPG", "MJPEG"};
-  throw UserError(path.string() + ": a video file must end in .mp4 (MPEG-4) or .avi (Motion JPEG)");
+  if (ext == ".mp4") return Container::kMp4;
+  if (ext == ".avi") return Container::kAvi;
+  throw UserError(path.string() + ": a video file must end in .mp4 (H.264) or .avi (Motion JPEG)");
 }
 
-}  // namespace
-
-VideoRecorder::VideoRecorder(const std::filesystem::path& path, cv::Size frame_size, double fps)
-    : path_(path), frame_size_(frame_size), fps_(fps) {
+// Checks the request before ffmpeg starts, so that a bad one is an error naming the file.
+Container checked_container(const std::filesystem::path& path, cv::Size frame_size, double fps) {
   if (frame_size.width <= 0 || frame_size.height <= 0 || !(fps > 0.0) || !std::isfinite(fps)) {
     throw std::invalid_argument("VideoRecorder: the frame size and frame rate must be positive");
   }
   const Container container = container_for(path);
-  if (!cv::videoio_registry::hasBackend(static_cast<cv::VideoCaptureAPIs>(container.backend))) {
-    throw UserError(path.string() + ": this OpenCV has no " + container.backend_name +
-                    " video backend for the " + container.codec + " codec; write a " +
-                    (container.backend == cv::CAP_FFMPEG ? ".avi" : ".mp4") + " file instead");
-  }
-  if (container.backend == cv::CAP_FFMPEG && (frame_size.width % 2 != 0 || frame_size.height % 2 != 0)) {
-    throw UserError(path.string() + ": MPEG-4 video needs an even frame width and height, not " +
+  if (container == Container::kMp4 && (frame_size.width % 2 != 0 || frame_size.height % 2 != 0)) {
+    throw UserError(path.string() + ": H.264 video needs an even frame width and height, not " +
                     std::to_string(frame_size.width) + "x" + std::to_string(frame_size.height) + " px");
   }
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
@@ -51,15 +38,31 @@ VideoRecorder::VideoRecorder(const std::filesystem::path& path, cv::Size frame_s
     throw UserError(path.string() + ": cannot write a video there, the folder " + folder.string() +
                     " does not exist");
   }
-  writer_ = std::make_unique<cv::VideoWriter>(path.string(), container.backend, container.fourcc, fps,
-                                              frame_size, true);
-  if (!writer_->isOpened()) {
-    throw UserError(path.string() + ": cannot open for writing as a " + container.codec + " video (" +
-                    std::to_string(frame_size.width) + "x" + std::to_string(frame_size.height) + " px)");
-  }
+  return container;
 }
 
-VideoRecorder::~VideoRecorder() { writer_->release(); }
+std::vector<std::string> ffmpeg_arguments(const std::filesystem::path& path, cv::Size frame_size, double fps) {
+  std::vector<std::string> args = {"-nostdin", "-hide_banner", "-loglevel", "error", "-y",
+                                   "-f", "rawvideo", "-pix_fmt", "bgr24",
+                                   "-video_size", fmt::format("{}x{}", frame_size.width, frame_size.height),
+                                   "-framerate", fmt::format("{}", fps), "-i", "-"};
+  const std::vector<std::string> codec =
+      checked_container(path, frame_size, fps) == Container::kMp4
+          ? std::vector<std::string>{"-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p",
+                                     "-f", "mp4"}
+          : std::vector<std::string>{"-c:v", "mjpeg", "-q:v", "3", "-pix_fmt", "yuvj420p", "-f", "avi"};
+  args.insert(args.end(), codec.begin(), codec.end());
+  args.push_back(path.string());
+  return args;
+}
+
+}  // namespace
+
+VideoRecorder::VideoRecorder(const std::filesystem::path& path, cv::Size frame_size, double fps)
+    : path_(path),
+      frame_size_(frame_size),
+      fps_(fps),
+      encoder_(ffmpeg_arguments(path, frame_size, fps), path.string()) {}
 
 void VideoRecorder::write(const cv::Mat& frame) {
   if (frame.size() != frame_size_ || frame.type() != CV_8UC3) {
@@ -67,7 +70,11 @@ void VideoRecorder::write(const cv::Mat& frame) {
                                 std::to_string(frame_size_.width) + "x" + std::to_string(frame_size_.height) +
                                 " px");
   }
-  writer_->write(frame);
+  if (frame.isContinuous()) {
+    encoder_.write(frame.data, frame.total() * frame.elemSize());
+  } else {
+    for (int row = 0; row < frame.rows; ++row) encoder_.write(frame.ptr(row), frame.cols * frame.elemSize());
+  }
   ++frames_;
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 // Videos of simulations and plans.
 //
-// VideoRecorder owns an open video file and takes frames of one size at a fixed frame rate;
-// the file is finished when the recorder is destroyed. ".mp4" files use the MPEG-4 Part 2
-// codec (fourcc mp4v, through OpenCV's FFmpeg backend), ".avi" files Motion JPEG (fourcc
-// MJPG, OpenCV's own writer, always available).
+// VideoRecorder owns a video being written and takes frames of one size at a fixed frame rate;
+// finish() (or the destructor) completes the file. The ffmpeg program encodes it: ".mp4" files
+// are H.264 (yuv420p, which every player shows), ".avi" files Motion JPEG.
 //
 // ConfigurationVideo renders configurations as they come from a simulation, one frame every
 // 1/fps of video time, with the cube paths drawn as traces:
@@ -17,17 +16,13 @@
 //   video.hold(1.0);  // a still of the end
 
 #include <filesystem>
-#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
+#include "sim/ffmpeg_encoder.hpp"
 #include "sim/picture.hpp"
-
-namespace cv {
-class VideoWriter;
-}
 
 namespace mmc::sim {
 
@@ -35,16 +30,16 @@ class VideoRecorder {
  public:
   /// Opens `path` for frames of `frame_size` at `fps` frames per second. Throws UserError,
   /// naming the file, for an extension other than .mp4 / .avi, an odd frame width or height
-  /// for .mp4, a missing folder, a codec this OpenCV lacks, or a file that cannot be opened;
-  /// std::invalid_argument for a
-  /// non-positive size or frame rate.
+  /// for .mp4, a missing folder, or no ffmpeg program; std::invalid_argument for a non-positive
+  /// size or frame rate.
   VideoRecorder(const std::filesystem::path& path, cv::Size frame_size, double fps);
-  ~VideoRecorder();  // finishes the file
   VideoRecorder(const VideoRecorder&) = delete;
   VideoRecorder& operator=(const VideoRecorder&) = delete;
 
   /// Appends one 8-bit BGR frame of frame_size(); throws std::invalid_argument otherwise.
   void write(const cv::Mat& frame);
+  /// Completes the file; throws UserError with ffmpeg's message if it could not be written.
+  void finish() { encoder_.finish(); }
 
   cv::Size frame_size() const { return frame_size_; }
   double fps() const { return fps_; }
@@ -55,7 +50,7 @@ class VideoRecorder {
   cv::Size frame_size_;
   double fps_;
   int frames_ = 0;
-  std::unique_ptr<cv::VideoWriter> writer_;
+  FfmpegEncoder encoder_;
 };
 
 struct VideoOptions {
@@ -81,6 +76,8 @@ class ConfigurationVideo {
   void record(double time, const Configuration& config, const PictureText& text = {});
   /// Repeats the last frame for `seconds` of video (a still at the end of a run).
   void hold(double seconds);
+  /// Completes the file (see VideoRecorder::finish).
+  void finish() { recorder_.finish(); }
 
   /// Cubes drawn with a halo and a bold trace from now on (for example the two cubes a local
   /// plan connects).

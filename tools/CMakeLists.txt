@@ -28,6 +28,11 @@ add_library(mmc_vision_bridge lcm_bridge/vision_convert.cpp)
 target_include_directories(mmc_vision_bridge PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_vision_bridge PUBLIC mmc_lcm_bridge mmc_vision)
 
+# The vision node: AprilTag tracking from camera frames to MMC_TAGS and MMC_STATE.
+add_library(mmc_vision_node vision_node/vision_node.cpp)
+target_include_directories(mmc_vision_node PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_vision_node PUBLIC mmc_vision_bridge mmc_node)
+
 # The lab configuration (mmcd and the sim node) and the lab clock.
 add_library(mmc_lab lab/lab_config.cpp)
 target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
@@ -71,12 +76,21 @@ endif()
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim ${OpenCV_LIBS})
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim)
 
 configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/mmc/version.hpp @ONLY)
+add_library(mmc_command_table mmc/command_table.cpp)
+target_include_directories(mmc_command_table PUBLIC ${MMC_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(mmc_command_table PUBLIC mmc_cli)
+
+# mmc-camera: the commands that handle camera images; mmc runs them (docs/architecture.md, "Executables").
+add_executable(mmc-camera mmc/camera_main.cpp mmc/calibrate_camera_command.cpp mmc/sim_node_command.cpp
+               mmc/vision_command.cpp)
+target_link_libraries(mmc-camera PRIVATE mmc_command_table mmc_sim_node mmc_vision_node)
+
+# mmc loads no image codecs or video I/O: --as-needed drops every library no linked object uses.
 add_executable(mmc
   mmc/main.cpp
-  mmc/calibrate_camera_command.cpp
   mmc/calibrate_sim_command.cpp
   mmc/coil_calibrate_command.cpp
   mmc/coil_driver_command.cpp
@@ -94,10 +108,18 @@ add_executable(mmc
   mmc/replay_command.cpp
   mmc/experiment_command.cpp
   mmc/report_command.cpp
-  mmc/sim_node_command.cpp
   mmc/simulate_command.cpp
   mmc/tcsa_command.cpp
-  mmc/vision_command.cpp
 )
-target_include_directories(mmc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(mmc PRIVATE mmc_cli mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report mmc_coil_node mmc_vision_bridge mmc_sim_node mmc_lcm_log mmc_hil mmc_calibration)
+target_link_options(mmc PRIVATE LINKER:--as-needed)
+target_link_libraries(mmc PRIVATE mmc_command_table mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_planner mmc_report
+                      mmc_coil_node mmc_lcm_log mmc_hil mmc_calibration)
+add_dependencies(mmc mmc-camera)
+if(MMC_BUILD_BENCHMARKS)
+  # Start-up time of mmc --help and mmc describe, against mmc-camera (OpenCV's codecs loaded).
+  add_executable(mmc_startup_bench mmc/bench/startup_bench.cpp)
+  target_compile_definitions(mmc_startup_bench PRIVATE MMC_BINARY="$<TARGET_FILE:mmc>"
+                             MMC_CAMERA_BINARY="$<TARGET_FILE:mmc-camera>"
+                             MMC_EXAMPLE_TARGET="${CMAKE_CURRENT_SOURCE_DIR}/examples/targets/l_tetromino.json")
+  add_dependencies(mmc_startup_bench mmc mmc-camera)
+endif()

@@ -14,7 +14,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev nlohmann-json3-dev libfmt-dev libbox2d-dev
-  libopencv-dev libapriltag-dev
+  libopencv-dev libapriltag-dev libpng-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libsodium-dev

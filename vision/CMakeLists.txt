@@ -3,6 +3,7 @@ add_library(mmc_vision
   cube_poses.cpp
   cube_tracker.cpp
   frame_source.cpp
+  frame_source_spec.cpp
   image_file.cpp
   overlay.cpp
   table_calibration.cpp

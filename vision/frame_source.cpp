@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "core/error.hpp"
 #include "core/image_size.hpp"
@@ -124,14 +125,6 @@ std::unique_ptr<FrameSource> open_directory(const ImageDirectorySpec& spec) {
 }
 
 }  // namespace
-
-std::optional<int> capture_api(const std::string& name) {
-  if (name == "v4l2") return cv::CAP_V4L2;
-  if (name == "gstreamer") return cv::CAP_GSTREAMER;
-  if (name == "ffmpeg") return cv::CAP_FFMPEG;
-  if (name == "any") return cv::CAP_ANY;
-  return std::nullopt;
-}
 
 std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec) {
   return std::visit(Overloaded{[](const CameraSourceSpec& s) { return open_camera(s); },

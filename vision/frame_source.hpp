@@ -11,11 +11,11 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
+
+#include "vision/frame_source_spec.hpp"
 
 namespace mmc::vision {
 
@@ -39,27 +39,6 @@ class FrameSource {
   virtual double period_s() const = 0;
 };
 
-struct CameraSourceSpec {
-  std::string device;  // "0" (an index) or a device path such as /dev/video0
-  /// OpenCV capture backend: "v4l2" (Linux cameras), "gstreamer" (device is a pipeline),
-  /// "ffmpeg", or "any" (let OpenCV try each in turn).
-  std::string api = "v4l2";
-  int width = 0;       // pixels; 0 keeps the camera's default
-  int height = 0;
-  double fps = 0.0;    // 0 keeps the camera's default
-};
-struct VideoFileSpec {
-  std::filesystem::path path;
-};
-/// Images in file-name order; frame times are seq / fps.
-struct ImageDirectorySpec {
-  std::filesystem::path path;
-  double fps = 10.0;
-};
-using FrameSourceSpec = std::variant<CameraSourceSpec, VideoFileSpec, ImageDirectorySpec>;
-
-/// The OpenCV capture API of a backend name, if it is one of CameraSourceSpec::api's.
-std::optional<int> capture_api(const std::string& name);
 
 /// Opens a source; throws mmc::UserError naming the device, file or directory when it cannot.
 std::unique_ptr<FrameSource> open_frame_source(const FrameSourceSpec& spec);

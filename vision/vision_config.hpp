@@ -35,7 +35,7 @@
 
 #include <Eigen/Core>
 
-#include "vision/frame_source.hpp"
+#include "vision/frame_source_spec.hpp"
 #include "vision/vision_json.hpp"
 #include "vision/vision_pipeline.hpp"
 

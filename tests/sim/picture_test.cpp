@@ -1,6 +1,7 @@
 // Pictures of configurations: layout, colours where things must be, and PNG files.
 
 #include "sim/picture.hpp"
+#include "sim/png_encoder.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/image_size.hpp"
 #include "tests/sim/picture_probe.hpp"
@@ -231,6 +233,27 @@ TEST(Picture, PngFilesHoldThePicture) {
     EXPECT_THAT(e.what(), HasSubstr(".png"));
   }
   EXPECT_THROW(write_png(dir.path() / "missing" / "scene.png", image), UserError);
+}
+
+TEST(Picture, PngBytesDecodeToTheSameGreyBgrAndBgraPixelsAlsoFromAView) {
+  cv::Mat bgr(30, 41, CV_8UC3);
+  cv::randu(bgr, 0, 256);
+  const cv::Mat view = bgr(cv::Rect(3, 2, 17, 11));  // not continuous: rows are strided
+  ASSERT_FALSE(view.isContinuous());
+  cv::Mat grey;
+  cv::Mat bgra;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+  bgra.at<cv::Vec4b>(4, 5)[3] = 17;
+  for (const cv::Mat& image : {bgr, view, grey, bgra}) {
+    const std::vector<std::uint8_t> bytes = encode_png(image);
+    const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(back.size(), image.size());
+    ASSERT_EQ(back.type(), image.type());
+    EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0.0) << image.channels() << " channels";
+  }
+  EXPECT_THROW(encode_png(cv::Mat()), std::invalid_argument);
+  EXPECT_THROW(encode_png(cv::Mat(4, 4, CV_16UC1)), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -97,6 +99,56 @@ TEST(VideoRecorder, BadFilesAndFramesAreRefused) {
   EXPECT_THROW(video.write(cv::Mat(cv::Size(100, 100), CV_8UC3)), std::invalid_argument);
   EXPECT_THROW(video.write(cv::Mat(size, CV_8UC1)), std::invalid_argument);
   EXPECT_EQ(video.frames_written(), 0);
+}
+
+// Sets an environment variable for the scope of a test, then restores it.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (old_) {
+      setenv(name_, old_->c_str(), 1);
+    } else {
+      unsetenv(name_);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(VideoRecorder, WithoutTheFfmpegProgramTheErrorNamesTheFileAndTheProgram) {
+  testing::TempDir dir;
+  const ScopedEnv path("PATH", dir.path().string());  // an empty folder: no ffmpeg on it
+  try {
+    VideoRecorder video(dir.path() / "run.mp4", cv::Size(320, 240), 30.0);
+    ADD_FAILURE() << "a video was opened without ffmpeg";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("run.mp4"));
+    EXPECT_THAT(e.what(), HasSubstr("ffmpeg"));
+  }
+}
+
+TEST(VideoRecorder, AnFfmpegFailureIsAnErrorWithItsMessage) {
+  testing::TempDir dir;
+  // A file where the folder of the video should be: ffmpeg cannot create the file.
+  const auto blocked = dir.path() / "video.mp4";
+  std::filesystem::create_directory(blocked);
+  VideoRecorder video(blocked, cv::Size(64, 48), 10.0);
+  try {
+    video.write(two_colour_frame({64, 48}));
+    video.finish();
+    ADD_FAILURE() << "writing over a folder succeeded";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("video.mp4"));
+    EXPECT_THAT(e.what(), HasSubstr("ffmpeg"));
+  }
 }
 
 Configuration one_red_cube(double x) {

@@ -48,7 +48,10 @@ void RunRecorder::play(const std::vector<Motion>& motions, std::vector<int> high
   video_.record(simulator_.time(), simulator_.snapshot(), {title_, std::nullopt, "", cost_});
 }
 
-void RunRecorder::finish() { video_.hold(1.0); }
+void RunRecorder::finish() {
+  video_.hold(1.0);
+  video_.finish();
+}
 
 void write_picture(const std::filesystem::path& png, const Configuration& config, const std::string& title,
                    std::optional<double> cost) {

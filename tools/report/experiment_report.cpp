@@ -7,12 +7,12 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
 #include "core/json_lines.hpp"
 #include "core/json_reader.hpp"
 #include "planner/results_file.hpp"
+#include "sim/picture.hpp"
 #include "tools/report/charts.hpp"
 #include "tools/report/experiment_statistics.hpp"
 
@@ -98,16 +98,6 @@ ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, c
   return spec;
 }
 
-void write_png(const std::filesystem::path& path, const cv::Mat& image) {
-  bool written = false;
-  try {
-    written = cv::imwrite(path.string(), image);
-  } catch (const cv::Exception& e) {
-    throw UserError(path.string() + ": cannot write the chart: " + e.what());
-  }
-  if (!written) throw UserError(path.string() + ": cannot write the chart");
-}
-
 // Writes the suite's three charts into `dir`; returns their markdown.
 std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
   ChartSpec success = chart(view, view.name + ": success rate", "success (%)", [](const GroupStatistics& g) {
@@ -137,7 +127,7 @@ std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
                                           std::tuple{&time, "time", &draw_box_plot},
                                           std::tuple{&cost, "cost", &draw_box_plot}}) {
     const std::string name = view.name + "_" + kind + ".png";
-    write_png(dir / name, draw(*spec));
+    sim::write_png(dir / name, draw(*spec));
     md += "![" + spec->title + "](" + name + ")\n";
   }
   return md;

@@ -234,7 +234,10 @@ int run_sim_node(const lab::LabConfig& lab, const SimNodeOptions& options, std::
   });
 
   loop.run();
-  if (video) video->hold(1.0);
+  if (video) {
+    video->hold(1.0);
+    video->finish();
+  }
   log << fmt::format("sim-node: {:.1f} s simulated ({} steps), {} field updates applied, {} ignored (too weak), "
                      "{} camera frames ({} states skipped), {} pulled apart by hand, {}\n",
                      table.time(), table.steps(), follower.applied(), follower.ignored(), camera.frames_published(),
