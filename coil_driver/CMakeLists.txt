@@ -1,5 +1,5 @@
 # mmc_coil_driver: field commands to safe coil currents, and the firmware link (docs/architecture.md, "The lab").
-# Plain C++ with Eigen and POSIX terminals; no LCM (the node in tools/coil_node/ knows LCM).
+# Plain C++ with Eigen and POSIX terminals; no LCM (the node in tools/lab/coil_node/ knows LCM).
 add_library(mmc_coil_driver
   byte_stream.cpp
   calibration_csv.cpp

@@ -31,8 +31,8 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lcm_bridge/message_auth.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/message_auth.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
 
 namespace mmc::coil {
 namespace {

@@ -1,7 +1,8 @@
 // The include direction of the modules, checked on every source file so that the layering holds
 // without a reviewer: core <- sim, vision, coil_driver <- planner (on core and sim) <- tools, and
-// LCM (liblcm, the generated mmc/ types) only in tools. Tests and benchmarks of a module follow
-// the module's rule; tests/ itself is never included from a module.
+// LCM (liblcm, the generated mmc/ types) only in tools. Inside tools: lab <- analysis <- app (the
+// lab runtime knows no analysis and no executable). Tests and benchmarks of a module follow the
+// module's rule; tests/ itself is never included from a module.
 
 #include <filesystem>
 #include <fstream>
@@ -30,18 +31,26 @@ const std::map<std::string, Layer>& layers() {
       {"vision", {{"core", "vision"}, {"box2d", "lcm", "mmc", "nlopt", "sodium.h"}}},
       {"coil_driver", {{"core", "coil_driver"}, {"box2d", "opencv2", "apriltag", "lcm", "mmc", "nlopt", "sodium.h"}}},
       {"planner", {{"core", "sim", "planner"}, {"box2d", "opencv2", "apriltag", "lcm", "mmc", "sodium.h"}}},
-      {"tools", {{"core", "sim", "vision", "coil_driver", "planner", "tools"}, {}}},
+      {"tools/lab", {{"core", "sim", "vision", "coil_driver", "planner", "tools/lab"}, {}}},
+      {"tools/analysis", {{"core", "sim", "vision", "coil_driver", "planner", "tools/lab", "tools/analysis"}, {}}},
+      {"tools/app",
+       {{"core", "sim", "vision", "coil_driver", "planner", "tools/lab", "tools/analysis", "tools/app"}, {}}},
   };
   return kLayers;
 }
 
-// What the first include path component names: a repository folder, or a third-party path.
-std::string first_part(const std::string& path) { return path.substr(0, path.find('/')); }
+// What an include path names first: a repository folder (tools/ with its layer), or a
+// third-party path.
+std::string first_part(const std::string& path) {
+  const std::size_t slash = path.find('/');
+  if (path.compare(0, slash, "tools") != 0 || slash == std::string::npos) return path.substr(0, slash);
+  return path.substr(0, path.find('/', slash + 1));
+}
 
 // Every include of `file` that its layer does not allow, one line each.
 std::string violations(const std::string& module, const std::filesystem::path& file) {
   static const std::regex kInclude(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
-  static const std::set<std::string> kFolders = {"core", "sim", "vision", "coil_driver", "planner", "tools",
+  static const std::set<std::string> kFolders = {"core", "sim", "vision", "coil_driver", "planner",
                                                  "lcm_types", "tests"};
   const Layer& layer = layers().at(module);
   std::ifstream in(file);
@@ -53,7 +62,8 @@ std::string violations(const std::string& module, const std::filesystem::path& f
     std::smatch m;
     if (!std::regex_search(line, m, kInclude)) continue;
     const std::string part = first_part(m[2].str());
-    const bool folder = m[1] == "\"" && kFolders.contains(part) && m[2].str().find('/') != std::string::npos;
+    const bool folder = m[1] == "\"" && m[2].str().find('/') != std::string::npos &&
+                        (kFolders.contains(part) || part.starts_with("tools"));
     if ((folder && !layer.modules.contains(part)) || (!folder && layer.forbidden.contains(part))) {
       out << file.string() << ":" << number << ": " << module << " includes " << m[2].str() << "\n";
     }
@@ -88,7 +98,14 @@ TEST(IncludeLayers, AnIncludeAgainstTheLayeringIsFound) {
   EXPECT_EQ(core.find(":2:"), std::string::npos) << core;
   EXPECT_EQ(core.find(":5:"), std::string::npos) << core;
   EXPECT_EQ(violations("planner", file).find("tcsa_graph"), std::string::npos);
-  EXPECT_EQ(violations("tools", file), "");
+  EXPECT_EQ(violations("tools/app", file), "");
+  std::ofstream(file) << "#include \"tools/lab/node/node_loop.hpp\"\n#include \"tools/app/cli/arg_parser.hpp\"\n"
+                      << "#include \"tools/mmcd/daemon.hpp\"\n";
+  const std::string lab = violations("tools/lab", file);
+  EXPECT_EQ(lab.find(":1:"), std::string::npos) << lab;
+  EXPECT_NE(lab.find(":2: tools/lab includes tools/app/cli/arg_parser.hpp"), std::string::npos) << lab;
+  EXPECT_NE(lab.find(":3: tools/lab includes tools/mmcd/daemon.hpp"), std::string::npos) << lab << " (no such layer)";
+  EXPECT_EQ(violations("tools/app", file).find(":2:"), std::string::npos);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // What the simulated camera gets wrong: latency, pose noise and missed tags, seeded.
 
-#include "tools/sim_node/camera_errors.hpp"
+#include "tools/lab/sim_node/camera_errors.hpp"
 
 #include <cmath>
 

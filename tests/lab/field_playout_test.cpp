@@ -1,7 +1,7 @@
-// When the simulated table feels the lab's commands (tools/sim_node/field_playout.hpp): at the
+// When the simulated table feels the lab's commands (tools/lab/sim_node/field_playout.hpp): at the
 // lab time each is for, not when the bus delivers it, and never running past the latest.
 
-#include "tools/sim_node/field_playout.hpp"
+#include "tools/lab/sim_node/field_playout.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Goals from the bus (tools/mmcd/goal.hpp): what a goal_t may ask for, and the clear refusal
+// Goals from the bus (tools/lab/daemon/goal.hpp): what a goal_t may ask for, and the clear refusal
 // of what it may not.
 
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include "core/json_io.hpp"
 #include "tests/support/user_error.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/mmcd/goal.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
+#include "tools/lab/daemon/goal.hpp"
 
 namespace mmc::mmcd {
 namespace {

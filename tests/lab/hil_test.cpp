@@ -11,11 +11,11 @@
 #include "core/json_io.hpp"
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/hil/hil_runner.hpp"
-#include "tools/hil/hil_suite.hpp"
+#include "tools/analysis/hil/hil_runner.hpp"
+#include "tools/analysis/hil/hil_suite.hpp"
 #include "planner/tcsa_graph.hpp"
 #include "sim/simulator.hpp"
-#include "tools/lab/lab_config.hpp"
+#include "tools/lab/config/lab_config.hpp"
 
 namespace mmc::hil {
 namespace {

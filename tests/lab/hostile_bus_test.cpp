@@ -38,8 +38,8 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
 
 namespace mmc {
 namespace {
@@ -195,7 +195,7 @@ int survive_hostile_datagrams(const std::filesystem::path& lab, const std::files
     }
   }
   const std::string text = file_text(log);
-  // The safety channels are authenticated (tools/lcm_bridge/message_auth.hpp): none of the test's
+  // The safety channels are authenticated (tools/lab/lcm_bridge/message_auth.hpp): none of the test's
   // field commands, resets or goals was applied, however well it decoded.
   for (const char* line : {"coil-driver: rejected a message on MMC_FIELD_CMD: not authenticated",
                            "coil-driver: rejected a message on MMC_COIL_RESET: not authenticated",

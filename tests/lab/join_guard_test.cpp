@@ -1,9 +1,9 @@
-// The executor's check of a join from the tracked state (tools/mmcd/join_guard.hpp): the rest
+// The executor's check of a join from the tracked state (tools/lab/daemon/join_guard.hpp): the rest
 // of a join is kept only when the model, from where the vision sees the cubes, still joins it;
 // otherwise the join is planned again from there. Outcomes are judged by replaying the chosen
 // motions from the tracked state, not by the decision's own flags.
 
-#include "tools/mmcd/join_guard.hpp"
+#include "tools/lab/daemon/join_guard.hpp"
 
 #include <gtest/gtest.h>
 

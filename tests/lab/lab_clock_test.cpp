@@ -1,7 +1,7 @@
 // The lab clock: free-running at its time scale, or following a simulated table its lead
 // ahead of it, never backwards.
 
-#include "tools/lab/lab_clock.hpp"
+#include "tools/lab/config/lab_clock.hpp"
 
 #include <gtest/gtest.h>
 

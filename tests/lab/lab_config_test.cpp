@@ -11,7 +11,7 @@
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lab/lab_config.hpp"
+#include "tools/lab/config/lab_config.hpp"
 
 namespace mmc {
 namespace {

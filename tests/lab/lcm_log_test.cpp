@@ -1,7 +1,7 @@
 // LCM event logs: recording, replaying and summarising, in process over memq:// and as the
 // mmc record / mmc replay commands over UDP multicast in a private network namespace
-// (tools/mmc/record_command.cpp, replay_command.cpp), and mmc log-summary
-// (tools/mmc/log_summary_command.cpp) on a written log.
+// (tools/app/mmc/record_command.cpp, replay_command.cpp), and mmc log-summary
+// (tools/app/mmc/log_summary_command.cpp) on a written log.
 
 #include <unistd.h>
 
@@ -23,12 +23,12 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
-#include "tools/lcm_log/event_log.hpp"
-#include "tools/lcm_log/log_summary.hpp"
-#include "tools/lcm_log/recorder.hpp"
-#include "tools/lcm_log/replayer.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_log/event_log.hpp"
+#include "tools/lab/lcm_log/log_summary.hpp"
+#include "tools/lab/lcm_log/recorder.hpp"
+#include "tools/lab/lcm_log/replayer.hpp"
 
 namespace mmc {
 namespace {

@@ -29,14 +29,14 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/calibration/calibration_routine.hpp"
-#include "tools/calibration/log_fit_problem.hpp"
-#include "tools/calibration/sim_fit.hpp"
-#include "tools/lab/lab_config.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/lcm_bridge/message_auth.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
-#include "tools/lcm_log/event_log.hpp"
+#include "tools/analysis/calibration/calibration_routine.hpp"
+#include "tools/analysis/calibration/log_fit_problem.hpp"
+#include "tools/analysis/calibration/sim_fit.hpp"
+#include "tools/lab/config/lab_config.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
+#include "tools/lab/lcm_bridge/message_auth.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_log/event_log.hpp"
 
 namespace mmc {
 namespace {
@@ -332,7 +332,7 @@ TEST(Mmcd, ACoilDriverKilledMidPlanIsRestartedAndTheGoalIsStillAssembled) {
 
 enum GoalRun { kGoalTaken = 0, kGoalNoLcm = 10, kNotReady = 11, kGoalNotSent = 12, kStrangerTaken = 13, kNoPlan2 = 14 };
 
-// With a lab key, `mmc goal` (tools/mmc/goal_command.cpp) sets mmcd's goal; the same goal signed
+// With a lab key, `mmc goal` (tools/app/mmc/goal_command.cpp) sets mmcd's goal; the same goal signed
 // with another key is refused.
 TEST(Mmcd, TakesTheOperatorsSignedGoalAndRefusesAStrangers) {
   const testing::TempDir dir;

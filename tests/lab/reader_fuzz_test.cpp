@@ -23,8 +23,8 @@
 #include <nlohmann/json.hpp>
 #include "planner/portable_random.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lab/lab_config.hpp"
-#include "tools/lcm_log/event_log.hpp"
+#include "tools/lab/config/lab_config.hpp"
+#include "tools/lab/lcm_log/event_log.hpp"
 #include "vision/vision_config.hpp"
 #include "vision/vision_json.hpp"
 

@@ -1,4 +1,4 @@
-// The key of one run of mmcd (tools/mmcd/run_key.hpp): the lab's own, or a fresh one in a
+// The key of one run of mmcd (tools/lab/daemon/run_key.hpp): the lab's own, or a fresh one in a
 // folder only its user can enter, gone with the run.
 
 #include <sys/stat.h>
@@ -8,7 +8,7 @@
 
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/user_error.hpp"
-#include "tools/mmcd/run_key.hpp"
+#include "tools/lab/daemon/run_key.hpp"
 
 namespace mmc::mmcd {
 namespace {

@@ -1,4 +1,4 @@
-// The simulated table as a node (mmc sim-node, tools/mmc/sim_node_command.cpp): field commands
+// The simulated table as a node (mmc sim-node, tools/app/mmc/sim_node_command.cpp): field commands
 // or coil currents in, cubes that turn and walk in MMC_SIM_TRUTH, and camera frames that decode.
 
 #include <unistd.h>
@@ -25,10 +25,10 @@
 #include "tests/support/private_network.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lab/lab_clock.hpp"
-#include "tools/lab/lab_config.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
-#include "tools/lcm_bridge/vision_convert.hpp"
+#include "tools/lab/config/lab_clock.hpp"
+#include "tools/lab/config/lab_config.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/vision_convert.hpp"
 
 namespace mmc {
 namespace {

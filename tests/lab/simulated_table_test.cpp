@@ -7,7 +7,7 @@
 
 #include "core/structures.hpp"
 #include "sim/sim_params.hpp"
-#include "tools/sim_node/simulated_table.hpp"
+#include "tools/lab/sim_node/simulated_table.hpp"
 
 namespace mmc::sim_node {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "coil_driver/coil_config.hpp"
 #include "tests/lab/test_lab.hpp"
-#include "tools/sim_node/table_field.hpp"
+#include "tools/lab/sim_node/table_field.hpp"
 
 namespace mmc {
 namespace {

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/structures.hpp"
-#include "tools/lcm_bridge/convert.hpp"
-#include "tools/mmcd/goal.hpp"
-#include "tools/mmcd/tracked_state.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
+#include "tools/lab/daemon/goal.hpp"
+#include "tools/lab/daemon/tracked_state.hpp"
 
 namespace mmc {
 namespace {

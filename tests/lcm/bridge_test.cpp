@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/shapes.hpp"
-#include "tools/lcm_bridge/convert.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
 
 namespace mmc {
 namespace {

@@ -12,7 +12,7 @@
 #include <mmc/heartbeat_t.hpp>
 #include <unistd.h>
 
-#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 5) {

@@ -1,4 +1,4 @@
-// Authenticated safety channels (tools/lcm_bridge/message_auth.hpp): what a receiver with the
+// Authenticated safety channels (tools/lab/lcm_bridge/message_auth.hpp): what a receiver with the
 // lab's key applies, and what it refuses — a stranger's message, a tampered one, a replayed or
 // stale one — and key files that others could read.
 
@@ -13,7 +13,7 @@
 
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/user_error.hpp"
-#include "tools/lcm_bridge/message_auth.hpp"
+#include "tools/lab/lcm_bridge/message_auth.hpp"
 
 namespace mmc::lcm_bridge {
 namespace {

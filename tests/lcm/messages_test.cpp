@@ -18,7 +18,7 @@
 #include <mmc/workspace_state_t.hpp>
 
 #include "tests/support/hostile_datagrams.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
 
 namespace mmc {
 namespace {

@@ -7,9 +7,9 @@
 #include <mmc/heartbeat_t.hpp>
 
 #include "core/error.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
-#include "tools/node/node_bus.hpp"
-#include "tools/node/node_loop.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
+#include "tools/lab/node/node_bus.hpp"
+#include "tools/lab/node/node_loop.hpp"
 
 namespace mmc {
 namespace {

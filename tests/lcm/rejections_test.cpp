@@ -1,5 +1,5 @@
 // What a node refuses is counted and logged without flooding the log
-// (tools/lcm_bridge/subscription.hpp): one line per reason, then one per ten seconds with the
+// (tools/lab/lcm_bridge/subscription.hpp): one line per reason, then one per ten seconds with the
 // count, bus text made printable, and a flood of distinct reasons kept to a bounded table.
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tools/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
 
 namespace mmc::lcm_bridge {
 namespace {

@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "tools/process/private_network.hpp"
+#include "tools/lab/process/private_network.hpp"
 
 namespace mmc::testing {
 

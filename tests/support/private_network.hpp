@@ -1,7 +1,7 @@
 #pragma once
 // Running multi-process LCM tests in a private network namespace, so that their multicast
 // traffic never leaves this machine's loopback (docs/architecture.md, "Tests and benchmarks"). The namespace itself is made
-// by tools/process/private_network.hpp, the same code `mmcd --private-network` uses.
+// by tools/lab/process/private_network.hpp, the same code `mmcd --private-network` uses.
 
 #include <functional>
 #include <optional>

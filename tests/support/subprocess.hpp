@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tools/process/child_process.hpp"
+#include "tools/lab/process/child_process.hpp"
 
 namespace mmc::testing {
 

@@ -1,7 +1,7 @@
 // Fitting the simulator to a recorded run: known physics recovered from a synthetic log, and
-// mmc calibrate-sim (tools/mmc/calibrate_sim_command.cpp) end to end with bad input. How well
+// mmc calibrate-sim (tools/app/mmc/calibrate_sim_command.cpp) end to end with bad input. How well
 // every parameter is recovered is measured by a benchmark, not here:
-// tools/calibration/bench/calibration_bench.cpp (build/tools/mmc_calibration_bench).
+// tools/analysis/calibration/bench/calibration_bench.cpp (build/tools/mmc_calibration_bench).
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +15,10 @@
 #include "sim/sim_params.hpp"
 #include "tests/support/mmc_command.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/calibration/calibration_routine.hpp"
-#include "tools/calibration/log_fit_problem.hpp"
-#include "tools/calibration/sim_fit.hpp"
-#include "tools/calibration/synthetic_log.hpp"
+#include "tools/analysis/calibration/calibration_routine.hpp"
+#include "tools/analysis/calibration/log_fit_problem.hpp"
+#include "tools/analysis/calibration/sim_fit.hpp"
+#include "tools/analysis/calibration/synthetic_log.hpp"
 
 namespace mmc::calibration {
 namespace {

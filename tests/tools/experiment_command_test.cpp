@@ -1,4 +1,4 @@
-// `mmc experiment` (tools/mmc/experiment_command.cpp) end to end: a small run and its rerun,
+// `mmc experiment` (tools/app/mmc/experiment_command.cpp) end to end: a small run and its rerun,
 // shards from flags and from SLURM's variables, silence when piped, and bad arguments.
 
 #include <filesystem>

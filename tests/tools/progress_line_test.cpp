@@ -1,7 +1,7 @@
-// The progress line of long commands (tools/cli/progress_line.hpp): shown in place on a
+// The progress line of long commands (tools/app/cli/progress_line.hpp): shown in place on a
 // terminal, nothing at all on a pipe, and the duration format of progress and summaries.
 
-#include "tools/cli/progress_line.hpp"
+#include "tools/app/cli/progress_line.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

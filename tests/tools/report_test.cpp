@@ -1,4 +1,4 @@
-// `mmc report` (tools/report/, tools/mmc/report_command.cpp): statistics from hand-made
+// `mmc report` (tools/analysis/report/, tools/app/mmc/report_command.cpp): statistics from hand-made
 // results, the tables built from them, the charts, and bad input.
 
 #include <filesystem>
@@ -13,10 +13,10 @@
 #include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/user_error.hpp"
-#include "tools/hil/hil_record.hpp"
-#include "tools/report/charts.hpp"
-#include "tools/report/experiment_report.hpp"
-#include "tools/report/experiment_statistics.hpp"
+#include "tools/analysis/hil/hil_record.hpp"
+#include "tools/analysis/report/charts.hpp"
+#include "tools/analysis/report/experiment_report.hpp"
+#include "tools/analysis/report/experiment_statistics.hpp"
 
 namespace mmc::tools {
 namespace {

@@ -22,8 +22,8 @@
 #include "tests/support/subprocess.hpp"
 #include "tests/support/synthetic_lab.hpp"
 #include "tests/support/temp_dir.hpp"
-#include "tools/lcm_bridge/subscription.hpp"
-#include "tools/lcm_bridge/vision_convert.hpp"
+#include "tools/lab/lcm_bridge/subscription.hpp"
+#include "tools/lab/lcm_bridge/vision_convert.hpp"
 #include "vision/vision_json.hpp"
 
 namespace mmc {

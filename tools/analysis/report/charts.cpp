@@ -1,0 +1,284 @@
+#include "tools/analysis/report/charts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "tools/analysis/report/experiment_statistics.hpp"
+
+namespace mmc::tools {
+namespace {
+
+using sim::Rgb;
+using sim::TextAlign;
+
+// Capital-letter heights of the text, px.
+constexpr double kTitleText = 15.0;
+constexpr double kText = 11.0;
+// Margins around the plot area, px: room for the title and legend above, the tick labels and
+// the turned y label on the left, two lines of category labels below.
+constexpr int kLeft = 86;
+constexpr int kRight = 24;
+constexpr int kTop = 74;
+constexpr int kBottom = 64;
+// Each series takes a slot of this width within a category; boxes and bars are narrower.
+constexpr double kSlot = 26.0;
+constexpr double kGlyph = 18.0;
+constexpr double kCategoryPadding = 22.0;
+
+constexpr Rgb kWhite{255, 255, 255};
+constexpr Rgb kInk{40, 40, 40};
+constexpr Rgb kGrid{222, 222, 222};
+constexpr Rgb kSeparator{238, 238, 238};
+
+Rgb blend_with_white(Rgb c, double keep) {
+  const auto mix = [&](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(keep * v + (1.0 - keep) * 255.0)); };
+  return {mix(c.r), mix(c.g), mix(c.b)};
+}
+
+std::string number_text(double v) {
+  return fmt::format("{:g}", v);
+}
+
+std::vector<std::string> split_at_dashes(const std::string& label) {
+  std::vector<std::string> pieces;
+  std::size_t begin = 0;
+  for (std::size_t dash = label.find('-'); dash != std::string::npos; dash = label.find('-', begin)) {
+    pieces.push_back(label.substr(begin, dash - begin));
+    begin = dash + 1;
+  }
+  pieces.push_back(label.substr(begin));
+  return pieces;
+}
+
+// The label in one line if it fits `width`, else broken at its dashes.
+std::vector<std::string> label_lines(const std::string& label, double width) {
+  if (sim::text_width(label, kText) <= width) return {label};
+  return split_at_dashes(label);
+}
+
+double category_width(const ChartSpec& spec) {
+  double width = static_cast<double>(spec.series.size()) * kSlot + kCategoryPadding;
+  for (const std::string& label : spec.categories) {
+    for (const std::string& piece : split_at_dashes(label)) width = std::max(width, sim::text_width(piece, kText) + 12.0);
+  }
+  return width;
+}
+
+// The y axis: its range, its ticks and where a value lands (0 at the bottom, 1 at the top).
+struct Axis {
+  double lo = 0.0;
+  double hi = 1.0;
+  bool log = false;
+  std::vector<double> ticks;
+
+  double unit(double v) const {
+    const double u = log ? (std::log10(std::max(v, lo)) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                         : (v - lo) / (hi - lo);
+    return std::clamp(u, 0.0, 1.0);
+  }
+};
+
+double nice_step(double span) {
+  const double raw = span / 6.0;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / magnitude;
+  return (norm <= 1.0 ? 1.0 : norm <= 2.0 ? 2.0 : norm <= 5.0 ? 5.0 : 10.0) * magnitude;
+}
+
+Axis make_axis(const ChartSpec& spec) {
+  std::vector<double> data;
+  for (const ChartSeries& s : spec.series) {
+    for (const std::vector<double>& values : s.values) data.insert(data.end(), values.begin(), values.end());
+  }
+  if (spec.reference) data.push_back(spec.reference->value);
+  Axis axis;
+  axis.log = spec.log_y;
+  if (axis.log) {
+    std::vector<double> positive;
+    std::copy_if(data.begin(), data.end(), std::back_inserter(positive), [](double v) { return v > 0.0; });
+    const auto [min, max] = positive.empty() ? std::pair(1.0, 10.0)
+                                             : std::pair(*std::min_element(positive.begin(), positive.end()),
+                                                         *std::max_element(positive.begin(), positive.end()));
+    axis.lo = spec.y_min.value_or(std::pow(10.0, std::floor(std::log10(min))));
+    axis.hi = spec.y_max.value_or(std::pow(10.0, std::ceil(std::log10(max))));
+    if (axis.hi <= axis.lo) axis.hi = axis.lo * 10.0;
+    const bool few_decades = std::log10(axis.hi / axis.lo) <= 2.01;
+    for (double decade = axis.lo; decade <= axis.hi * 1.0001; decade *= 10.0) {
+      for (const double m : {1.0, 2.0, 5.0}) {
+        if ((m == 1.0 || few_decades) && decade * m <= axis.hi * 1.0001) axis.ticks.push_back(decade * m);
+      }
+    }
+    return axis;
+  }
+  const double min = data.empty() ? 0.0 : std::min(0.0, *std::min_element(data.begin(), data.end()));
+  const double max = data.empty() ? 1.0 : *std::max_element(data.begin(), data.end());
+  axis.lo = spec.y_min.value_or(min);
+  axis.hi = spec.y_max.value_or(max);
+  if (axis.hi <= axis.lo) axis.hi = axis.lo + 1.0;
+  const double step = nice_step(axis.hi - axis.lo);
+  if (!spec.y_min) axis.lo = std::floor(axis.lo / step) * step;
+  if (!spec.y_max) axis.hi = std::ceil(axis.hi / step) * step;
+  for (double t = axis.lo; t <= axis.hi + 1e-9 * step; t += step) axis.ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  return axis;
+}
+
+// Text turned a quarter turn counter-clockwise, centred on `centre`.
+void draw_vertical_text(cv::Mat& image, const std::string& text, cv::Point centre) {
+  const int w = static_cast<int>(std::ceil(sim::text_width(text, kText))) + 8;
+  const int h = static_cast<int>(std::ceil(2.0 * kText)) + 8;
+  cv::Mat strip(h, w, image.type(), sim::to_bgr(kWhite));
+  sim::draw_text(strip, text, {w / 2.0, 4.0 + 1.4 * kText}, kText, kInk, TextAlign::kCentre);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Point origin(centre.x - turned.cols / 2, centre.y - turned.rows / 2);
+  const cv::Rect visible = cv::Rect(origin, turned.size()) & cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat target = image(visible);
+  // Dark text on white: the darker of the two pixels keeps both.
+  cv::min(target, turned(visible - origin), target);
+}
+
+void draw_dashed(cv::Mat& image, double x0, double x1, double y, Rgb colour) {
+  for (double x = x0; x < x1; x += 13.0) sim::draw_line(image, {x, y}, {std::min(x + 8.0, x1), y}, colour, 1.5);
+}
+
+void fill_rect(cv::Mat& image, double left, double top, double right, double bottom, Rgb colour) {
+  sim::fill_convex(image, {{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour);
+}
+
+void outline_rect(cv::Mat& image, double left, double top, double right, double bottom, Rgb colour) {
+  sim::draw_polyline(image, {{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour, 1.5, true);
+}
+
+// Where things go on the canvas.
+struct Frame {
+  cv::Size size;
+  double plot_left = 0, plot_right = 0, plot_top = 0, plot_bottom = 0;
+  double category_width = 0;
+  Axis axis;
+
+  double y(double v) const { return plot_bottom - axis.unit(v) * (plot_bottom - plot_top); }
+  // Centre of series s's slot in category c.
+  double x(std::size_t c, std::size_t s, std::size_t series) const {
+    const double first = plot_left + static_cast<double>(c) * category_width +
+                         (category_width - static_cast<double>(series) * kSlot) / 2.0;
+    return first + (static_cast<double>(s) + 0.5) * kSlot;
+  }
+};
+
+void draw_legend(cv::Mat& image, const ChartSpec& spec) {
+  const auto entry_width = [](const ChartSeries& s) { return 16.0 + sim::text_width(s.name, kText) + 22.0; };
+  double total = 0.0;
+  for (const ChartSeries& s : spec.series) total += entry_width(s);
+  double x = (image.cols - total) / 2.0;
+  const double y = 52.0;
+  for (const ChartSeries& s : spec.series) {
+    fill_rect(image, x, y - kText, x + 11.0, y, s.colour);
+    sim::draw_text(image, s.name, {x + 16.0, y}, kText, kInk);
+    x += entry_width(s);
+  }
+}
+
+// Canvas, title, legend, grid, ticks, separators, reference line and category labels; the
+// caller draws the data, then the axes go on top.
+cv::Mat draw_chart(const ChartSpec& spec, const std::function<void(cv::Mat&, const Frame&)>& draw_data) {
+  Frame f;
+  f.size = chart_size(spec);
+  f.plot_left = kLeft;
+  f.plot_right = f.size.width - kRight;
+  f.plot_top = kTop;
+  f.plot_bottom = f.size.height - kBottom;
+  f.category_width = (f.plot_right - f.plot_left) / static_cast<double>(std::max<std::size_t>(spec.categories.size(), 1));
+  f.axis = make_axis(spec);
+
+  cv::Mat image(f.size, CV_8UC3, sim::to_bgr(kWhite));
+  sim::draw_text(image, spec.title, {f.size.width / 2.0, 26.0}, kTitleText, kInk, TextAlign::kCentre, true);
+  draw_legend(image, spec);
+  for (const double t : f.axis.ticks) {
+    sim::draw_line(image, {f.plot_left, f.y(t)}, {f.plot_right, f.y(t)}, kGrid, 1.0);
+    sim::draw_line(image, {f.plot_left - 5.0, f.y(t)}, {f.plot_left, f.y(t)}, kInk, 1.5);
+    sim::draw_text(image, number_text(t), {f.plot_left - 9.0, f.y(t) + kText / 2.0}, kText, kInk, TextAlign::kRight);
+  }
+  for (std::size_t c = 1; c < spec.categories.size(); ++c) {
+    const double x = f.plot_left + static_cast<double>(c) * f.category_width;
+    sim::draw_line(image, {x, f.plot_top}, {x, f.plot_bottom}, kSeparator, 1.0);
+  }
+  if (spec.reference) {
+    const double y = f.y(spec.reference->value);
+    draw_dashed(image, f.plot_left, f.plot_right, y, kInk);
+    sim::draw_text(image, spec.reference->label, {f.plot_right - 4.0, y - 5.0}, kText, kInk, TextAlign::kRight);
+  }
+  draw_data(image, f);
+  sim::draw_line(image, {f.plot_left, f.plot_top}, {f.plot_left, f.plot_bottom}, kInk, 1.5);
+  sim::draw_line(image, {f.plot_left, f.plot_bottom}, {f.plot_right, f.plot_bottom}, kInk, 1.5);
+  for (std::size_t c = 0; c < spec.categories.size(); ++c) {
+    const double centre = f.plot_left + (static_cast<double>(c) + 0.5) * f.category_width;
+    const std::vector<std::string> lines = label_lines(spec.categories[c], f.category_width - 6.0);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      sim::draw_text(image, lines[k], {centre, f.plot_bottom + 20.0 + 16.0 * static_cast<double>(k)}, kText, kInk,
+                     TextAlign::kCentre);
+    }
+  }
+  draw_vertical_text(image, spec.y_label, {18, static_cast<int>((f.plot_top + f.plot_bottom) / 2.0)});
+  return image;
+}
+
+void draw_box(cv::Mat& image, const Frame& f, double x, const std::vector<double>& values, Rgb colour) {
+  const double q1 = quantile(values, 0.25);
+  const double median = quantile(values, 0.5);
+  const double q3 = quantile(values, 0.75);
+  const double reach = 1.5 * (q3 - q1);
+  double low = q1;
+  double high = q3;
+  for (const double v : values) {
+    if (v >= q1 - reach) low = std::min(low, v);
+    if (v <= q3 + reach) high = std::max(high, v);
+  }
+  const double half = kGlyph / 2.0;
+  sim::draw_line(image, {x, f.y(q1)}, {x, f.y(low)}, colour, 1.5);
+  sim::draw_line(image, {x, f.y(q3)}, {x, f.y(high)}, colour, 1.5);
+  sim::draw_line(image, {x - half / 2.0, f.y(low)}, {x + half / 2.0, f.y(low)}, colour, 1.5);
+  sim::draw_line(image, {x - half / 2.0, f.y(high)}, {x + half / 2.0, f.y(high)}, colour, 1.5);
+  fill_rect(image, x - half, f.y(q3), x + half, f.y(q1), blend_with_white(colour, 0.45));
+  outline_rect(image, x - half, f.y(q3), x + half, f.y(q1), colour);
+  sim::draw_line(image, {x - half, f.y(median)}, {x + half, f.y(median)}, kInk, 2.0);
+  for (const double v : values) {
+    if (v < low || v > high) sim::draw_circle(image, {x, f.y(v)}, 2.5, colour, 1.2);
+  }
+}
+
+}  // namespace
+
+cv::Size chart_size(const ChartSpec& spec) {
+  const double plot = category_width(spec) * static_cast<double>(std::max<std::size_t>(spec.categories.size(), 1));
+  return {std::max(kChartMinWidth, kLeft + kRight + static_cast<int>(std::ceil(plot))), kChartHeight};
+}
+
+cv::Mat draw_box_plot(const ChartSpec& spec) {
+  return draw_chart(spec, [&](cv::Mat& image, const Frame& f) {
+    for (std::size_t s = 0; s < spec.series.size(); ++s) {
+      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
+        if (spec.series[s].values[c].empty()) continue;
+        draw_box(image, f, f.x(c, s, spec.series.size()), spec.series[s].values[c], spec.series[s].colour);
+      }
+    }
+  });
+}
+
+cv::Mat draw_bar_chart(const ChartSpec& spec) {
+  return draw_chart(spec, [&](cv::Mat& image, const Frame& f) {
+    for (std::size_t s = 0; s < spec.series.size(); ++s) {
+      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
+        if (spec.series[s].values[c].empty()) continue;
+        const double x = f.x(c, s, spec.series.size());
+        // A zero still shows, as a thin bar, so that it reads apart from "no data".
+        const double top = std::min(f.y(spec.series[s].values[c].front()), f.plot_bottom - 2.0);
+        fill_rect(image, x - kGlyph / 2.0, top, x + kGlyph / 2.0, f.plot_bottom, spec.series[s].colour);
+      }
+    }
+  });
+}
+
+}  // namespace mmc::tools

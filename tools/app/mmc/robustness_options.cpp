@@ -1,0 +1,66 @@
+#include "tools/app/mmc/robustness_options.hpp"
+
+#include <cstdlib>
+
+namespace mmc::tools {
+namespace {
+
+// A displacement in r_C: how far a structure of a real table might sit from the model's.
+double displacement(const std::string& text, const std::string& flag) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v > 0.0) || v > 5.0) {
+    throw cli::UsageError(flag + ": \"" + text + "\" is not a displacement in r_C from 0 (excluded) to 5");
+  }
+  return v;
+}
+
+int count(long long v, const std::string& flag, long long max) {
+  if (v < 0 || v > max) throw cli::UsageError(flag + " must be between 0 and " + std::to_string(max));
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    items.push_back(text.substr(begin, comma - begin));
+    begin = comma + 1;
+  }
+  return items;
+}
+
+void add_robustness_options(cli::ArgParser& p) {
+  p.add_option("--robust-replays", "N", "keep a local plan only if it holds from N moved copies of its start (0: no check)", "4");
+  p.add_option("--robust-perturbation", "RC", "how far those copies are moved, r_C", "0.1");
+  p.add_option("--robust-deviation", "RC", "and how far from the plan a cube of them may end, r_C", "0.3");
+}
+
+planner::RobustnessOptions robustness_options(const cli::ArgParser& p) {
+  planner::RobustnessOptions o;
+  o.replays = count(p.get_int("--robust-replays"), "--robust-replays", 1000);
+  o.perturbation_rc = displacement(p.get("--robust-perturbation"), "--robust-perturbation");
+  o.max_deviation_rc = displacement(p.get("--robust-deviation"), "--robust-deviation");
+  return o;
+}
+
+void add_open_loop_options(cli::ArgParser& p, const std::string& defaults) {
+  p.add_option("--replays", "N", "replay every successful plan open-loop N times from its start with every structure "
+                                 "moved by up to each --open-loop displacement (0: none)");
+  p.add_option("--open-loop", "LIST", "displacements of those replays, r_C, comma-separated (" + defaults + ")");
+}
+
+OpenLoopRequest open_loop_request(const cli::ArgParser& p, int default_replays, const std::string& default_list) {
+  OpenLoopRequest r;
+  r.replays = count(p.has("--replays") ? p.get_int("--replays") : default_replays, "--replays", 10000);
+  if (r.replays == 0) return r;
+  for (const std::string& item : split_list(p.has("--open-loop") ? p.get("--open-loop") : default_list)) {
+    r.perturbations_rc.push_back(displacement(item, "--open-loop"));
+  }
+  return r;
+}
+
+}  // namespace mmc::tools
