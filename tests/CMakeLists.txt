@@ -65,7 +65,7 @@ mmc_add_test_suite(mmc_sim_tests
     sim/table_friction_test.cpp
     sim/tag_render_test.cpp
     sim/video_test.cpp
-  LIBS mmc_sim mmc_vision nlohmann_json::nlohmann_json apriltag::apriltag-utils)  # -utils: image_u8_destroy
+  LIBS mmc_sim mmc_sim_render mmc_vision nlohmann_json::nlohmann_json apriltag::apriltag-utils)  # -utils: image_u8_destroy
 
 mmc_add_test_suite(mmc_planner_tests
   SOURCES
@@ -120,7 +120,7 @@ mmc_add_test_suite(mmc_coil_driver_tests
 # Synthetic frames of a known lab, for the vision tests and benchmark.
 add_library(mmc_synthetic_lab support/synthetic_lab.cpp)
 target_include_directories(mmc_synthetic_lab PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_synthetic_lab PUBLIC mmc_sim mmc_vision)
+target_link_libraries(mmc_synthetic_lab PUBLIC mmc_sim_render mmc_vision)
 
 mmc_add_test_suite(mmc_vision_tests
   SOURCES

@@ -1,7 +1,7 @@
 // Synthetic camera frames: the right pixels in the right places, the imaging effects as
 // specified, decodable tags where the cubes are, and the same image for the same inputs.
 
-#include "sim/camera_frame.hpp"
+#include "sim/render/camera_frame.hpp"
 
 #include <cmath>
 

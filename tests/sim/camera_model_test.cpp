@@ -1,6 +1,6 @@
 // The pinhole camera: where table points appear, as the geometry of the mount says.
 
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_model.hpp"
 
 #include <cmath>
 

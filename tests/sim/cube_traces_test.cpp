@@ -1,6 +1,6 @@
 // Cube paths for traces: accumulation and the traces JSON file.
 
-#include "sim/cube_traces.hpp"
+#include "sim/render/cube_traces.hpp"
 
 #include <fstream>
 

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 
 namespace mmc::sim {
 

@@ -1,7 +1,7 @@
 // Pictures of configurations: layout, colours where things must be, and PNG files.
 
-#include "sim/picture.hpp"
-#include "sim/png_encoder.hpp"
+#include "sim/render/picture.hpp"
+#include "sim/render/png_encoder.hpp"
 
 #include <cmath>
 #include <fstream>

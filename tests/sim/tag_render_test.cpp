@@ -1,6 +1,6 @@
 // Tag patterns drawn from a family's code bits match the AprilTag library's own rendering.
 
-#include "sim/tag_render.hpp"
+#include "sim/render/tag_render.hpp"
 
 #include <memory>
 

@@ -1,6 +1,6 @@
 // Video files: frames written are the frames read back, with their size and colours.
 
-#include "sim/video.hpp"
+#include "sim/render/video.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -12,8 +12,8 @@
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/camera_frame.hpp"
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_frame.hpp"
+#include "sim/render/camera_model.hpp"
 #include "vision/table_calibration.hpp"
 #include "vision/tag_family.hpp"
 #include "vision/vision_pipeline.hpp"

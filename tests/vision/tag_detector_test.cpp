@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "sim/camera_frame.hpp"
+#include "sim/render/camera_frame.hpp"
 #include "tests/support/synthetic_lab.hpp"
 #include "tests/support/user_error.hpp"
 

@@ -20,4 +20,4 @@ endif()
 # Statistics, tables and charts of experiment results (mmc report).
 add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim)
+target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim_render)

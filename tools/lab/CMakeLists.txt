@@ -33,7 +33,7 @@ target_link_libraries(mmc_vision_node PUBLIC mmc_vision_bridge mmc_node)
 # The lab configuration (mmcd and the sim node) and the lab clock.
 add_library(mmc_lab config/lab_config.cpp)
 target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_planner mmc_sim mmc_vision)
+target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_planner mmc_sim_render mmc_vision)
 
 # The simulated table as an LCM node: field in, truth and camera frames out.
 add_library(mmc_sim_node sim_node/camera_errors.cpp sim_node/camera_feed.cpp sim_node/field_playout.cpp sim_node/sim_node.cpp

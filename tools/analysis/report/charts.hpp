@@ -14,7 +14,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "sim/antialiased_draw.hpp"
+#include "sim/render/antialiased_draw.hpp"
 
 namespace mmc::tools {
 

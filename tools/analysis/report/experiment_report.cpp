@@ -12,7 +12,7 @@
 #include "core/json_lines.hpp"
 #include "core/json_reader.hpp"
 #include "planner/results_file.hpp"
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 #include "tools/analysis/report/charts.hpp"
 #include "tools/analysis/report/experiment_statistics.hpp"
 

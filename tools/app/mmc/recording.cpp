@@ -1,7 +1,7 @@
 #include "tools/app/mmc/recording.hpp"
 
 #include "sim/motion_executor.hpp"
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 
 namespace mmc::tools {
 

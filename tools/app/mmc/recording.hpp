@@ -10,7 +10,7 @@
 #include "core/motion.hpp"
 #include "sim/sim_params.hpp"
 #include "sim/simulator.hpp"
-#include "sim/video.hpp"
+#include "sim/render/video.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 
 namespace mmc::tools {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/json_io.hpp"
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/app/mmc/commands.hpp"
 

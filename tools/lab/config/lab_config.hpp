@@ -39,7 +39,7 @@
 //   "min_field": 1e-4,              T: a weaker field (coils off) leaves the cubes as they are
 //                                   (optional, 1e-4)
 //   "camera": {"width": 960, "height": 768, "focal_px": 4800, "height_m": 0.3, "aim": [x, y],
-//              "tilt": 0.03, "yaw": 0.02,           the overhead camera (sim/camera_model.hpp)
+//              "tilt": 0.03, "yaw": 0.02,           the overhead camera (sim/render/camera_model.hpp)
 //              "fps": 10, "jpeg_quality": 80,      frames per wall second, JPEG quality
 //              "effects": {"blur_sigma_px", "noise_sigma", "illumination_drop",
 //                          "illumination_direction", "supersampling"}}   (optional)
@@ -80,8 +80,8 @@
 #include "core/configuration.hpp"
 #include "planner/connection_options.hpp"
 #include "planner/local_planner_options.hpp"
-#include "sim/camera_frame.hpp"
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_frame.hpp"
+#include "sim/render/camera_model.hpp"
 #include "sim/sim_params.hpp"
 #include "vision/vision_config.hpp"
 

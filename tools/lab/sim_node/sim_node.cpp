@@ -13,8 +13,8 @@
 #include <mmc/sim_truth_t.hpp>
 
 #include "core/error.hpp"
-#include "sim/picture.hpp"
-#include "sim/video.hpp"
+#include "sim/render/picture.hpp"
+#include "sim/render/video.hpp"
 #include "tools/lab/config/lab_clock.hpp"
 #include "tools/lab/lcm_bridge/convert.hpp"
 #include "tools/lab/lcm_bridge/subscription.hpp"

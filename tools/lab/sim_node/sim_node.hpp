@@ -26,7 +26,7 @@ namespace mmc::sim_node {
 
 struct SimNodeOptions {
   std::optional<std::uint64_t> seed;  // instead of the lab's random start seed
-  std::optional<std::filesystem::path> video;  // a video of the true table (sim/video.hpp)
+  std::optional<std::filesystem::path> video;  // a video of the true table (sim/render/video.hpp)
   double video_speedup = 8.0;  // lab seconds per second of video
   /// With input field_cmd: apply only authenticated field commands (tools/lab/lcm_bridge/message_auth.hpp).
   std::optional<lcm_bridge::AuthKey> auth_key;

@@ -1,7 +1,7 @@
 #pragma once
 // What the lab's overhead camera sees of the simulated table: the lab's camera model, the tag
 // of each cube from the tag table the vision node reads, and the fixed reference tags of the
-// calibration lying around the walls (sim/camera_frame.hpp renders them). The vision node then
+// calibration lying around the walls (sim/render/camera_frame.hpp renders them). The vision node then
 // sees exactly what it would see of real cubes under that camera.
 
 #include <cstdint>
@@ -10,8 +10,8 @@
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/camera_frame.hpp"
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_frame.hpp"
+#include "sim/render/camera_model.hpp"
 #include "tools/lab/config/lab_config.hpp"
 #include "vision/cube_poses.hpp"
 #include "vision/table_calibration.hpp"

@@ -1,4 +1,4 @@
-#include "sim/cube_traces.hpp"
+#include "sim/render/cube_traces.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "sim/png_encoder.hpp"
+#include "sim/render/png_encoder.hpp"
 
 #include <stdexcept>
 #include <string>

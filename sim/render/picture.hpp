@@ -6,7 +6,7 @@
 // pole out), the connections between cubes (green bonds across the touching faces, from
 // core/structures.hpp), optional traces of the cubes' paths and highlighted cubes, and a side
 // panel with text (title, time, motion, cost), a field compass (azimuth), a side view of the
-// elevation, a legend and a scale bar. Geometry comes from sim/picture_layout.hpp.
+// elevation, a legend and a scale bar. Geometry comes from sim/render/picture_layout.hpp.
 //
 //   PictureOptions options;
 //   options.width = 1200;
@@ -21,9 +21,9 @@
 
 #include "core/configuration.hpp"
 #include "core/structures.hpp"
-#include "sim/antialiased_draw.hpp"
-#include "sim/cube_traces.hpp"
-#include "sim/picture_layout.hpp"
+#include "sim/render/antialiased_draw.hpp"
+#include "sim/render/cube_traces.hpp"
+#include "sim/render/picture_layout.hpp"
 
 namespace mmc::sim {
 

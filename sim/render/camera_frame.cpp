@@ -1,4 +1,4 @@
-#include "sim/camera_frame.hpp"
+#include "sim/render/camera_frame.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "sim/tag_render.hpp"
+#include "sim/render/tag_render.hpp"
 
 namespace mmc::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/cube_drawing.hpp"
+#include "sim/render/cube_drawing.hpp"
 
 #include <algorithm>
 #include <string>

@@ -18,7 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_model.hpp"
 
 namespace mmc::sim {
 

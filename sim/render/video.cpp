@@ -1,4 +1,4 @@
-#include "sim/video.hpp"
+#include "sim/render/video.hpp"
 
 #include <algorithm>
 #include <cctype>

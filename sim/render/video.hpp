@@ -21,8 +21,8 @@
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/ffmpeg_encoder.hpp"
-#include "sim/picture.hpp"
+#include "sim/render/ffmpeg_encoder.hpp"
+#include "sim/render/picture.hpp"
 
 namespace mmc::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/antialiased_draw.hpp"
+#include "sim/render/antialiased_draw.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -20,7 +20,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/world_to_image.hpp"
+#include "sim/render/world_to_image.hpp"
 
 namespace mmc::sim {
 

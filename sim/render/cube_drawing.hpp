@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/cube.hpp"
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 
 namespace mmc::sim {
 

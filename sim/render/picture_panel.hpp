@@ -1,10 +1,10 @@
 #pragma once
 // The side panel of a configuration picture: text, field compass, elevation, legend and
-// scale bar (sim/picture.hpp). Internal to the picture renderer.
+// scale bar (sim/render/picture.hpp). Internal to the picture renderer.
 
 #include <opencv2/core.hpp>
 
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 
 namespace mmc::sim {
 

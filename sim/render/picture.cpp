@@ -1,4 +1,4 @@
-#include "sim/picture.hpp"
+#include "sim/render/picture.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,9 +9,9 @@
 #include <fmt/format.h>
 
 #include "core/json_reader.hpp"
-#include "sim/cube_drawing.hpp"
-#include "sim/picture_panel.hpp"
-#include "sim/png_encoder.hpp"
+#include "sim/render/cube_drawing.hpp"
+#include "sim/render/picture_panel.hpp"
+#include "sim/render/png_encoder.hpp"
 
 namespace mmc::sim {
 namespace {

@@ -1,11 +1,11 @@
-#include "sim/picture_panel.hpp"
+#include "sim/render/picture_panel.hpp"
 
 #include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
-#include "sim/cube_drawing.hpp"
+#include "sim/render/cube_drawing.hpp"
 
 namespace mmc::sim {
 namespace {

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/picture.hpp"
-#include "sim/video.hpp"
+#include "sim/render/picture.hpp"
+#include "sim/render/video.hpp"
 
 namespace {
 

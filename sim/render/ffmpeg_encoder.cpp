@@ -1,4 +1,4 @@
-#include "sim/ffmpeg_encoder.hpp"
+#include "sim/render/ffmpeg_encoder.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "sim/tag_render.hpp"
+#include "sim/render/tag_render.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "sim/picture_layout.hpp"
+#include "sim/render/picture_layout.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim/camera_model.hpp"
+#include "sim/render/camera_model.hpp"
 
 #include <algorithm>
 #include <cassert>
