@@ -51,6 +51,19 @@ mmc_add_test_suite(mmc_lcm_tests
 target_compile_definitions(mmc_lcm_tests PRIVATE MMC_LCM_PROBE="$<TARGET_FILE:lcm_probe>")
 add_dependencies(mmc_lcm_tests lcm_probe)
 
+# The generated Python and Java types; needs .venv/ (tools/bootstrap.sh) and the jar.
+set(MMC_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with tools/python/requirements.txt")
+if(EXISTS ${MMC_PYTHON} AND MMC_LCM_TYPES_JAR)
+  mmc_add_test_suite(mmc_bindings_tests SOURCES lcm/bindings_test.cpp LIBS mmc_lcm_types nlohmann_json::nlohmann_json)
+  target_compile_definitions(mmc_bindings_tests PRIVATE MMC_PYTHON="${MMC_PYTHON}"
+                             MMC_LCM_PYTHON_DIR="${MMC_LCM_PYTHON_DIR}" MMC_LCM_TYPES_JAR="${MMC_LCM_TYPES_JAR}"
+                             MMC_JAR_PROGRAM="${Java_JAR_EXECUTABLE}")
+  add_dependencies(mmc_bindings_tests mmc_lcm_python mmc_lcm_java)
+else()
+  message(WARNING "The Python and Java binding tests are not built: run tools/bootstrap.sh build (it makes .venv/), "
+                  "and install default-jdk-headless and liblcm-java")
+endif()
+
 mmc_add_test_suite(mmc_sim_tests
   SOURCES
     sim/camera_frame_test.cpp

@@ -6,6 +6,7 @@
 #                             (build/), then again with ASan+UBSan (build-asan/) but for the
 #                             closed-loop lab runs
 #   tools/bootstrap.sh build  install what is missing and build build/ only
+# test and build also make .venv/, the Python packages the tools and tests use.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,6 +20,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libsodium-dev
   ffmpeg
+  liblcm-java default-jdk-headless python3-venv
 )
 
 install_missing() {
@@ -32,6 +34,11 @@ install_missing() {
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+setup_python() {  # the pinned Python packages (tools/python/requirements.txt) in .venv/
+  [ -x "$root/.venv/bin/python" ] || python3 -m venv "$root/.venv"
+  "$root/.venv/bin/pip" install -q --disable-pip-version-check -r "$root/tools/python/requirements.txt"
 }
 
 build() {  # build DIR [cmake args...] [-- TARGET...]: every target unless some are named
@@ -87,6 +94,7 @@ case "${1:-}" in
     ;;
   test)
     install_missing
+    setup_python
     build build
     run_tests build
     build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
@@ -96,6 +104,7 @@ case "${1:-}" in
     ;;
   build)
     install_missing
+    setup_python
     build build
     ;;
   *)
