@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "core/version.hpp"
+
 namespace mmc::planner {
 namespace {
 
@@ -56,6 +58,7 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, int sta
                              const GlobalPlan& plan) {
   ExperimentRecord r;
   r.instance = instance;
+  r.mmc_version = mmc_version();
   r.timeout_s = timeout_s;
   r.start_structures = start_structures;
   r.start_in_graph = start_in_graph;
@@ -87,6 +90,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
   for (const auto& [reason, count] : r.local_outcomes) outcomes[reason] = count;
   const Instance& i = r.instance;
   return {{"key", i.key()},
+          {"mmc_version", r.mmc_version},
           {"suite", to_string(i.suite)},
           {"point", i.point.label},
           {"point_index", i.point.index},
@@ -125,8 +129,10 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "suite", "point", "point_index", "parameters", "sample", "base_seed", "seed", "config_seed",
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
-                  "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"});
+                  "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"},
+                 {"mmc_version"});
   ExperimentRecord r;
+  if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
   Instance& i = r.instance;
   const std::string suite = in.at("suite").string();
   const auto parsed_suite = parse_suite(suite);

@@ -75,12 +75,13 @@ struct ExperimentRecord {
   std::map<std::string, int> local_outcomes;
   std::optional<PlanTruth> replay;        // successful plans only
   std::vector<OpenLoopReplays> open_loop;  // successful plans only, when asked for
+  std::string mmc_version;  // of the program that planned it (core/version.hpp); "" in older files
 
   bool operator==(const ExperimentRecord&) const = default;
 };
 
-/// The record of `instance` planned with time limit `timeout_s` into `plan`; `start_structures`
-/// and `start_in_graph` describe the instance's start.
+/// The record of `instance` planned with time limit `timeout_s` into `plan` by this program
+/// (mmc_version()); `start_structures` and `start_in_graph` describe the instance's start.
 ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
                              const GlobalPlan& plan);
 

@@ -3,6 +3,7 @@
 #include <tuple>
 
 #include "core/json_io.hpp"
+#include "core/version.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -35,7 +36,8 @@ LocalRequest read_connection(const JsonReader& in) {
 }  // namespace
 
 nlohmann::json to_json(const LocalPlan& plan, const Configuration& start) {
-  return {{"success", plan.success()},
+  return {{"mmc_version", mmc_version()},
+          {"success", plan.success()},
           {"failure", plan.success() ? nlohmann::json(nullptr) : nlohmann::json(plan.failure_reason())},
           {"cost", plan.cost},
           {"planning_time_s", plan.stats.wall_time_s},
@@ -84,6 +86,7 @@ nlohmann::json to_json(const GlobalPlan& plan, const Configuration& start, Strat
                       {"local_plans", steps},
                       {"final", mmc::to_json(plan.final_state)}};
   if (!plan.settle.empty()) j["settled"] = mmc::to_json(plan.settled_state);
+  j["mmc_version"] = mmc_version();
   nlohmann::json replays = nlohmann::json::array();
   for (const RobustnessCheck& c : open_loop) {
     replays.push_back({{"perturbation_rc", c.perturbation / start.cube_radius}, {"replays", c.replays}, {"assembled", c.assembled}});
@@ -98,7 +101,7 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
     in.expect_keys({"success", "failure", "robust", "strategy", "planning_time_s", "planning_cpu_s", "cost", "n_local",
                     "n_config", "n_plan_stack", "tcsa", "local_outcomes", "start", "settle", "motions",
                     "local_plans", "final"},
-                   {"settled", "open_loop"});
+                   {"settled", "open_loop", "mmc_version"});
     file.is_plan = true;
     file.start = configuration_from_json(in.at("start"));
     const std::vector<Motion> settle = read_motion_list(in.at("settle"));
@@ -128,7 +131,8 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
   }
   if (in.find("final")) {
     in.expect_keys({"success", "failure", "cost", "planning_time_s", "sim_steps", "sim_steps_total", "variants",
-                    "distance_walked", "slide_in", "toward", "start", "motions", "final"});
+                    "distance_walked", "slide_in", "toward", "start", "motions", "final"},
+                   {"mmc_version"});
     file.is_plan = true;
     file.start = configuration_from_json(in.at("start"));
     file.segments.push_back({"local plan", read_motion_list(in.at("motions")), configuration_from_json(in.at("final"))});

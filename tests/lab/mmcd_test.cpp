@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
+#include "core/version.hpp"
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/mmc_command.hpp"
 #include "tests/support/private_network.hpp"
@@ -453,6 +454,18 @@ TEST(Mmcd, ARecordedCalibrationRoutineFitsTheTablesFriction) {
   if (run.exit_code != 0) print_file(log);
   ASSERT_EQ(run.exit_code, 0) << "mmcd's exit code (100: still running at the test's limit)";
   EXPECT_TRUE(read_json_file(record / "result.json").at("played").get<bool>());
+  // The record says what ran: the version, and the files as they were read.
+  EXPECT_EQ(read_json_file(record / "result.json").at("mmc_version"), mmc_version());
+  const nlohmann::json provenance = read_json_file(record / "provenance.json");
+  EXPECT_EQ(provenance.at("mmc_version"), mmc_version());
+  EXPECT_EQ(provenance.at("config").at("lab.json"), std::filesystem::absolute(lab).string());
+  const auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(record / "config" / "lab.json"), bytes(lab));
+  EXPECT_TRUE(std::filesystem::exists(record / "config" / "vision.json"));
+  EXPECT_EQ(read_json_file(record / "config" / "table_physics.json").at("friction").at("nominal_fraction"), 0.35);
   const calibration::FitProblem problem = calibration::fit_problem_from_log(record / "lab.lcm");
   // Every command is placed at the lab time it was for: the field changes over as long a time
   // as the routine's does (a lab that ran slower than its time scale would stretch it).
@@ -536,6 +549,21 @@ TEST(Mmcd, SigtermMidPlanStopsCleanlyWithTheCoilsAtZero) {
   EXPECT_EQ(run.exit_code, kStopped)
       << "10 no LCM, 11 never moving, 12 bad exit, 13 no coil status, 14 currents not zero, 15 nodes left over";
   if (run.exit_code != kStopped) print_file(log);
+}
+
+}  // namespace
+}  // namespace mmc
+
+namespace mmc {
+namespace {
+
+TEST(MmcdCommandLine, VersionNeedsNoLabAndAMissingLabIsNamed) {
+  const testing::ProcessResult version = testing::run_process({MMC_MMCD, "--version"});
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out, "mmcd " + std::string(mmc_version()) + "\n");
+  const testing::ProcessResult bare = testing::run_process({MMC_MMCD});
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_NE(bare.err.find("--config LAB.json is required"), std::string::npos) << bare.err;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/version.hpp"
 #include "tests/support/mmc_command.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -91,7 +92,9 @@ TEST(MmcDescribe, InvalidTargetIsDescribedAsInvalid) {
 
 TEST(MmcCommandLine, HelpVersionAndUsageErrors) {
   EXPECT_EQ(mmc({"--version"}).exit_code, 0);
-  EXPECT_THAT(mmc({"--version"}).out, HasSubstr("mmc "));
+  EXPECT_EQ(mmc({"--version"}).out, "mmc " + std::string(mmc_version()) + "\n");
+  // The project version, and in a git checkout (as here) the commit it was built from.
+  EXPECT_THAT(std::string(mmc_version()), ::testing::StartsWith("0.1.0+"));
   const auto help = mmc({"describe", "--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_THAT(help.out, HasSubstr("--alpha"));

@@ -5,9 +5,8 @@ add_library(mmc_cli cli/arg_parser.cpp cli/progress_line.cpp)
 target_include_directories(mmc_cli PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_cli PUBLIC mmc_core)
 
-configure_file(mmc/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tools/app/mmc/version.hpp @ONLY)
 add_library(mmc_command_table mmc/command_table.cpp)
-target_include_directories(mmc_command_table PUBLIC ${MMC_SOURCE_ROOT} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(mmc_command_table PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_command_table PUBLIC mmc_cli)
 
 # mmcd: the lab daemon.

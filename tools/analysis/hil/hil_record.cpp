@@ -6,6 +6,7 @@ nlohmann::ordered_json to_json(const HilRecord& r) {
   const HilInstance& i = r.instance;
   return {{"key", i.key()},
           {"kind", "hil"},
+          {"mmc_version", r.mmc_version},
           {"profile", i.profile},
           {"n", i.cubes},
           {"sample", i.sample},
@@ -36,9 +37,10 @@ HilRecord hil_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "kind", "profile", "n", "sample", "base_seed", "seed", "timeout_s", "assembled",
                   "truth_structures", "believed_assembled", "lab_time_s", "wall_time_s", "plans", "replans",
                   "local_replans", "stale_plans", "messages", "exit_code", "failure", "target"},
-                 {"separations"});
+                 {"separations", "mmc_version"});
   if (in.at("kind").string() != "hil") in.at("kind").fail("expected \"hil\"");
   HilRecord r;
+  if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
   HilInstance& i = r.instance;
   const auto count = [](const JsonReader& v) {
     const int n = v.int32();

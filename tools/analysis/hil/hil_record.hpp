@@ -40,6 +40,7 @@ struct HilRecord {
   std::int64_t messages = 0;
   int exit_code = 0;
   std::string failure;  // empty when assembled
+  std::string mmc_version;  // of the mmcd that ran it (core/version.hpp); "" in older files
   bool operator==(const HilRecord&) const = default;
 };
 

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <set>
 
+#include "core/version.hpp"
 #include "core/error.hpp"
 #include "core/json_lines.hpp"
 #include "planner/fork_join.hpp"
@@ -35,6 +36,7 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
   const std::filesystem::path run = dir / "run";
   HilRecord r;
   r.instance = instance;
+  r.mmc_version = mmc_version();  // mmcd is of the same build (beside this program)
   r.timeout_s = settings.timeout_s;
   const auto began = std::chrono::steady_clock::now();
   {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/version.hpp"
 #include "tools/app/cli/arg_parser.hpp"
-#include "tools/app/mmc/version.hpp"
 
 namespace mmc::tools {
 namespace {
@@ -57,7 +57,7 @@ int run_command_line(std::string_view program, std::string_view description, std
     return all.empty() ? cli::kExitUsage : cli::kExitOk;
   }
   if (all[0] == "--version") {
-    std::cout << program << " " << kVersion << "\n";
+    std::cout << program << " " << mmc_version() << "\n";
     return cli::kExitOk;
   }
   for (const Command& c : commands) {

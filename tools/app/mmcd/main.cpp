@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/json_io.hpp"
+#include "core/version.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/lab/config/lab_config.hpp"
 #include "tools/lab/daemon/daemon.hpp"
@@ -29,12 +30,17 @@ int run(const std::vector<std::string>& args) {
   p.add_option("--seed", "N", "random start seed of the simulated table, instead of the lab's");
   p.add_flag("--private-network", "run the whole lab in a private network namespace (loopback only)");
   p.add_option("--mmc", "PATH", "the mmc executable the nodes run (default: next to mmcd)");
+  p.add_flag("--version", "print the version and exit");
   p.set_epilog(
       "Exit codes: 0 stopped by SIGINT/SIGTERM with every node stopped cleanly, or the goal assembled or\n"
       "its run played (--exit-when-done); 1 the goal failed, the time limit passed or a node failed; 2 bad\n"
       "input.\n"
       "On SIGINT/SIGTERM the field commands stop, the coil driver ramps the coils to zero, and every\n"
       "node is stopped and waited for.");
+  if (args.size() == 1 && args[0] == "--version") {  // needs no --config
+    std::cout << "mmcd " << mmc_version() << "\n";
+    return cli::kExitOk;
+  }
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   if (p.flag("--private-network")) {
     // First: every thread and child of the daemon lives in the namespace.

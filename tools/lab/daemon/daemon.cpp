@@ -16,6 +16,8 @@
 
 #include "coil_driver/faults.hpp"
 #include "core/json_reader.hpp"
+#include "core/version.hpp"
+#include "sim/sim_params.hpp"
 #include "tools/lab/config/lab_clock.hpp"
 #include "tools/lab/lcm_bridge/convert.hpp"
 #include "tools/lab/lcm_bridge/subscription.hpp"
@@ -112,8 +114,32 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
   out << std::flush;
 }
 
+// DIR/config/: the lab, vision and coil files as they were read, and the physics the planner
+// (sim_params.json) and a simulated table (table_physics.json) ran with; DIR/provenance.json:
+// the version and where each file came from. Written before any node starts, so a run that
+// crashes still says what it ran.
+void write_provenance(const lab::LabConfig& lab, const std::filesystem::path& dir) {
+  const std::filesystem::path config = dir / "config";
+  std::error_code error;
+  std::filesystem::create_directories(config, error);
+  if (error) throw UserError("mmcd: cannot make " + config.string() + ": " + error.message());
+  nlohmann::json sources = nlohmann::json::object();
+  const auto copy = [&](const std::string& name, const std::filesystem::path& from) {
+    std::filesystem::copy_file(from, config / name, std::filesystem::copy_options::overwrite_existing, error);
+    if (error) throw UserError("mmcd: cannot copy " + from.string() + " into " + config.string() + ": " + error.message());
+    sources[name] = std::filesystem::absolute(from).string();
+  };
+  copy("lab.json", lab.file);
+  copy("vision.json", lab.vision_file);
+  if (lab.coils_file) copy("coils.json", *lab.coils_file);
+  write_json_file(config / "sim_params.json", sim::to_json(lab.sim_params));
+  if (lab.sim) write_json_file(config / "table_physics.json", sim::to_json(lab.sim->physics.value_or(lab.sim_params)));
+  write_json_file(dir / "provenance.json", {{"mmc_version", mmc_version()}, {"config", sources}});
+}
+
 nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wall_s) {
-  return {{"goal", r.goal},
+  return {{"mmc_version", mmc_version()},
+          {"goal", r.goal},
           {"finished", r.finished},
           {"assembled", r.assembled},
           {"played", r.played},
@@ -148,6 +174,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
     if (std::filesystem::exists(*options.record_dir / "lab.lcm")) {
       throw UserError("mmcd: " + options.record_dir->string() + " already holds a recorded run (lab.lcm); choose another --record folder");
     }
+    write_provenance(lab, *options.record_dir);
     log_dir = *options.record_dir / "logs";
     std::error_code error;
     std::filesystem::create_directories(*log_dir, error);
