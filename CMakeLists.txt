@@ -57,6 +57,7 @@ endif()
 
 # Every module includes headers by their path from the repository root: "core/polyomino.hpp".
 set(MMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
+include(GNUInstallDirs)
 
 add_subdirectory(core)
 add_subdirectory(lcm_types)
@@ -65,6 +66,7 @@ add_subdirectory(vision)
 add_subdirectory(coil_driver)
 add_subdirectory(planner)
 add_subdirectory(tools)
+add_subdirectory(tools/install)
 if(MMC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

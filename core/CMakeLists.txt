@@ -22,5 +22,5 @@ add_custom_target(mmc_version_stamp
   COMMENT "Stamping the version"
   VERBATIM)
 add_dependencies(mmc_core mmc_version_stamp)
-target_include_directories(mmc_core PUBLIC ${MMC_SOURCE_ROOT})
+target_include_directories(mmc_core PUBLIC $<BUILD_INTERFACE:${MMC_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmc>)
 target_link_libraries(mmc_core PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)

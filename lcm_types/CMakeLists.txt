@@ -20,7 +20,8 @@ add_custom_target(mmc_lcm_types_gen DEPENDS ${MMC_LCM_HEADERS})
 add_library(mmc_lcm_types INTERFACE)
 add_dependencies(mmc_lcm_types mmc_lcm_types_gen)
 # SYSTEM: generated code is not ours to keep warning-clean.
-target_include_directories(mmc_lcm_types SYSTEM INTERFACE ${MMC_LCM_GEN_DIR})
+target_include_directories(mmc_lcm_types SYSTEM INTERFACE $<BUILD_INTERFACE:${MMC_LCM_GEN_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmc>)
 target_link_libraries(mmc_lcm_types INTERFACE PkgConfig::LCM)
 
 # Python: the types as a package `mmc` in build/lcm_types/python/ (PYTHONPATH), for reading

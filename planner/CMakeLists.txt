@@ -25,7 +25,7 @@ add_library(mmc_planner
   thread_cpu_clock.cpp
   two_cuts.cpp
 )
-target_include_directories(mmc_planner PUBLIC ${MMC_SOURCE_ROOT})
+target_include_directories(mmc_planner PUBLIC $<BUILD_INTERFACE:${MMC_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmc>)
 target_link_libraries(mmc_planner PUBLIC mmc_core mmc_sim PRIVATE Threads::Threads)
 
 if(MMC_BUILD_BENCHMARKS)

@@ -8,7 +8,7 @@ add_library(mmc_sim
   simulator.cpp
   table_friction.cpp
 )
-target_include_directories(mmc_sim PUBLIC ${MMC_SOURCE_ROOT})
+target_include_directories(mmc_sim PUBLIC $<BUILD_INTERFACE:${MMC_SOURCE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmc>)
 target_link_libraries(mmc_sim PUBLIC mmc_core PRIVATE box2d::box2d)
 
 add_subdirectory(render)

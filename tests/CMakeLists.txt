@@ -177,3 +177,11 @@ if(MMC_BUILD_BENCHMARKS)
   add_executable(mmc_vision_bench bench/vision_bench.cpp)
   target_link_libraries(mmc_vision_bench PRIVATE mmc_synthetic_lab)
 endif()
+
+# A lab's own program against an installed tree (not under the sanitizers: the consumer is a
+# plain build).
+if(NOT MMC_SANITIZE)
+  add_test(NAME Install.ALabsOwnProgramBuildsAgainstAnInstalledTree
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Install.ALabsOwnProgramBuildsAgainstAnInstalledTree PROPERTIES TIMEOUT 300)
+endif()
