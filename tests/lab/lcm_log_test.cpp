@@ -17,6 +17,7 @@
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
 #include <mmc/sim_truth_t.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/structures.hpp"
 #include "tests/lab/test_lab.hpp"
@@ -317,6 +318,89 @@ TEST(LcmLog, LogSummaryCommandPrintsTheSummaryAndRejectsBadInput) {
   const testing::ProcessResult none = testing::run_process({MMC_BINARY, "log-summary", missing});
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find(missing), std::string::npos) << none.err;
+
+  const testing::ProcessResult json = testing::run_process({MMC_BINARY, "log-summary", path.string(), "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json summary = nlohmann::json::parse(json.out);
+  EXPECT_EQ(summary.at("events"), 5);
+  EXPECT_EQ(summary.at("duration_s"), 2.0);
+  EXPECT_EQ(summary.at("channels").at(0).at("channel"), "MMC_HEARTBEAT");
+  EXPECT_EQ(summary.at("nodes").at("vision").at("beats"), 5);
+}
+
+template <typename Message>
+void put(lcm_log::EventLogWriter& log, std::int64_t utime, const std::string& channel, const Message& message) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  log.write(utime, channel, bytes.data(), bytes.size());
+}
+
+std::vector<std::string> lines_of(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A log exports as one table per channel: units in the column names, a row per cube, a row for a
+// state with no cube (nothing dropped), types found by fingerprint on any channel, unknown
+// messages counted; CSV and JSON Lines hold the same values.
+TEST(LogExport, EveryChannelBecomesATableWithUnitsAndARowPerCube) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "run.lcm";
+  Configuration c;
+  c.workspace = {0.02, 0.01};
+  c.cube_radius = 0.001;
+  c.cubes = {{CubeType::kRed, {{0.005, 0.004}, 0.5}, std::nullopt}, {CubeType::kBlue, {{0.015, 0.006}, -1.0}, std::nullopt}};
+  {
+    lcm_log::EventLogWriter log(path);
+    put(log, 1000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {10, 1}));
+    Configuration empty = c;
+    empty.cubes.clear();
+    put(log, 2000, "MMC_STATE", lcm_bridge::to_lcm(empty, {}, {20, 2}));
+    put(log, 3000, "ELSEWHERE", beat(3, "a, \"quoted\" node"));
+    const std::uint8_t junk[12] = {1, 2, 3};
+    log.write(4000, "SOMEONE_ELSE", junk, sizeof junk);
+  }
+  const auto csv = dir.path() / "csv";
+  const testing::ProcessResult r = testing::run_process({MMC_BINARY, "log-export", path.string(), "--out", csv.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("3 messages exported"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SOMEONE_ELSE"), std::string::npos) << r.out;
+  const std::vector<std::string> state = lines_of(csv / "MMC_STATE.csv");
+  ASSERT_EQ(state.size(), 4u) << "a header, two cubes, one empty state";
+  EXPECT_EQ(state[0].rfind("log_utime_us,utime_us,seq,width_m,height_m,cube_radius_m,field_azimuth_rad,elevation,"
+                           "structures,cube_id,cube_type,x_m,y_m,theta_rad,",
+                           0),
+            0u)
+      << state[0];
+  EXPECT_EQ(state[1].rfind("1000,10,1,0.02,0.01,0.001,", 0), 0u) << state[1];
+  EXPECT_NE(state[2].find(",1,1,0.015,0.006,-1,"), std::string::npos) << state[2];
+  EXPECT_EQ(state[3].rfind("2000,20,2,", 0), 0u) << state[3];
+  EXPECT_NE(state[3].find(",0,,,,,"), std::string::npos) << "no cube: empty cube columns: " << state[3];
+  const std::vector<std::string> beats = lines_of(csv / "ELSEWHERE.csv");
+  ASSERT_EQ(beats.size(), 2u);
+  EXPECT_EQ(beats[0], "log_utime_us,utime_us,seq,node,pid,status,message");
+  EXPECT_NE(beats[1].find(",\"a, \"\"quoted\"\" node\","), std::string::npos) << beats[1];
+
+  const auto jsonl = dir.path() / "jsonl";
+  ASSERT_EQ(testing::run_process({MMC_BINARY, "log-export", path.string(), "--out", jsonl.string(), "--format", "jsonl",
+                                  "--channels", "MMC_.*"})
+                .exit_code,
+            0);
+  EXPECT_FALSE(std::filesystem::exists(jsonl / "ELSEWHERE.jsonl")) << "--channels";
+  const std::vector<std::string> rows = lines_of(jsonl / "MMC_STATE.jsonl");
+  ASSERT_EQ(rows.size(), 3u);
+  const nlohmann::json second = nlohmann::json::parse(rows[1]);
+  EXPECT_EQ(second.at("cube_id"), 1);
+  EXPECT_EQ(second.at("x_m"), 0.015);
+  EXPECT_EQ(second.at("theta_rad"), -1.0);
+  EXPECT_TRUE(nlohmann::json::parse(rows[2]).at("x_m").is_null());
+
+  const testing::ProcessResult bad =
+      testing::run_process({MMC_BINARY, "log-export", path.string(), "--out", jsonl.string(), "--format", "xml"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--format must be csv or jsonl"), std::string::npos) << bad.err;
 }
 
 TEST(LcmLog, RecordThenReplayThroughTheCommandsPreservesMessagesAndOrder) {

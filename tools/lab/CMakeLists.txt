@@ -42,7 +42,7 @@ target_include_directories(mmc_sim_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_sim_node PUBLIC mmc_lab mmc_vision_bridge mmc_node Threads::Threads)
 
 # LCM event logs: record, replay, summarise (mmc record / replay / log-summary).
-add_library(mmc_lcm_log lcm_log/event_log.cpp lcm_log/log_summary.cpp lcm_log/recorder.cpp lcm_log/replayer.cpp)
+add_library(mmc_lcm_log lcm_log/event_log.cpp lcm_log/log_export.cpp lcm_log/log_summary.cpp lcm_log/recorder.cpp lcm_log/replayer.cpp)
 target_include_directories(mmc_lcm_log PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 

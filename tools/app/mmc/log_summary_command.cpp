@@ -14,9 +14,14 @@ int run_log_summary(const Args& args) {
                                       "heartbeats and the last measured coil currents.");
   p.add_positional("log", "the log file (mmc record, lcm-logger)");
   p.add_option("--changes", "N", "list at most N changes of the tracked workspace", "20", cli::Range::at_least(2));
+  p.add_flag("--json", "print one JSON object (every state change) instead of text");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
-  const long long changes = p.get_int("--changes");
-  lcm_log::print_summary(std::cout, lcm_log::summarize_log(p.positional("log")), static_cast<std::size_t>(changes));
+  const lcm_log::LogSummary summary = lcm_log::summarize_log(p.positional("log"));
+  if (p.flag("--json")) {
+    std::cout << lcm_log::to_json(summary).dump(2) << "\n";
+  } else {
+    lcm_log::print_summary(std::cout, summary, static_cast<std::size_t>(p.get_int("--changes")));
+  }
   return cli::kExitOk;
 }
 

@@ -27,6 +27,7 @@ constexpr Command kCommands[] = {
     {"record", "record LCM messages into an LCM event log", run_record},
     {"replay", "publish an LCM event log again", run_replay},
     {"log-summary", "channels, plans and tracked states of an LCM event log", run_log_summary},
+    {"log-export", "an LCM event log as CSV or JSON Lines tables, one per channel", run_log_export},
     {"calibrate-sim", "fit the simulator's physics to a recorded run", run_calibrate_sim},
     {"calibration-routine", "write the motions of the calibration routine", run_calibration_routine},
 };

@@ -131,6 +131,38 @@ LogSummary summarize_log(const std::filesystem::path& path) {
   return summary;
 }
 
+nlohmann::ordered_json to_json(const LogSummary& s) {
+  nlohmann::ordered_json channels = nlohmann::ordered_json::array();
+  for (const ChannelStats& c : s.channels) {
+    channels.push_back({{"channel", c.channel}, {"messages", c.messages}, {"bytes", c.bytes}, {"rate_hz", c.rate_hz()}});
+  }
+  nlohmann::ordered_json plans = nlohmann::ordered_json::array();
+  for (const PlanRecord& p : s.plans) {
+    plans.push_back({{"at_s", p.at_s}, {"seq", p.seq}, {"goal_seq", p.goal_seq}, {"state_seq", p.state_seq},
+                     {"success", p.success}, {"failure", p.failure}, {"cost_rad", p.cost},
+                     {"planning_time_s", p.planning_time_s}, {"n_local", p.n_local}, {"motions", p.motions}});
+  }
+  nlohmann::ordered_json changes = nlohmann::ordered_json::array();
+  for (const StateChange& c : s.state_changes) {
+    changes.push_back({{"at_s", c.at_s}, {"seq", c.seq}, {"cubes", c.cubes}, {"structures", c.shapes.to_string()}});
+  }
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::object();
+  for (const auto& [name, h] : s.nodes) nodes[name] = {{"status", h.status}, {"message", h.message}, {"beats", h.beats}};
+  return {{"events", s.events},
+          {"duration_s", s.duration_s()},
+          {"channels", channels},
+          {"plans", plans},
+          {"state_changes", changes},
+          {"states", s.states},
+          {"truths", s.truths},
+          {"last_truth", s.last_truth ? nlohmann::ordered_json(s.last_truth->to_string()) : nullptr},
+          {"nodes", nodes},
+          {"last_coil_currents_A", s.last_coil_currents ? nlohmann::ordered_json(*s.last_coil_currents) : nullptr},
+          {"undecodable", s.undecodable},
+          {"skipped_bytes", s.skipped_bytes},
+          {"skipped_places", s.skipped_places}};
+}
+
 void print_summary(std::ostream& out, const LogSummary& s, std::size_t max_changes) {
   out << fmt::format("{} messages over {:.1f} s\n", s.events, s.duration_s());
   out << "\nchannel                  messages      rate       bytes\n";

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/polyomino_multiset.hpp"
 
 namespace mmc::lcm_log {
@@ -75,6 +77,14 @@ struct LogSummary {
 /// Reads the whole log, skipping what is not an event. Throws UserError when the file cannot be
 /// opened or holds no event.
 LogSummary summarize_log(const std::filesystem::path& path);
+
+/// The summary as one JSON object (`mmc log-summary --json`): "events", "duration_s",
+/// "channels" [{"channel", "messages", "bytes", "rate_hz"}], "plans" [{"at_s", "seq", "goal_seq",
+/// "state_seq", "success", "failure", "cost_rad", "planning_time_s", "n_local", "motions"}],
+/// "state_changes" [{"at_s", "seq", "cubes", "structures"}] (all of them), "states", "truths",
+/// "last_truth" (structures as text, or null), "nodes" {name: {"status", "message", "beats"}},
+/// "last_coil_currents_A" (or null), "undecodable", "skipped_bytes", "skipped_places".
+nlohmann::ordered_json to_json(const LogSummary& summary);
 
 /// The summary as text; at most `max_changes` state changes are listed (the first and the
 /// last ones, with how many were left out).
