@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
+#include <mmc/field_cmd_t.hpp>
 #include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
 #include <mmc/sim_truth_t.hpp>
@@ -439,6 +440,52 @@ TEST(LcmLog, RecordThenReplayThroughTheCommandsPreservesMessagesAndOrder) {
   });
   MMC_REQUIRE_PRIVATE_NETWORK(run);
   EXPECT_EQ(run.exit_code, kOk) << "10 no LCM, 11 recorder silent, 12 bad exit, 13 first log wrong, 14 replay differs";
+}
+
+}  // namespace
+}  // namespace mmc
+
+namespace mmc {
+namespace {
+
+// The timeline of a run: every panel titled, a panel without messages says so, a plan is a
+// marker with its cost, the true cubes are drawn; only .svg is written.
+TEST(LogPlot, ARunsTimelineHasItsPanelsMarkersAndCubes) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "run.lcm";
+  {
+    lcm_log::EventLogWriter log(path);
+    for (int k = 0; k < 3; ++k) {
+      field_cmd_t field{};
+      field.azimuth = 0.3 * k;
+      put(log, 1'000'000 + 100'000 * k, "MMC_FIELD_CMD", field);
+    }
+    plan_t plan{};
+    plan.success = true;
+    plan.cost = 12.5;
+    plan.num_motions = 2;
+    plan.motions.resize(2);
+    put(log, 1'150'000, "MMC_PLAN", plan);
+    sim_truth_t truth{};
+    truth.state.num_cubes = 1;
+    truth.state.cubes.resize(1);
+    truth.state.cubes[0].x = 0.004;
+    put(log, 1'200'000, "MMC_SIM_TRUTH", truth);
+  }
+  const auto svg = dir.path() / "run.svg";
+  const testing::ProcessResult r = testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", svg.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(svg);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(text.rfind("<svg ", 0), 0u);
+  for (const char* expected : {"field azimuth", "coil currents", "coil temperatures", "cube x: tracked", "no data in this log",
+                               "plan 0: 2 motions, cost 12.5 rad", "cube 0 true", "</svg>"}) {
+    EXPECT_NE(text.find(expected), std::string::npos) << expected;
+  }
+  const testing::ProcessResult png =
+      testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", (dir.path() / "run.png").string()});
+  EXPECT_EQ(png.exit_code, 2);
+  EXPECT_NE(png.err.find("must end in .svg"), std::string::npos) << png.err;
 }
 
 }  // namespace

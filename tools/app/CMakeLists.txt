@@ -30,6 +30,7 @@ add_executable(mmc
   mmc/generate_command.cpp
   mmc/goal_command.cpp
   mmc/log_export_command.cpp
+  mmc/log_plot_command.cpp
   mmc/log_summary_command.cpp
   mmc/plan_command.cpp
   mmc/record_command.cpp

@@ -29,6 +29,7 @@ int run_record(const Args& args);
 int run_replay(const Args& args);
 int run_log_summary(const Args& args);
 int run_log_export(const Args& args);
+int run_log_plot(const Args& args);
 int run_calibrate_sim(const Args& args);
 int run_calibration_routine(const Args& args);
 

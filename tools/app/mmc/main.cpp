@@ -28,6 +28,7 @@ constexpr Command kCommands[] = {
     {"replay", "publish an LCM event log again", run_replay},
     {"log-summary", "channels, plans and tracked states of an LCM event log", run_log_summary},
     {"log-export", "an LCM event log as CSV or JSON Lines tables, one per channel", run_log_export},
+    {"log-plot", "the timeline of a recorded run as SVG: field, coils, cubes, plans", run_log_plot},
     {"calibrate-sim", "fit the simulator's physics to a recorded run", run_calibrate_sim},
     {"calibration-routine", "write the motions of the calibration routine", run_calibration_routine},
 };
