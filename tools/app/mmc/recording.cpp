@@ -1,5 +1,7 @@
 #include "tools/app/mmc/recording.hpp"
 
+#include <fmt/format.h>
+
 #include "sim/motion_executor.hpp"
 #include "sim/render/picture.hpp"
 
@@ -31,7 +33,18 @@ sim::VideoOptions video_options(double speedup) {
 
 RunRecorder::RunRecorder(const std::filesystem::path& video, double speedup, const Configuration& start,
                          const sim::SimParams& params, std::string title)
-    : video_(video, start.workspace, video_options(speedup)), simulator_(start, params), title_(std::move(title)) {}
+    : name_(video.filename().string()),
+      video_(video, start.workspace, video_options(speedup)),
+      simulator_(start, params),
+      title_(std::move(title)) {}
+
+void RunRecorder::show_progress() {
+  // About every second of video at 30 fps: often enough to see it move, rarely enough to cost nothing.
+  if (video_.frames_written() - shown_frames_ < 30) return;
+  shown_frames_ = video_.frames_written();
+  progress_.show(fmt::format("video {}: {} frames, {:.1f} s simulated, motion {}", name_, shown_frames_,
+                             simulator_.time(), motions_ + 1));
+}
 
 void RunRecorder::play(const std::vector<Motion>& motions, std::vector<int> highlight) {
   video_.set_highlighted_cubes(std::move(highlight));
@@ -40,9 +53,11 @@ void RunRecorder::play(const std::vector<Motion>& motions, std::vector<int> high
     video_.record(simulator_.time(), simulator_.snapshot(), text);
     sim::replay(simulator_, {m}, [&](const sim::Simulator& s) {
       video_.record(s.time(), s.snapshot(), text);
+      show_progress();
       return true;
     });
     cost_ += cost(m);
+    ++motions_;
   }
   video_.record(simulator_.time(), simulator_.snapshot(), {title_, std::nullopt, "", cost_});
 }

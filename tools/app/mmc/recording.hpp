@@ -12,6 +12,7 @@
 #include "sim/simulator.hpp"
 #include "sim/render/video.hpp"
 #include "tools/app/cli/arg_parser.hpp"
+#include "tools/app/cli/progress_line.hpp"
 
 namespace mmc::tools {
 
@@ -28,7 +29,8 @@ void add_media_options(cli::ArgParser& p, const std::string& video_help, const s
 MediaRequest media_request(const cli::ArgParser& p);
 
 /// Records a run into a video: motions replayed exactly (sim::replay) one after another in one
-/// simulator from `start`, every step a frame.
+/// simulator from `start`, every step a frame. Drawing frames takes most of the time, so a
+/// progress line on a terminal says how far it got.
 class RunRecorder {
  public:
   RunRecorder(const std::filesystem::path& video, double speedup, const Configuration& start,
@@ -41,10 +43,16 @@ class RunRecorder {
   void finish();
 
  private:
+  void show_progress();
+
+  std::string name_;
   sim::ConfigurationVideo video_;
   sim::Simulator simulator_;
   std::string title_;
   double cost_ = 0.0;
+  int motions_ = 0;  // played so far
+  int shown_frames_ = 0;
+  cli::ProgressLine progress_;
 };
 
 /// Writes a picture of `config` titled `title`, with `cost` shown when given.
