@@ -146,6 +146,14 @@ TEST(LcmLog, ReplayCutsForwardJumpsOfTheLogsClockAndCountsThem) {
   EXPECT_LE(waits[1], 1.0 + 1e-9);
 }
 
+// Appends `message` to `log`, received at `utime`.
+template <typename Message>
+void put(lcm_log::EventLogWriter& log, std::int64_t utime, const std::string& channel, const Message& message) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  log.write(utime, channel, bytes.data(), bytes.size());
+}
+
 TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
   const testing::TempDir dir;
   const auto path = dir.path() / "run.lcm";
@@ -155,14 +163,9 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
   c.cubes = {{CubeType::kRed, {{0.005, 0.005}, 0.0}, std::nullopt}, {CubeType::kBlue, {{0.015, 0.015}, 0.0}, std::nullopt}};
   {
     lcm_log::EventLogWriter log(path);
-    const auto put = [&](std::int64_t utime, const std::string& channel, const auto& message) {
-      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-      message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-      log.write(utime, channel, bytes.data(), bytes.size());
-    };
     for (int k = 0; k < 11; ++k) {
       if (k == 6) c.cubes[1].pose.position = {0.005, 0.007};  // joined north of cube 0
-      put(1000000 + k * 100000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {k, k}));
+      put(log, 1000000 + k * 100000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {k, k}));
     }
     plan_t plan{};
     plan.seq = 0;
@@ -172,11 +175,11 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
     plan.cost = 12.5;
     plan.motions = {lcm_bridge::to_lcm(Rotate{0.5}), lcm_bridge::to_lcm(PivotWalk{0.3, 2})};
     plan.num_motions = 2;
-    put(1350000, "MMC_PLAN", plan);
-    put(1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
+    put(log, 1350000, "MMC_PLAN", plan);
+    put(log, 1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
     sim_truth_t truth{};
     truth.state = lcm_bridge::to_lcm(c, find_structures(c), {11, 11});
-    put(1450000, "MMC_SIM_TRUTH", truth);
+    put(log, 1450000, "MMC_SIM_TRUTH", truth);
     const std::uint8_t junk[3] = {1, 2, 3};
     log.write(1500000, "MMC_PLAN", junk, sizeof junk);
   }
@@ -327,13 +330,6 @@ TEST(LcmLog, LogSummaryCommandPrintsTheSummaryAndRejectsBadInput) {
   EXPECT_EQ(summary.at("duration_s"), 2.0);
   EXPECT_EQ(summary.at("channels").at(0).at("channel"), "MMC_HEARTBEAT");
   EXPECT_EQ(summary.at("nodes").at("vision").at("beats"), 5);
-}
-
-template <typename Message>
-void put(lcm_log::EventLogWriter& log, std::int64_t utime, const std::string& channel, const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  log.write(utime, channel, bytes.data(), bytes.size());
 }
 
 std::vector<std::string> lines_of(const std::filesystem::path& path) {
