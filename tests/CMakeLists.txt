@@ -106,6 +106,8 @@ mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/arg_parser_test.cpp
     tools/calibration_test.cpp
+    tools/command_table_test.cpp
+    tools/timeline_test.cpp
     tools/describe_test.cpp
     tools/experiment_command_test.cpp
     tools/plan_commands_test.cpp
@@ -113,7 +115,7 @@ mmc_add_test_suite(mmc_tools_tests
     tools/progress_line_test.cpp
     tools/report_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_calibration mmc_cli mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS mmc_calibration mmc_cli mmc_command_table mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES
@@ -168,7 +170,8 @@ mmc_add_test_suite(mmc_lab_tests
     lab/table_field_test.cpp
     lab/test_lab.cpp
     lab/tracked_state_test.cpp
-  LIBS mmc_calibration mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node nlohmann_json::nlohmann_json
+    lab/vision_node_test.cpp
+  LIBS mmc_calibration mmc_daemon mmc_hil mmc_lcm_log mmc_sim_node mmc_vision_node nlohmann_json::nlohmann_json
   CLOSED_LOOP "Mmcd.ACoilDriverKilled*:Mmcd.AJoin*:Mmcd.ARecorderKilled*:Mmcd.StructuresInNoAssembly*:Mmcd.ARecordedCalibration*:HilRun.*")
 target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>")
 add_dependencies(mmc_lab_tests mmcd)

@@ -28,6 +28,7 @@
 #include "tools/lab/lcm_bridge/convert.hpp"
 #include "tools/lab/lcm_bridge/subscription.hpp"
 #include "tools/lab/lcm_log/event_log.hpp"
+#include "tools/lab/lcm_log/log_export.hpp"
 #include "tools/lab/lcm_log/log_summary.hpp"
 #include "tools/lab/lcm_log/recorder.hpp"
 #include "tools/lab/lcm_log/replayer.hpp"
@@ -443,6 +444,33 @@ TEST(LcmLog, RecordThenReplayThroughTheCommandsPreservesMessagesAndOrder) {
 
 namespace mmc {
 namespace {
+
+// The library under mmc log-export (tools/lab/lcm_log/log_export.hpp, the command
+// tools/app/mmc/log_export_command.cpp): what it wrote and what it could not, counted.
+TEST(LogExport, TheSummaryCountsRowsPerFileAndWhatWasNotExported) {
+  const testing::TempDir dir;
+  const auto path = dir.path() / "run.lcm";
+  {
+    lcm_log::EventLogWriter log(path);
+    for (int k = 0; k < 3; ++k) put(log, 1000 + k, "MMC_HEARTBEAT", beat(k, "vision"));
+    const std::uint8_t junk[3] = {9, 9, 9};
+    log.write(2000, "OTHER", junk, sizeof junk);
+    put(log, 3000, "TWICE", beat(7, "x"));
+    field_cmd_t field{};
+    put(log, 3001, "TWICE", field);
+  }
+  lcm_log::ExportOptions options;
+  options.out_dir = dir.path() / "out";
+  const lcm_log::ExportSummary summary = lcm_log::export_log(path, options);
+  EXPECT_EQ(summary.messages, 5);
+  EXPECT_EQ(summary.rows.at("MMC_HEARTBEAT.csv"), 3);
+  EXPECT_EQ(summary.rows.at("TWICE.csv"), 1);
+  EXPECT_EQ(summary.rows.at("TWICE.field_cmd_t.csv"), 1) << "a second type on a channel gets its own file";
+  EXPECT_EQ(summary.unknown.at("OTHER"), 1);
+  EXPECT_EQ(summary.undecodable, 0);
+  EXPECT_TRUE(std::filesystem::exists(options.out_dir / "TWICE.field_cmd_t.csv"));
+  EXPECT_THROW(lcm_log::export_log(dir.path() / "none.lcm", options), UserError);
+}
 
 // The timeline of a run: every panel titled, a panel without messages says so, a plan is a
 // marker with its cost, the true cubes are drawn; only .svg is written.

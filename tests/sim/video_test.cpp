@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "sim/render/ffmpeg_encoder.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc::sim {
@@ -149,6 +150,22 @@ TEST(VideoRecorder, AnFfmpegFailureIsAnErrorWithItsMessage) {
     EXPECT_THAT(e.what(), HasSubstr("video.mp4"));
     EXPECT_THAT(e.what(), HasSubstr("ffmpeg"));
   }
+}
+
+// The encoder itself (sim/render/ffmpeg_encoder.hpp): bytes in, ffmpeg's file out; a second
+// finish does nothing, and writing after it is a programming error.
+TEST(FfmpegEncoder, RawFramesBecomeAFileAndFinishingTwiceIsHarmless) {
+  testing::TempDir dir;
+  const auto path = dir.path() / "grey.avi";
+  FfmpegEncoder encoder({"-nostdin", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "gray", "-video_size", "16x8",
+                         "-framerate", "5", "-i", "-", "-c:v", "mjpeg", "-f", "avi", path.string()},
+                        path.string());
+  const std::vector<std::uint8_t> frame(16 * 8, 128);
+  for (int k = 0; k < 3; ++k) encoder.write(frame.data(), frame.size());
+  encoder.finish();
+  encoder.finish();
+  EXPECT_THROW(encoder.write(frame.data(), frame.size()), std::logic_error);
+  EXPECT_EQ(read_video(path).frames, 3);
 }
 
 Configuration one_red_cube(double x) {

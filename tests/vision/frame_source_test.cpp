@@ -12,11 +12,22 @@
 #include "core/error.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/user_error.hpp"
+#include "vision/frame_source_spec.hpp"
 
 namespace mmc::vision {
 namespace {
 
 cv::Mat numbered_image(int k) { return cv::Mat(48, 64, CV_8UC1, cv::Scalar(20 * k + 10)); }
+
+// The backend names a configuration may use (vision/frame_source_spec.hpp).
+TEST(FrameSourceSpec, CaptureApisAreTheFourNamedOnes) {
+  EXPECT_EQ(capture_api("v4l2"), cv::CAP_V4L2);
+  EXPECT_EQ(capture_api("gstreamer"), cv::CAP_GSTREAMER);
+  EXPECT_EQ(capture_api("ffmpeg"), cv::CAP_FFMPEG);
+  EXPECT_EQ(capture_api("any"), cv::CAP_ANY);
+  EXPECT_FALSE(capture_api("V4L2").has_value());
+  EXPECT_FALSE(capture_api("").has_value());
+}
 
 TEST(FrameSource, ImageDirectoryYieldsImagesInNameOrderAtItsFrameRate) {
   const testing::TempDir dir;
