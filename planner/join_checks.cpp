@@ -65,6 +65,18 @@ bool in_cave(const Polyomino& shape, CellFace face) {
   return shape.contains(front.neighbour(side)) && shape.contains(front.neighbour(opposite(side)));
 }
 
+bool slide_in_passes_cells(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b, SlideIn slide_in) {
+  if (slide_in == SlideIn::kStraight) return false;
+  const int ahead = slide_in == SlideIn::kFromWest ? 1 : -1;  // the way A moves, in x
+  const auto row_has = [](const Polyomino& shape, GridPos face, int side) {
+    for (const Cell& c : shape.cells()) {
+      if (c.pos.y == face.y && (c.pos.x - face.x) * side > 0) return true;
+    }
+    return false;
+  };
+  return row_has(a, face_a.cell, ahead) || row_has(b, face_b.cell, -ahead);
+}
+
 JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b) {
   JoinCheck check;
   const JoinResult placed = join(a, face_a, b, face_b);

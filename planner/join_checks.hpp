@@ -40,6 +40,12 @@ struct JoinCheck {
 /// polyomino on both of its sides across the face direction.
 bool in_cave(const Polyomino& shape, CellFace face);
 
+/// Whether A sliding in from the side `slide_in` comes level with another cell pair first: a
+/// cell of A's face row ahead of A's face cell, or a cell of B's face row behind B's, passes the
+/// other structure's face cell at the join's height, where north–south faces snap. False for
+/// straight ways in.
+bool slide_in_passes_cells(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b, SlideIn slide_in);
+
 /// Runs every grid check of joining A's `face_a` to B's `face_b`, in the order of
 /// JoinFailure, and lists the admissible slide-in directions. A sideways slide-in passes just
 /// beside the face it joins; where the cell there is empty but held between two cubes of the

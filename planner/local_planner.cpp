@@ -22,6 +22,7 @@ namespace {
 struct Variant {
   bool toward = true;
   SlideIn slide_in = SlideIn::kStraight;
+  double offset = 0.0;  // r_C, of a sideways slide-in's aim
 };
 
 // The structures holding the two connection cubes, and the faces in their own frames.
@@ -165,7 +166,7 @@ class VariantRun {
     if (v.slide_in == SlideIn::kStraight) {
       g.direction = face_normal(request_.face_a);
     } else {
-      g.aim_offset = options_.offset * r_ * face_normal(request_.face_b);
+      g.aim_offset = v.offset * r_ * face_normal(request_.face_b);
       g.direction = {v.slide_in == SlideIn::kFromWest ? 1.0 : -1.0, 0.0};
     }
     return g;
@@ -318,7 +319,9 @@ LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest
   std::vector<Variant> variants;
   for (const bool toward : {true, false}) {
     for (const SlideIn s : check.slide_ins) {
-      if (!request.slide_in || *request.slide_in == s) variants.push_back({toward, s});
+      const bool passes = slide_in_passes_cells(p.a->shape, p.face_a, p.b->shape, p.face_b, s);
+      const double offset = passes ? std::max(options.offset, options.passing_offset) : options.offset;
+      if (!request.slide_in || *request.slide_in == s) variants.push_back({toward, s, offset});
     }
   }
   if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));

@@ -24,7 +24,7 @@ std::optional<LocalObjective> local_objective_from(std::string_view text) {
 LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   LocalPlannerOptions o;
   in.expect_keys({}, {"planner", "objective", "opening_cycles", "opening_turns", "opening_offsets",
-                      "critical_distance", "offset", "alpha_far", "alpha_near", "wait_near", "join_hold",
+                      "critical_distance", "offset", "passing_offset", "alpha_far", "alpha_near", "wait_near", "join_hold",
                       "walk_fraction", "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
                       "budget_factor", "max_rounds", "parallel"});
   if (const auto v = in.find("planner")) {
@@ -55,6 +55,7 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   }
   read_optional_positive(in, "critical_distance", o.critical_distance);
   read_optional_positive(in, "offset", o.offset);
+  read_optional_range(in, "passing_offset", o.passing_offset, 2.0, 10.0, "r_C");
   read_optional_positive(in, "alpha_far", o.alpha_far);
   read_optional_positive(in, "alpha_near", o.alpha_near);
   read_optional_non_negative(in, "wait_near", o.wait_near);
@@ -83,6 +84,7 @@ nlohmann::json to_json(const LocalPlannerOptions& o) {
           {"opening_cycles", o.opening_cycles},          {"opening_turns", o.opening_turns},
           {"opening_offsets", o.opening_offsets},
           {"critical_distance", o.critical_distance}, {"offset", o.offset},
+          {"passing_offset", o.passing_offset},
           {"alpha_far", o.alpha_far},                 {"alpha_near", o.alpha_near},
           {"wait_near", o.wait_near},                 {"join_hold", o.join_hold},
           {"walk_fraction", o.walk_fraction},

@@ -40,6 +40,10 @@ struct LocalPlannerOptions {
   /// North–south joins aim A at a point this far (r_C) from B's cube across B's face: a bit
   /// more than touching, so A slides in level with B before the magnets close the gap.
   double offset = 2.3;
+  /// A slide-in that passes other cells at the join's height (planner/join_checks.hpp) aims at
+  /// least this far (r_C): there, north–south faces that come level on the way do not snap,
+  /// and the magnets still close the gap once the faces asked for are level.
+  double passing_offset = 3.2;
   /// Pivot-walking angle far from the aim, and near it.
   double alpha_far = radians(40.0);
   double alpha_near = radians(15.0);

@@ -100,7 +100,10 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
     }
     LocalPlannerOptions completion = options;
     completion.parallel = false;
-    completion.offset = openings[k].offset;
+    if (openings[k].offset != options.offset) {
+      // This offset for every slide-in, whether or not it passes other cells.
+      completion.offset = completion.passing_offset = openings[k].offset;
+    }
     LocalPlan rest = plan_align_walk_realign(state, request, completion, sim_params, accept, limits, limit);
     LocalPlan whole = rest;
     whole.motions = opened.executed;

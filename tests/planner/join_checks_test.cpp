@@ -54,6 +54,25 @@ TEST(JoinChecks, SlideInsAvoidCornersBesideTheFace) {
   EXPECT_EQ(onto_t.slide_ins, (std::vector<SlideIn>{SlideIn::kFromWest, SlideIn::kFromEast}));
 }
 
+TEST(JoinChecks, ASlideInPassesTheCellsAheadOfAAndBehindB) {
+  // A domino's west cell onto the middle of a row of three: from the west, the domino's east
+  // cell leads past B's face cell; from the east, A's face cell passes B's east cell first.
+  const Polyomino domino = shape_from_rows({"RB"});
+  const Polyomino row = shape_from_rows({"BRB"});
+  const CellFace a_face{{0, 0}, Face::kNorth};
+  const CellFace b_face{{1, 0}, Face::kSouth};
+  EXPECT_TRUE(slide_in_passes_cells(domino, a_face, row, b_face, SlideIn::kFromWest));
+  EXPECT_TRUE(slide_in_passes_cells(domino, a_face, row, b_face, SlideIn::kFromEast));
+  // Onto B's east end, from the east nothing leads; from the west the domino's east cell does.
+  const CellFace b_east{{2, 0}, Face::kSouth};
+  EXPECT_TRUE(slide_in_passes_cells(domino, a_face, row, b_east, SlideIn::kFromWest));
+  EXPECT_FALSE(slide_in_passes_cells(domino, a_face, row, b_east, SlideIn::kFromEast));
+  // Cells in other rows pass nothing at the join's height; straight ways in never pass.
+  const Polyomino tall = shape_from_rows({"R", "B"});
+  EXPECT_FALSE(slide_in_passes_cells(tall, {{0, 1}, Face::kNorth}, kRed, {{0, 0}, Face::kSouth}, SlideIn::kFromWest));
+  EXPECT_FALSE(slide_in_passes_cells(domino, {{1, 0}, Face::kEast}, kRed, {{0, 0}, Face::kWest}, SlideIn::kStraight));
+}
+
 TEST(JoinChecks, EachFailureInOrder) {
   const Polyomino domino = shape_from_rows({"RB"});
   EXPECT_EQ(check_join(domino, {{0, 0}, Face::kEast}, kBlue, {{0, 0}, Face::kWest}).failure, JoinFailure::kFaceNotFree);

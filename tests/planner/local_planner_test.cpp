@@ -76,6 +76,22 @@ TEST(LocalPlanner, JoinsADominoToAnLTrominoSlidingPastItsCorner) {
   EXPECT_EQ(sim::Simulator(plan.final_state).structures().size(), 1u);
 }
 
+TEST(LocalPlanner, ASlideInPastOtherCellsAimsWideEnoughNotToSnapOnTheWay) {
+  // The domino's west cell under the middle of a row of three: either way in passes other cells
+  // level with the join. At the usual offset the first pair to come level snaps.
+  const Polyomino domino = shape_from_rows({"RB"});
+  const Polyomino row = shape_from_rows({"BRB"});
+  const Configuration start = scene({{domino, {15, 15}}, {row, {30, 32}}});
+  const LocalRequest r{0, Face::kNorth, 3, Face::kSouth};
+  LocalPlannerOptions narrow;
+  narrow.passing_offset = narrow.offset;
+  EXPECT_EQ(plan_local(start, r, narrow).outcome, LocalOutcome::kConnectedElsewhere);
+  const LocalPlan plan = plan_local(start, r);
+  ASSERT_TRUE(plan.success()) << plan.failure_reason();
+  EXPECT_TRUE(connected_in(plan.final_state, r));
+  EXPECT_EQ(sim::Simulator(plan.final_state).structures().size(), 1u);
+}
+
 void expect_impossible(const Configuration& start, const LocalRequest& r, JoinFailure why) {
   const LocalPlan plan = plan_local(start, r);
   EXPECT_EQ(plan.outcome, LocalOutcome::kImpossible) << plan.failure_reason();
