@@ -1,4 +1,5 @@
 #include "coil_driver/calibration_file.hpp"
+#include "core/file_format.hpp"
 
 #include <string>
 
@@ -25,7 +26,7 @@ FieldModel read_calibration(const JsonReader& calibration) {
 }
 
 FieldModel read_calibration_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kCoilCalibration});
   return read_calibration(JsonReader(doc, path.string()));
 }
 

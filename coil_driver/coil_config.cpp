@@ -7,6 +7,7 @@
 
 #include "coil_driver/calibration_file.hpp"
 #include "coil_driver/serial_port.hpp"
+#include "core/file_format.hpp"
 #include "core/geometry.hpp"
 #include "core/json_reader.hpp"
 
@@ -119,7 +120,7 @@ BackendConfig read_backend(const JsonReader& j) {
 }  // namespace
 
 CoilDriverConfig read_coil_driver_config(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kCoils});
   const JsonReader root(doc, path.string());
   root.expect_keys({"field_model", "coils", "supply_voltage", "max_power", "max_field",
                     "pivot_elevation", "watchdog_timeout", "tick_period", "status_period",

@@ -3,6 +3,7 @@
 add_library(mmc_core
   configuration.cpp
   cube.cpp
+  file_format.cpp
   field_trajectory.cpp
   geometry.cpp
   json_io.cpp

@@ -1,3 +1,4 @@
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 
 #include <algorithm>
@@ -234,17 +235,17 @@ std::vector<Motion> motions_from_json(const JsonReader& in) {
 }
 
 Target read_target_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kTarget});
   return target_from_json(JsonReader(doc, path.string()));
 }
 
 Configuration read_configuration_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kConfiguration});
   return configuration_from_json(JsonReader(doc, path.string()));
 }
 
 std::vector<Motion> read_motions_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kMotions});
   return motions_from_json(JsonReader(doc, path.string()));
 }
 

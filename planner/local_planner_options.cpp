@@ -1,4 +1,5 @@
 #include "planner/local_planner_options.hpp"
+#include "core/file_format.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -75,7 +76,7 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
 }
 
 LocalPlannerOptions read_local_planner_options_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kLocalOptions});
   return local_planner_options_from_json(JsonReader(doc, path.string()));
 }
 

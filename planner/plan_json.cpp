@@ -2,6 +2,7 @@
 
 #include <tuple>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "core/version.hpp"
 
@@ -143,7 +144,7 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
 }
 
 ReplayableFile read_replayable_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kPlan, formats::kLocalPlan, formats::kMotions});
   return replayable_from_json(JsonReader(doc, path.string()));
 }
 

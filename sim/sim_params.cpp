@@ -1,4 +1,5 @@
 #include "sim/sim_params.hpp"
+#include "core/file_format.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -66,7 +67,7 @@ SimParams sim_params_from_json(const JsonReader& in) {
 }
 
 SimParams read_sim_params_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kSimParams});
   return sim_params_from_json(JsonReader(doc, path.string()));
 }
 

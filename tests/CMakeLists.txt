@@ -28,6 +28,7 @@ endfunction()
 mmc_add_test_suite(mmc_core_tests
   SOURCES
     core/cube_test.cpp
+    core/file_format_test.cpp
     core/geometry_test.cpp
     core/include_layers_test.cpp
     core/json_io_test.cpp
@@ -106,6 +107,7 @@ mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/arg_parser_test.cpp
     tools/calibration_test.cpp
+    tools/check_command_test.cpp
     tools/command_table_test.cpp
     tools/timeline_test.cpp
     tools/describe_test.cpp

@@ -18,9 +18,10 @@ packages=(
   libopencv-dev libapriltag-dev libpng-dev
   liblcm-dev liblcm-bin libglib2.0-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libnlopt-cxx-dev libsodium-dev
+  libnlopt-cxx-dev libsodium-dev libvalijson-dev libcpp-httplib-dev
   ffmpeg
   liblcm-java default-jdk-headless python3-venv
+  chromium-headless-shell
 )
 
 install_missing() {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/image_size.hpp"
 
 namespace mmc::vision {
@@ -49,7 +50,7 @@ DetectorSettings detector_or_default(const JsonReader& in, const std::string& fa
 }  // namespace
 
 VisionConfig read_vision_config(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kVision});
   const JsonReader in(doc, path.string());
   in.expect_keys({"source", "tag_table", "calibration", "workspace", "cube_radius", "tag_height"},
                  {"lcm_url", "detector", "tracking", "structures", "overlay"});
@@ -80,7 +81,7 @@ VisionConfig read_vision_config(const std::filesystem::path& path) {
 }
 
 CalibrationSetup read_calibration_setup(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kCameraSetup});
   const JsonReader in(doc, path.string());
   in.expect_keys({"family", "reference_tags"}, {"lens", "camera_center", "detector"});
   const JsonReader family = in.at("family");

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/image_size.hpp"
 #include "vision/tag_family.hpp"
 
@@ -97,7 +98,7 @@ nlohmann::json to_json(const TagTable& table) {
 }
 
 TagTable read_tag_table_file(const std::filesystem::path& path, const ReservedTags& reserved) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kTagTable});
   return tag_table_from_json(JsonReader(doc, path.string()), reserved);
 }
 
@@ -186,7 +187,7 @@ CalibrationRecord calibration_from_json(const JsonReader& in) {
 }
 
 CalibrationRecord read_calibration_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kCameraCalibration});
   return calibration_from_json(JsonReader(doc, path.string()));
 }
 

@@ -1,4 +1,5 @@
 #include "sim/render/cube_traces.hpp"
+#include "core/file_format.hpp"
 
 #include <stdexcept>
 
@@ -42,12 +43,12 @@ CubeTraces cube_traces_from_json(const JsonReader& in) {
 }
 
 CubeTraces read_cube_traces_file(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kTraces});
   return cube_traces_from_json(JsonReader(doc, path.string()));
 }
 
 void write_cube_traces_file(const std::filesystem::path& path, const CubeTraces& traces) {
-  write_json_file(path, to_json(traces));
+  write_json_document(path, formats::kTraces, to_json(traces));
 }
 
 }  // namespace mmc::sim

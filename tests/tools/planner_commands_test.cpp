@@ -72,6 +72,14 @@ TEST(MmcTcsa, InvalidTargetsAndMissingOptionsExitTwo) {
   EXPECT_THAT(missing.err, HasSubstr("--target"));
 }
 
+// A document mmc printed, which must state `format`, without that member.
+nlohmann::json stated_document(const std::string& text, const std::string& format) {
+  nlohmann::json doc = nlohmann::json::parse(text);
+  EXPECT_EQ(doc.value("format", ""), format);
+  doc.erase("format");
+  return doc;
+}
+
 TEST(MmcGenerate, TargetFileIsValidAndDeterministic) {
   testing::TempDir dir;
   const auto a = dir.path() / "a.json";
@@ -87,7 +95,7 @@ TEST(MmcGenerate, TargetFileIsValidAndDeterministic) {
   // To standard output without --out, and red defaults to half.
   const auto out = run_mmc({"generate", "target", "--cubes", "7", "--seed", "1"});
   ASSERT_EQ(out.exit_code, 0) << out.err;
-  const auto j = nlohmann::json::parse(out.out);
+  const auto j = stated_document(out.out, "target/1");
   EXPECT_EQ(target_from_json(JsonReader(j, "stdout")).shape.count(CubeType::kRed), 3u);
 }
 
@@ -109,7 +117,7 @@ TEST(MmcGenerate, ConfigFileHoldsTheTargetsCubesInTheWorkspace) {
   // The default workspace is 50x50 r_C with r_C = 0.5 mm.
   const auto d = run_mmc({"generate", "config", "--target", (kExamples / "plus.json").string(), "--seed", "5"});
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  const Configuration dc = configuration_from_json(JsonReader(nlohmann::json::parse(d.out), "stdout"));
+  const Configuration dc = configuration_from_json(JsonReader(stated_document(d.out, "configuration/1"), "stdout"));
   EXPECT_DOUBLE_EQ(dc.workspace.width, 0.025);
   EXPECT_DOUBLE_EQ(dc.cube_radius, 0.0005);
 }
@@ -117,7 +125,7 @@ TEST(MmcGenerate, ConfigFileHoldsTheTargetsCubesInTheWorkspace) {
 TEST(MmcGenerate, NamedShapes) {
   const auto r = run_mmc({"generate", "shape", "10x1", "--colouring", "columns"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Target t = target_from_json(JsonReader(nlohmann::json::parse(r.out), "stdout"));
+  const Target t = target_from_json(JsonReader(stated_document(r.out, "target/1"), "stdout"));
   EXPECT_EQ(t.shape.bounding_box().height(), 10);
   EXPECT_EQ(t.shape.count(CubeType::kRed), 10u);
   EXPECT_EQ(t.name, "10x1 columns");

@@ -5,6 +5,8 @@ add_library(mmc_cli cli/arg_parser.cpp cli/progress_line.cpp)
 target_include_directories(mmc_cli PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_cli PUBLIC mmc_core)
 
+add_subdirectory(check)
+
 add_library(mmc_command_table mmc/command_table.cpp)
 target_include_directories(mmc_command_table PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_command_table PUBLIC mmc_cli)
@@ -22,6 +24,7 @@ target_link_libraries(mmc-camera PRIVATE mmc_command_table mmc_sim_node mmc_visi
 add_executable(mmc
   mmc/main.cpp
   mmc/calibrate_sim_command.cpp
+  mmc/check_command.cpp
   mmc/coil_calibrate_command.cpp
   mmc/coil_driver_command.cpp
   mmc/coil_emulator_command.cpp
@@ -42,10 +45,11 @@ add_executable(mmc
   mmc/report_command.cpp
   mmc/simulate_command.cpp
   mmc/tcsa_command.cpp
+  mmc/view_command.cpp
 )
 target_link_options(mmc PRIVATE LINKER:--as-needed)
 target_link_libraries(mmc PRIVATE mmc_command_table mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_sim_render mmc_planner mmc_report
-                      mmc_coil_node mmc_lcm_log mmc_hil mmc_calibration)
+                      mmc_coil_node mmc_lcm_log mmc_hil mmc_calibration mmc_check mmc_lab mmc_live_view)
 add_dependencies(mmc mmc-camera)
 if(MMC_BUILD_BENCHMARKS)
   # Start-up time of mmc --help and mmc describe, against mmc-camera (OpenCV's codecs loaded).

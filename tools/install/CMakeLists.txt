@@ -32,6 +32,7 @@ if(MMC_LCM_TYPES_JAR)
   install(FILES ${MMC_LCM_TYPES_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/java)
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/examples/ DESTINATION ${data_dir}/examples)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/schemas/mmc.schema.json DESTINATION ${data_dir}/schemas)
 
 set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/mmc)
 install(EXPORT mmcTargets NAMESPACE mmc:: DESTINATION ${package_dir})

@@ -46,6 +46,11 @@ add_library(mmc_lcm_log lcm_log/event_log.cpp lcm_log/log_export.cpp lcm_log/log
 target_include_directories(mmc_lcm_log PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lcm_log PUBLIC mmc_lcm_bridge)
 
+# The live view of a running lab: a snapshot of the bus served over HTTP (mmc view).
+add_library(mmc_live_view live_view/live_page.cpp live_view/live_server.cpp live_view/live_snapshot.cpp)
+target_include_directories(mmc_live_view PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_live_view PUBLIC mmc_lcm_bridge mmc_lcm_types PRIVATE PkgConfig::HTTPLIB Threads::Threads)
+
 # The lab control daemon: supervision of the nodes, planning and executing goals.
 add_library(mmc_daemon daemon/daemon.cpp daemon/goal.cpp daemon/join_guard.cpp daemon/node_supervisor.cpp daemon/plan_executor.cpp
             daemon/plan_message.cpp daemon/run_key.cpp daemon/tracked_state.cpp)

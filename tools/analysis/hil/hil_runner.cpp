@@ -8,6 +8,7 @@
 
 #include "core/version.hpp"
 #include "core/error.hpp"
+#include "core/file_format.hpp"
 #include "core/json_lines.hpp"
 #include "planner/fork_join.hpp"
 #include "tools/lab/lcm_log/log_summary.hpp"
@@ -32,7 +33,7 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
   std::filesystem::remove_all(dir);
   const std::filesystem::path lab = write_instance_lab(instance, dir);
   const std::filesystem::path goal = dir / "target.json";
-  write_json_file(goal, to_json(instance.target));
+  write_json_document(goal, formats::kTarget, to_json(instance.target));
   const std::filesystem::path run = dir / "run";
   HilRecord r;
   r.instance = instance;
@@ -53,7 +54,7 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   std::string believed_failure;
   if (std::filesystem::exists(run / "result.json")) {
-    const nlohmann::json result = read_json_file(run / "result.json");
+    const nlohmann::json result = read_json_document(run / "result.json", {formats::kResult});
     r.believed_assembled = result.value("assembled", false);
     r.plans = result.value("plans", 0);
     r.replans = result.value("replans", 0);

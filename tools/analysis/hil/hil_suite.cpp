@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/file_format.hpp"
 #include "core/json_reader.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/portable_random.hpp"
@@ -68,20 +69,20 @@ std::vector<HilInstance> hil_instances(const std::vector<std::filesystem::path>&
 
 std::filesystem::path write_instance_lab(const HilInstance& instance, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  nlohmann::json lab = read_json_file(instance.lab);
+  nlohmann::json lab = read_json_document(instance.lab, {formats::kLab});
   const std::filesystem::path vision_file = absolute_beside(instance.lab, lab.at("vision").get<std::string>());
-  nlohmann::json vision = read_json_file(vision_file);
-  const nlohmann::json profile_tags = read_json_file(absolute_beside(vision_file, vision.at("tag_table").get<std::string>()));
+  nlohmann::json vision = read_json_document(vision_file, {formats::kVision});
+  const nlohmann::json profile_tags = read_json_document(absolute_beside(vision_file, vision.at("tag_table").get<std::string>()), {formats::kTagTable});
   // The target's cubes, in its cell order, as tags 0..n−1 of the profile's family.
   nlohmann::json tags = {{"family", profile_tags.at("family")}, {"cubes", nlohmann::json::array()}};
   const std::vector<Cell>& cells = instance.target.shape.cells();
   for (std::size_t k = 0; k < cells.size(); ++k) {
     tags["cubes"].push_back({{"tag", k}, {"type", std::string(to_string(cells[k].type))}});
   }
-  write_json_file(dir / "tags.json", tags);
+  write_json_document(dir / "tags.json", formats::kTagTable, tags);
   vision["tag_table"] = (std::filesystem::absolute(dir) / "tags.json").string();
   vision["calibration"] = absolute_beside(vision_file, vision.at("calibration").get<std::string>()).string();
-  write_json_file(dir / "vision.json", vision);
+  write_json_document(dir / "vision.json", formats::kVision, vision);
   lab["vision"] = (std::filesystem::absolute(dir) / "vision.json").string();
   if (lab.contains("coils")) lab["coils"] = absolute_beside(instance.lab, lab["coils"].get<std::string>()).string();
   if (lab.contains("sim_params") && lab["sim_params"].is_string()) {
@@ -91,9 +92,9 @@ std::filesystem::path write_instance_lab(const HilInstance& instance, const std:
   if (table.contains("physics") && table["physics"].is_string()) {
     table["physics"] = absolute_beside(instance.lab, table["physics"].get<std::string>()).string();
   }
-  write_json_file(dir / "start.json", to_json(plannable_start(instance, vision)));
+  write_json_document(dir / "start.json", formats::kConfiguration, to_json(plannable_start(instance, vision)));
   table["initial"] = {{"configuration", (std::filesystem::absolute(dir) / "start.json").string()}};
-  write_json_file(dir / "lab.json", lab);
+  write_json_document(dir / "lab.json", formats::kLab, lab);
   return dir / "lab.json";
 }
 

@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.hpp"
+#include "core/file_format.hpp"
 #include "core/json_reader.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/app/mmc/commands.hpp"
@@ -77,7 +78,7 @@ int run_calibrate_camera(const Args& args) {
               << " px; nothing written (check the reference positions and the lens model)\n";
     return cli::kExitFailure;
   }
-  write_json_file(p.get("--out"), vision::calibration_to_json(fit, frame.cols, frame.rows, setup.references));
+  write_json_document(p.get("--out"), formats::kCameraCalibration, vision::calibration_to_json(fit, frame.cols, frame.rows, setup.references));
   std::cout << "wrote " << p.get("--out") << "\n";
   return cli::kExitOk;
 }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "tools/analysis/calibration/calibration_routine.hpp"
 #include "tools/analysis/calibration/log_fit_problem.hpp"
@@ -51,7 +52,7 @@ int run_calibrate_sim(const Args& args) {
   // lab file refuses a physics file that sets it.
   nlohmann::json fitted = sim::to_json(fit.params);
   fitted.erase("max_angular_speed");
-  write_json_file(p.get("--out"), fitted);
+  write_json_document(p.get("--out"), formats::kSimParams, fitted);
 
   std::printf("%zu cubes, %zu field commands, %zu tracked states over %.1f s of lab time; %d simulations\n",
               problem.start.cubes.size(), problem.commands.size(), problem.observations.size(),
@@ -84,7 +85,7 @@ int run_calibration_routine(const Args& args) {
   if (seed < 0) throw cli::UsageError("--seed must not be negative");
   if (rounds < 1 || rounds > 100) throw cli::UsageError("--rounds must be between 1 and 100");
   const std::vector<Motion> motions = calibration::calibration_routine(static_cast<std::uint64_t>(seed), static_cast<int>(rounds));
-  write_json_file(p.get("--out"), to_json(motions));
+  write_json_document(p.get("--out"), formats::kMotions, to_json(motions));
   std::printf("%zu motions written to %s\n", motions.size(), p.get("--out").c_str());
   return cli::kExitOk;
 }

@@ -8,6 +8,7 @@
 #include "coil_driver/calibration_file.hpp"
 #include "coil_driver/calibration_fit.hpp"
 #include "core/error.hpp"
+#include "core/file_format.hpp"
 #include "core/json_reader.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/app/mmc/commands.hpp"
@@ -54,7 +55,7 @@ int run_calibrate_coils(const Args& args) {
     }
   }();
   const nlohmann::json out = coil::calibration_json(fit);
-  if (p.has("--out")) write_json_file(p.get("--out"), out);
+  if (p.has("--out")) write_json_document(p.get("--out"), formats::kCoilCalibration, out);
   if (p.flag("--json")) {
     std::cout << out.dump(2) << "\n";
   } else {

@@ -10,6 +10,8 @@ namespace mmc::tools {
 using Args = std::vector<std::string>;
 
 int run_describe(const Args& args);
+int run_check(const Args& args);
+int run_view(const Args& args);
 int run_simulate(const Args& args);
 int run_connect(const Args& args);
 int run_plan(const Args& args);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "planner/local_bound.hpp"
 #include "planner/local_planner.hpp"
@@ -73,7 +74,7 @@ int run_connect(const Args& args) {
 
   const MediaRequest media = media_request(p);
   const planner::LocalPlan plan = planner::plan_local(start, {cube_a, face_a, cube_b, face_b}, options, params);
-  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start));
+  if (p.has("--out")) write_json_document(p.get("--out"), formats::kLocalPlan, planner::to_json(plan, start));
   const std::string title = "join " + p.get("--a") + " to " + p.get("--b");
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
   if (media.video) {

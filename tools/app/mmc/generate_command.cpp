@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/shape_library.hpp"
@@ -26,11 +27,11 @@ void add_out_option(cli::ArgParser& p) {
   p.add_option("--out", "FILE.json", "where to write (default: standard output)");
 }
 
-int emit(const cli::ArgParser& p, const nlohmann::json& value) {
+int emit(const cli::ArgParser& p, FileFormat format, const nlohmann::json& value) {
   if (p.has("--out")) {
-    write_json_file(p.get("--out"), value);
+    write_json_document(p.get("--out"), format, value);
   } else {
-    std::cout << value.dump(2) << "\n";
+    std::cout << with_format(value, format).dump(2) << "\n";
   }
   return cli::kExitOk;
 }
@@ -59,7 +60,7 @@ int generate_target(const Args& args) {
   const Target target{planner::random_target(cubes, red, seed),
                       "random n=" + std::to_string(cubes) + " red=" + std::to_string(red) +
                           " seed=" + std::to_string(seed)};
-  return emit(p, to_json(target));
+  return emit(p, formats::kTarget, to_json(target));
 }
 
 int generate_config(const Args& args) {
@@ -82,7 +83,7 @@ int generate_config(const Args& args) {
   options.cube_radius = p.get_double("--cube-radius");
   options.workspace = {width * options.cube_radius, height * options.cube_radius};
   options.allow_contacts = !p.flag("--no-contacts");
-  return emit(p, to_json(planner::random_configuration(target.shape, options, seed_of(p))));
+  return emit(p, formats::kConfiguration, to_json(planner::random_configuration(target.shape, options, seed_of(p))));
 }
 
 int generate_shape(const Args& args) {
@@ -98,7 +99,7 @@ int generate_shape(const Args& args) {
   if (!colouring) {
     throw cli::UsageError("--colouring must be checkerboard or columns, got \"" + colouring_name + "\"");
   }
-  return emit(p, to_json(planner::named_shape(p.positional("NAME"), *colouring)));
+  return emit(p, formats::kTarget, to_json(planner::named_shape(p.positional("NAME"), *colouring)));
 }
 
 }  // namespace

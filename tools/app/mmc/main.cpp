@@ -9,6 +9,7 @@ using namespace mmc::tools;
 
 constexpr Command kCommands[] = {
     {"describe", "size, colours, validity, pivot axis and walk of a target polyomino", run_describe},
+    {"check", "validate mmc JSON files against the project's schema and readers", run_check},
     {"simulate", "run field motions on a configuration in the simulator", run_simulate},
     {"connect", "plan the join of two faces of two structures (local planner)", run_connect},
     {"plan", "plan the assembly of a target polyomino (global planner)", run_plan},
@@ -26,6 +27,7 @@ constexpr Command kCommands[] = {
     {"goal", "ask the lab's running mmcd to assemble a target (signed with the lab's key)", run_goal},
     {"record", "record LCM messages into an LCM event log", run_record},
     {"replay", "publish an LCM event log again", run_replay},
+    {"view", "serve a live view of a running lab to a browser", run_view},
     {"log-summary", "channels, plans and tracked states of an LCM event log", run_log_summary},
     {"log-export", "an LCM event log as CSV or JSON Lines tables, one per channel", run_log_export},
     {"log-plot", "the timeline of a recorded run as SVG: field, coils, cubes, plans", run_log_plot},

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "planner/global_planner.hpp"
 #include "planner/instance_generators.hpp"
@@ -98,7 +99,7 @@ int run_plan(const Args& args) {
     }
   }
   progress.reset();
-  if (p.has("--out")) write_json_file(p.get("--out"), planner::to_json(plan, start, options.strategy, replays));
+  if (p.has("--out")) write_json_document(p.get("--out"), formats::kPlan, planner::to_json(plan, start, options.strategy, replays));
   const std::string title = target.name.empty() ? p.get("--target") : target.name;
   if (media.png) write_picture(*media.png, plan.final_state, title, plan.cost);
   if (media.video) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "planner/plan_json.hpp"
 #include "planner/plan_replay.hpp"
@@ -91,7 +92,7 @@ int run_simulate(const Args& args) {
   const std::vector<Structure> structures = find_structures(final_state, params.connection);
   std::vector<Motion> motions;
   for (const planner::PlanSegment& s : segments) motions.insert(motions.end(), s.motions.begin(), s.motions.end());
-  if (p.has("--out")) write_json_file(p.get("--out"), to_json(final_state));
+  if (p.has("--out")) write_json_document(p.get("--out"), formats::kConfiguration, to_json(final_state));
   if (media.png) write_picture(*media.png, final_state, p.get("--motions"), total_cost(motions));
   if (media.video) {
     RunRecorder recorder(*media.video, media.speedup, start, params, p.get("--motions"));

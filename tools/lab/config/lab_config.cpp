@@ -8,6 +8,7 @@
 
 #include "core/json_io.hpp"
 #include "core/error.hpp"
+#include "core/file_format.hpp"
 #include "core/image_size.hpp"
 #include "planner/instance_generators.hpp"
 #include "planner/portable_random.hpp"
@@ -250,7 +251,7 @@ sim::SimParams sim_params_from(const JsonReader& in, const std::filesystem::path
     return sim::sim_params_from_json(in);
   }
   const std::filesystem::path path = relative_to(file, in);
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kSimParams});
   return sim_params_from(JsonReader(doc, path.string()), file);
 }
 
@@ -263,7 +264,7 @@ std::vector<CubeType> LabConfig::cube_types() const {
 }
 
 LabConfig read_lab_config(const std::filesystem::path& path) {
-  const nlohmann::json doc = read_json_file(path);
+  const nlohmann::json doc = read_json_document(path, {formats::kLab});
   const JsonReader in(doc, path.string());
   in.expect_keys({"lcm_url", "vision", "table"},
                  {"coils", "auth_key", "time_scale", "sim_params", "planner", "executor", "supervision"});

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coil_driver/faults.hpp"
+#include "core/file_format.hpp"
 #include "core/json_reader.hpp"
 #include "core/version.hpp"
 #include "sim/sim_params.hpp"
@@ -132,9 +133,9 @@ void write_provenance(const lab::LabConfig& lab, const std::filesystem::path& di
   copy("lab.json", lab.file);
   copy("vision.json", lab.vision_file);
   if (lab.coils_file) copy("coils.json", *lab.coils_file);
-  write_json_file(config / "sim_params.json", sim::to_json(lab.sim_params));
-  if (lab.sim) write_json_file(config / "table_physics.json", sim::to_json(lab.sim->physics.value_or(lab.sim_params)));
-  write_json_file(dir / "provenance.json", {{"mmc_version", mmc_version()}, {"config", sources}});
+  write_json_document(config / "sim_params.json", formats::kSimParams, sim::to_json(lab.sim_params));
+  if (lab.sim) write_json_document(config / "table_physics.json", formats::kSimParams, sim::to_json(lab.sim->physics.value_or(lab.sim_params)));
+  write_json_document(dir / "provenance.json", formats::kProvenance, {{"mmc_version", mmc_version()}, {"config", sources}});
 }
 
 nlohmann::json result_json(const GoalResult& r, const Ending& ending, double wall_s) {
@@ -263,7 +264,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   const double wall_s = lab::LabClock::wall_seconds() - started;
   const GoalResult& result = executor.result();
   print_summary(out, result, ending, wall_s, lab.time_scale, options.record_dir, lab.sim.has_value());
-  if (options.record_dir) write_json_file(*options.record_dir / "result.json", result_json(result, ending, wall_s));
+  if (options.record_dir) write_json_document(*options.record_dir / "result.json", formats::kResult, result_json(result, ending, wall_s));
 
   if (!ending.node_failure.empty() || ending.timed_out || !clean) return 1;
   const bool done = result.assembled || result.played;

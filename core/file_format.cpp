@@ -1,0 +1,67 @@
+#include "core/file_format.hpp"
+
+#include <charconv>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/json_reader.hpp"
+
+namespace mmc {
+
+const std::vector<FileFormat>& all_file_formats() {
+  static const std::vector<FileFormat> all = {
+      formats::kTarget,      formats::kConfiguration,     formats::kMotions,     formats::kPlan,
+      formats::kLocalPlan,   formats::kSimParams,         formats::kLocalOptions, formats::kLab,
+      formats::kVision,      formats::kTagTable,          formats::kCameraSetup, formats::kCameraCalibration,
+      formats::kCoils,       formats::kCoilCalibration,   formats::kTraces,      formats::kResult,
+      formats::kProvenance};
+  return all;
+}
+
+std::string format_tag(FileFormat format) { return std::string(format.kind) + "/" + std::to_string(format.version); }
+
+std::optional<std::pair<std::string, int>> stated_format(const nlohmann::json& doc, const std::string& source) {
+  if (!doc.is_object() || !doc.contains("format")) return std::nullopt;
+  const JsonReader in(doc, source);
+  const std::string text = in.at("format").string();
+  const std::size_t slash = text.rfind('/');
+  int version = 0;
+  const char* end = text.data() + text.size();
+  const bool parsed = slash != std::string::npos && slash > 0 &&
+                      std::from_chars(text.data() + slash + 1, end, version).ptr == end && version >= 1;
+  if (!parsed) in.at("format").fail("\"" + text + "\" is not KIND/VERSION, e.g. \"configuration/1\"");
+  return std::pair{text.substr(0, slash), version};
+}
+
+nlohmann::json read_json_document(const std::filesystem::path& path, std::initializer_list<FileFormat> accepted) {
+  nlohmann::json doc = read_json_file(path);
+  const auto stated = stated_format(doc, path.string());
+  if (!stated) return doc;
+  const auto& [kind, version] = *stated;
+  std::string expected;
+  for (const FileFormat& f : accepted) {
+    if (f.kind != kind) {
+      expected += (expected.empty() ? "" : " or ") + std::string(f.kind);
+      continue;
+    }
+    if (version > f.version) {
+      throw UserError(path.string() + ": /format: \"" + kind + "/" + std::to_string(version) +
+                      "\" is newer than this mmc reads (" + format_tag(f) + "); use the mmc that wrote it, or a newer one");
+    }
+    doc.erase("format");
+    return doc;
+  }
+  throw UserError(path.string() + ": /format: this is a " + kind + " file, expected " + expected);
+}
+
+nlohmann::json with_format(nlohmann::json value, FileFormat format) {
+  value["format"] = format_tag(format);
+  return value;
+}
+
+void write_json_document(const std::filesystem::path& path, FileFormat format, const nlohmann::json& value) {
+  write_json_file(path, with_format(value, format));
+}
+
+}  // namespace mmc

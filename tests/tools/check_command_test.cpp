@@ -1,0 +1,101 @@
+// `mmc check`: the shipped examples are valid; a broken file, a newer one and a file of another
+// kind are named with what is wrong, exit 2.
+
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/json_reader.hpp"
+#include "tests/support/mmc_command.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace mmc {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const std::filesystem::path kExamples = std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples";
+constexpr auto mmc = testing::run_mmc;
+
+TEST(MmcCheck, EveryShippedExampleStatesItsKindAndIsValid) {
+  int seen = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kExamples)) {
+    if (entry.path().extension() != ".json") continue;
+    const auto r = mmc({"check", entry.path().string()});
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_THAT(r.out, HasSubstr(": ok (")) << entry.path();
+    EXPECT_TRUE(read_json_file(entry.path()).contains("format")) << entry.path();
+    ++seen;
+  }
+  EXPECT_GE(seen, 25);
+}
+
+TEST(MmcCheck, SchemaErrorsNameThePlaceAndEveryFileIsReported) {
+  testing::TempDir dir;
+  nlohmann::json config = read_json_file(kExamples / "configurations/two_cubes.json");
+  config["cubes"][1]["type"] = "green";
+  config.erase("workspace");
+  write_json_file(dir.path() / "bad.json", config);
+  const auto good = (kExamples / "targets/l_tetromino.json").string();
+  const auto r = mmc({"check", (dir.path() / "bad.json").string(), good});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("bad.json: /cubes/1/type: "));
+  EXPECT_THAT(r.out, HasSubstr("bad.json: /: Missing required property 'workspace'"));
+  EXPECT_THAT(r.out, Not(HasSubstr("Failed to validate item")));
+  EXPECT_THAT(r.out, HasSubstr("l_tetromino.json: ok (target, schema and reader)"));
+}
+
+TEST(MmcCheck, TheReaderCatchesWhatTheSchemaCannot) {
+  testing::TempDir dir;
+  nlohmann::json config = read_json_file(kExamples / "configurations/two_cubes.json");
+  config["cubes"][1]["x"] = config["cubes"][0]["x"];
+  config["cubes"][1]["y"] = config["cubes"][0]["y"];
+  write_json_file(dir.path() / "overlap.json", config);
+  const auto r = mmc({"check", (dir.path() / "overlap.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("overlap.json: /cubes/1: cube overlaps cube 0"));
+}
+
+TEST(MmcCheck, NewerFilesOtherKindsAndUnknownKindsAreRefusedClearly) {
+  testing::TempDir dir;
+  nlohmann::json config = read_json_file(kExamples / "configurations/two_cubes.json");
+  config["format"] = "configuration/9";
+  write_json_file(dir.path() / "newer.json", config);
+  auto r = mmc({"check", (dir.path() / "newer.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("\"configuration/9\" is newer than this mmc reads (configuration/1)"));
+  r = mmc({"check", "--kind", "target", (kExamples / "configurations/two_cubes.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("this is a configuration file, not a target"));
+  r = mmc({"check", "--kind", "teapot", (kExamples / "configurations/two_cubes.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--kind \"teapot\" is none of target, configuration"));
+  config.erase("format");
+  config["format"] = "teapot/1";
+  write_json_file(dir.path() / "teapot.json", config);
+  r = mmc({"check", (dir.path() / "teapot.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("unknown kind \"teapot\""));
+}
+
+TEST(MmcCheck, AFileWithoutAFormatIsCheckedAsTheOnlyKindItFits) {
+  testing::TempDir dir;
+  nlohmann::json target = read_json_file(kExamples / "targets/l_tetromino.json");
+  target.erase("format");
+  write_json_file(dir.path() / "t.json", target);
+  auto r = mmc({"check", (dir.path() / "t.json").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("ok (target, schema and reader)"));
+  write_json_file(dir.path() / "empty.json", nlohmann::json::object());  // sim-params and local-options both
+  r = mmc({"check", (dir.path() / "empty.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("fits several schemas; name its kind with --kind"));
+  r = mmc({"check", "--kind", "sim-params", (dir.path() / "empty.json").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+}  // namespace
+}  // namespace mmc

@@ -1,0 +1,15 @@
+# Writes OUT, a C++ file defining mmc::check::schema_text() as the text of IN (the project's
+# JSON Schema), so that mmc check needs no file beside the program.
+file(READ "${IN}" text)
+string(FIND "${text}" ")mmc_schema\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${IN} contains the raw-string delimiter )mmc_schema\"")
+endif()
+set(content "// Generated from docs/schemas/mmc.schema.json by embed_schema.cmake; do not edit.\n#include \"tools/app/check/schema_text.hpp\"\n\nnamespace mmc::check {\n\nstd::string_view schema_text() {\n  return R\"mmc_schema(${text})mmc_schema\";\n}\n\n}  // namespace mmc::check\n")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+  if(old STREQUAL content)
+    return()
+  endif()
+endif()
+file(WRITE "${OUT}" "${content}")
