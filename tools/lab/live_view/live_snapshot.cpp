@@ -50,7 +50,8 @@ void LiveSnapshot::on_truth(const sim_truth_t& t) {
 }
 
 void LiveSnapshot::on_plan(const plan_t& p) {
-  changed("plan", {{"seq", p.seq}, {"goal_seq", p.goal_seq}, {"success", p.success}, {"failure", p.failure},
+  // goal_seq −1: the goal mmcd was started with (--goal).
+  changed("plan", {{"seq", p.seq}, {"goal_seq", p.goal_seq}, {"success", static_cast<bool>(p.success)}, {"failure", p.failure},
                    {"cost", number(p.cost)}, {"motions", p.num_motions}, {"planning_time_s", number(p.planning_time_s)}});
 }
 
@@ -60,7 +61,7 @@ void LiveSnapshot::on_field(const field_cmd_t& f) {
 }
 
 void LiveSnapshot::on_coils(const coil_status_t& c) {
-  changed("coils", {{"backend", c.backend}, {"link_ok", c.link_ok}, {"current", triple(c.current)},
+  changed("coils", {{"backend", c.backend}, {"link_ok", static_cast<bool>(c.link_ok)}, {"current", triple(c.current)},
                     {"setpoint", triple(c.setpoint)}, {"temperature", triple(c.temperature)}, {"faults", c.faults},
                     {"message", c.message}});
 }
