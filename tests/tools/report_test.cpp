@@ -190,6 +190,39 @@ TEST(ReportCharts, BarsScaleWithTheirValues) {
   EXPECT_NEAR(static_cast<double>(half), full / 2.0, 3.0);
 }
 
+TEST(ReportCharts, CountsTheXTitleAndIntervalsAreDrawn) {
+  const sim::Rgb red{200, 30, 30};
+  ChartSpec spec;
+  spec.title = "bars";
+  spec.y_label = "success (%)";
+  spec.categories = {"a"};
+  spec.series = {{"one", red, {{50.0}}}};
+  spec.y_min = 0.0;
+  spec.y_max = 100.0;
+  const cv::Mat plain = draw_bar_chart(spec);
+  // Dark pixels in rows [from, to) of a picture.
+  const auto ink = [](const cv::Mat& image, int from, int to) {
+    int n = 0;
+    for (int row = from; row < to; ++row) {
+      for (int col = 0; col < image.cols; ++col) n += sim::pixel_rgb(image, col, row).g < 128;
+    }
+    return n;
+  };
+  spec.x_label = "cubes in the target (n)";
+  spec.series[0].counts = {20};
+  spec.series[0].intervals = {std::pair{30.0, 70.0}};
+  const cv::Mat full = draw_bar_chart(spec);
+  ASSERT_EQ(full.size(), plain.size());
+  const int bottom = full.rows - 96;  // the plot's lower edge
+  EXPECT_GT(ink(full, bottom + 4, bottom + 20), ink(plain, bottom + 4, bottom + 20));  // the count row
+  EXPECT_GT(ink(full, bottom + 70, full.rows), ink(plain, bottom + 70, full.rows));    // the x title
+  EXPECT_EQ(ink(plain, bottom + 70, full.rows), 0);
+  // The error bar reaches above the bar's top (50 %) to 70 % of the plot's height.
+  const int plot_height = full.rows - 96 - 74;
+  const int above_bar = bottom - static_cast<int>(0.6 * plot_height);
+  EXPECT_GT(ink(full, above_bar - 3, above_bar + 3), ink(plain, above_bar - 3, above_bar + 3));
+}
+
 TEST(ReportCharts, ManyCategoriesWidenTheChart) {
   ChartSpec spec;
   spec.title = "shapes";

@@ -18,11 +18,15 @@ using sim::TextAlign;
 constexpr double kTitleText = 15.0;
 constexpr double kText = 11.0;
 // Margins around the plot area, px: room for the title and legend above, the tick labels and
-// the turned y label on the left, two lines of category labels below.
+// the turned y label on the left; below, the counts, two lines of category labels and the x
+// axis title, at these depths under the axis.
 constexpr int kLeft = 86;
 constexpr int kRight = 24;
 constexpr int kTop = 74;
-constexpr int kBottom = 64;
+constexpr int kBottom = 96;
+constexpr double kCountsDepth = 15.0;
+constexpr double kCategoryDepth = 36.0;
+constexpr double kXLabelDepth = 84.0;
 // Each series takes a slot of this width within a category; boxes and bars are narrower.
 constexpr double kSlot = 26.0;
 constexpr double kGlyph = 18.0;
@@ -181,6 +185,20 @@ void draw_legend(cv::Mat& image, const ChartSpec& spec) {
   }
 }
 
+// Each box's or bar's sample count in its series' colour, in a row under the axis headed "n".
+void draw_counts(cv::Mat& image, const ChartSpec& spec, const Frame& f) {
+  bool any = false;
+  for (std::size_t s = 0; s < spec.series.size(); ++s) {
+    const ChartSeries& series = spec.series[s];
+    for (std::size_t c = 0; c < spec.categories.size() && c < series.counts.size(); ++c) {
+      sim::draw_text(image, std::to_string(series.counts[c]), {f.x(c, s, spec.series.size()), f.plot_bottom + kCountsDepth},
+                     0.8 * kText, series.colour, TextAlign::kCentre);
+      any = true;
+    }
+  }
+  if (any) sim::draw_text(image, "n", {f.plot_left - 9.0, f.plot_bottom + kCountsDepth}, 0.8 * kText, kInk, TextAlign::kRight);
+}
+
 // Canvas, title, legend, grid, ticks, separators, reference line and category labels; the
 // caller draws the data, then the axes go on top.
 cv::Mat draw_chart(const ChartSpec& spec, const std::function<void(cv::Mat&, const Frame&)>& draw_data) {
@@ -213,13 +231,18 @@ cv::Mat draw_chart(const ChartSpec& spec, const std::function<void(cv::Mat&, con
   draw_data(image, f);
   sim::draw_line(image, {f.plot_left, f.plot_top}, {f.plot_left, f.plot_bottom}, kInk, 1.5);
   sim::draw_line(image, {f.plot_left, f.plot_bottom}, {f.plot_right, f.plot_bottom}, kInk, 1.5);
+  draw_counts(image, spec, f);
   for (std::size_t c = 0; c < spec.categories.size(); ++c) {
     const double centre = f.plot_left + (static_cast<double>(c) + 0.5) * f.category_width;
     const std::vector<std::string> lines = label_lines(spec.categories[c], f.category_width - 6.0);
     for (std::size_t k = 0; k < lines.size(); ++k) {
-      sim::draw_text(image, lines[k], {centre, f.plot_bottom + 20.0 + 16.0 * static_cast<double>(k)}, kText, kInk,
-                     TextAlign::kCentre);
+      sim::draw_text(image, lines[k], {centre, f.plot_bottom + kCategoryDepth + 16.0 * static_cast<double>(k)}, kText,
+                     kInk, TextAlign::kCentre);
     }
+  }
+  if (!spec.x_label.empty()) {
+    sim::draw_text(image, spec.x_label, {(f.plot_left + f.plot_right) / 2.0, f.plot_bottom + kXLabelDepth}, kText, kInk,
+                   TextAlign::kCentre);
   }
   draw_vertical_text(image, spec.y_label, {18, static_cast<int>((f.plot_top + f.plot_bottom) / 2.0)});
   return image;
@@ -276,6 +299,13 @@ cv::Mat draw_bar_chart(const ChartSpec& spec) {
         // A zero still shows, as a thin bar, so that it reads apart from "no data".
         const double top = std::min(f.y(spec.series[s].values[c].front()), f.plot_bottom - 2.0);
         fill_rect(image, x - kGlyph / 2.0, top, x + kGlyph / 2.0, f.plot_bottom, spec.series[s].colour);
+        if (c < spec.series[s].intervals.size() && spec.series[s].intervals[c]) {
+          const auto [low, high] = *spec.series[s].intervals[c];
+          const double cap = kGlyph / 4.0;
+          sim::draw_line(image, {x, f.y(low)}, {x, f.y(high)}, kInk, 1.5);
+          sim::draw_line(image, {x - cap, f.y(low)}, {x + cap, f.y(low)}, kInk, 1.5);
+          sim::draw_line(image, {x - cap, f.y(high)}, {x + cap, f.y(high)}, kInk, 1.5);
+        }
       }
     }
   });

@@ -3,13 +3,15 @@
 // bars (success rate) over the parameter points of a suite, one box or bar per strategy.
 //
 // Layout: title on top, the legend below it, the y axis on the left with its label turned up,
-// a light grid at the ticks, the categories along the x axis (labels broken at '-' when they
-// are too wide for their slot), faint lines between categories. Charts are kChartHeight px
+// a light grid at the ticks, under the x axis a row "n" with each box's or bar's sample count,
+// then the categories (labels broken at '-' when they are too wide for their slot) and the x
+// axis title; faint lines between categories. Charts are kChartHeight px
 // high and at least kChartMinWidth px wide, wider when the categories need the room
 // (chart_size says how wide, before drawing).
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -26,6 +28,10 @@ struct ChartSeries {
   sim::Rgb colour;
   /// Per category: the samples of a box, or the one value of a bar; empty where there is none.
   std::vector<std::vector<double>> values;
+  /// Per category, the number of samples behind it, shown under the axis (none when empty).
+  std::vector<std::size_t> counts = {};
+  /// Per category, an interval drawn as an error bar over a bar (a rate's confidence interval).
+  std::vector<std::optional<std::pair<double, double>>> intervals = {};
 };
 
 /// A dashed horizontal line across the plot, such as the time limit.
@@ -37,6 +43,7 @@ struct ReferenceLine {
 struct ChartSpec {
   std::string title;
   std::string y_label;
+  std::string x_label;                  // what the categories are, with its unit
   std::vector<std::string> categories;  // left to right
   std::vector<ChartSeries> series;      // side by side within each category, in legend order
   /// A logarithmic y axis (decades), for quantities that span orders of magnitude; values at or
@@ -54,7 +61,8 @@ cv::Size chart_size(const ChartSpec& spec);
 /// samples beyond as small rings. Quartiles as tools/analysis/report/experiment_statistics.hpp's quantile.
 cv::Mat draw_box_plot(const ChartSpec& spec);
 
-/// One bar per series and category, from the bottom of the axis up to the value.
+/// One bar per series and category, from the bottom of the axis up to the value, with its
+/// interval as an error bar when the series has one.
 cv::Mat draw_bar_chart(const ChartSpec& spec);
 
 }  // namespace mmc::tools

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -80,18 +81,40 @@ std::vector<SuiteView> suite_views(const std::vector<GroupStatistics>& groups) {
 }
 
 using GroupValues = std::function<std::vector<double>(const GroupStatistics&)>;
+using GroupCount = std::function<std::size_t(const GroupStatistics&)>;
+using GroupInterval = std::function<std::optional<std::pair<double, double>>(const GroupStatistics&)>;
 
-ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, const GroupValues& values) {
+// What a suite's points are: the x axis title of its charts.
+std::string points_title(planner::Suite suite) {
+  switch (suite) {
+    case planner::Suite::kSize: return "cubes in the target (n)";
+    case planner::Suite::kShapes: return "target shape and colouring";
+    case planner::Suite::kWorkspace: return "workspace, width x height (r_C)";
+    case planner::Suite::kRatio: return "red cubes of the target (n_red)";
+    case planner::Suite::kReliability: return "cubes in the target (n)";
+  }
+  return "";
+}
+
+// One series per strategy; `count` gives the n shown under each box or bar, `interval` an
+// error bar over it.
+ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, const GroupValues& values,
+                const GroupCount& count, const GroupInterval& interval = {}) {
   ChartSpec spec;
   spec.title = std::move(title);
   spec.y_label = std::move(y_label);
+  spec.x_label = points_title(view.suite);
   spec.categories = view.points;
   for (const Strategy strategy : view.strategies) {
     ChartSeries series{name_of(strategy), strategy_colour(strategy), std::vector<std::vector<double>>(view.points.size())};
+    series.counts.assign(view.points.size(), 0);
+    series.intervals.assign(view.points.size(), std::nullopt);
     for (const GroupStatistics* g : view.groups) {
       if (g->strategy != strategy) continue;
-      const auto at = std::find(view.points.begin(), view.points.end(), g->point.label) - view.points.begin();
-      series.values[static_cast<std::size_t>(at)] = values(*g);
+      const auto at = static_cast<std::size_t>(std::find(view.points.begin(), view.points.end(), g->point.label) - view.points.begin());
+      series.values[at] = values(*g);
+      series.counts[at] = count(*g);
+      if (interval) series.intervals[at] = interval(*g);
     }
     spec.series.push_back(std::move(series));
   }
@@ -100,14 +123,21 @@ ChartSpec chart(const SuiteView& view, std::string title, std::string y_label, c
 
 // Writes the suite's three charts into `dir`; returns their markdown.
 std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
-  ChartSpec success = chart(view, view.name + ": success rate", "success (%)", [](const GroupStatistics& g) {
-    return std::vector<double>{g.percent(g.successes)};
-  });
+  ChartSpec success = chart(
+      view, view.name + ": success rate (error bars: Wilson 95 % interval)", "success (%)",
+      [](const GroupStatistics& g) { return std::vector<double>{g.percent(g.successes)}; },
+      [](const GroupStatistics& g) { return g.instances; },
+      [](const GroupStatistics& g) {
+        const auto [low, high] = wilson_interval(g.successes, g.instances);
+        return std::optional<std::pair<double, double>>{{100.0 * low, 100.0 * high}};
+      });
   success.y_min = 0.0;
   success.y_max = 100.0;
 
-  ChartSpec time = chart(view, view.name + ": planning time, all instances", "planning time (s)",
-                         [](const GroupStatistics& g) { return g.planning_times; });
+  ChartSpec time = chart(
+      view, view.name + ": planning time, all instances", "planning time (s)",
+      [](const GroupStatistics& g) { return g.planning_times; },
+      [](const GroupStatistics& g) { return g.planning_times.size(); });
   std::vector<double> times;
   double limit = 0.0;
   for (const GroupStatistics* g : view.groups) {
@@ -119,8 +149,9 @@ std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
   time.log_y = slowest / fastest > kLogSpan;
   time.reference = ReferenceLine{limit, "time limit " + value_text(limit) + " s"};
 
-  ChartSpec cost = chart(view, view.name + ": cost of the successful plans", "cost (rad)",
-                               [](const GroupStatistics& g) { return g.costs; });
+  ChartSpec cost = chart(
+      view, view.name + ": cost of the successful plans", "cost (rad)", [](const GroupStatistics& g) { return g.costs; },
+      [](const GroupStatistics& g) { return g.costs.size(); });
 
   std::string md;
   for (const auto& [spec, kind, draw] : {std::tuple{&success, "success", &draw_bar_chart},
