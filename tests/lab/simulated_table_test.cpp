@@ -82,5 +82,36 @@ TEST(SimulatedTable, TheHandMovesWholeStructuresApartWithTheirBondsKept) {
   EXPECT_NE(log.str().find("moved 2 structures apart"), std::string::npos) << log.str();
 }
 
+TEST(SimulatedTable, StructuresAlreadyApartAreSetDownAnewNearerTheMiddle) {
+  constexpr double r = 0.001;
+  Configuration start;
+  start.workspace = {0.04, 0.04};
+  start.cube_radius = r;
+  // A domino by the west wall and a lone cube by the east wall, far out of each other's reach:
+  // the nearest free place of each is where it is, which would change nothing.
+  start.cubes = {{CubeType::kRed, {{0.003, 0.020}, 0.0}, std::nullopt},
+                 {CubeType::kBlue, {{0.005, 0.020}, 0.0}, std::nullopt},
+                 {CubeType::kRed, {{0.037, 0.020}, 0.0}, std::nullopt}};
+  const sim::SimParams params;
+  std::ostringstream log;
+  SimulatedTable table(start, params, {}, log);
+  table.advance_to(0.5);
+  const PolyominoMultiset shapes = shapes_of(table.structures());
+  const Configuration before = table.snapshot();
+  table.pull_apart({0, 2}, true);
+  table.advance_to(3.0);
+  EXPECT_EQ(shapes_of(table.structures()), shapes);
+  const Configuration after = table.snapshot();
+  const Vec2 middle{0.02, 0.02};
+  for (const std::size_t i : {0u, 1u, 2u}) {
+    const Vec2 was = before.cubes[i].pose.position;
+    const Vec2 is = after.cubes[i].pose.position;
+    EXPECT_GE((is - was).norm(), 3.9 * r) << "cube " << i;
+    EXPECT_LT((is - middle).norm(), (was - middle).norm()) << "cube " << i;
+  }
+  const double reach = params.magnet.critical_distance * r;
+  for (const std::size_t a : {0u, 1u}) EXPECT_GT((after.cubes[a].pose.position - after.cubes[2].pose.position).norm(), reach);
+}
+
 }  // namespace
 }  // namespace mmc::sim_node

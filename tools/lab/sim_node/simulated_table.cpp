@@ -57,8 +57,10 @@ namespace {
 // Where an operator's hand puts a group of cubes (one cube, or a structure moved whole): the
 // translation on an r-grid, keeping the group inside the walls, that leaves every cube of the
 // group farther than magnet reach plus a cube radius from every other cube and is the shortest;
-// failing one, the one whose nearest other cube is farthest.
-Vec2 free_offset(const Configuration& c, const std::vector<int>& group, double reach) {
+// failing one, the one whose nearest other cube is farthest. With `anew` (the group is free
+// already, and moving it is the point), a free translation of at least two cube widths that
+// brings the group nearest the middle of the table, away from the walls.
+Vec2 free_offset(const Configuration& c, const std::vector<int>& group, double reach, bool anew) {
   const double r = c.cube_radius;
   const double margin = 2.0 * r;  // a turned cube reaches √2·r from its centre
   double low_x = -1e9, high_x = 1e9, low_y = -1e9, high_y = 1e9;
@@ -70,6 +72,9 @@ Vec2 free_offset(const Configuration& c, const std::vector<int>& group, double r
     high_y = std::min(high_y, c.workspace.height - margin - p.y());
   }
   const auto in_group = [&](std::size_t k) { return std::find(group.begin(), group.end(), static_cast<int>(k)) != group.end(); };
+  Vec2 centroid = Vec2::Zero();
+  for (const int i : group) centroid += c.cubes[static_cast<std::size_t>(i)].pose.position / static_cast<double>(group.size());
+  const Vec2 middle{c.workspace.width / 2.0, c.workspace.height / 2.0};
   Vec2 best{0.0, 0.0};
   double best_key = std::numeric_limits<double>::infinity();
   for (double dx = std::ceil(low_x / r) * r; dx <= high_x; dx += r) {
@@ -82,8 +87,10 @@ Vec2 free_offset(const Configuration& c, const std::vector<int>& group, double r
           if (!in_group(k)) lonely = std::min(lonely, (c.cubes[k].pose.position - p).norm());
         }
       }
-      // Free offsets rank by length (all below 1e6 m); the others after them, loneliest first.
-      const double key = lonely > reach + r ? d.norm() : 1e6 - lonely;
+      // Free offsets rank by length, or anew by how far from the middle they leave the group (all
+      // below 1e6 m); the others after them, loneliest first.
+      const bool free = lonely > reach + r && (!anew || d.norm() >= 4.0 * r);
+      const double key = !free ? 1e6 - lonely : anew ? (centroid + d - middle).norm() : d.norm();
       if (key < best_key) {
         best_key = key;
         best = d;
@@ -110,7 +117,9 @@ void SimulatedTable::pull_apart(const std::vector<int>& cubes, bool whole) {
     for (const int i : cubes) groups.push_back({i});
   }
   for (const std::vector<int>& group : groups) {
-    const Vec2 d = free_offset(moved, group, reach);
+    // A structure asked to be moved whole that is free already is set down somewhere new.
+    const bool anew = whole && free_offset(moved, group, reach, false).norm() < 0.5 * moved.cube_radius;
+    const Vec2 d = free_offset(moved, group, reach, anew);
     for (const int i : group) moved.cubes[static_cast<std::size_t>(i)].pose.position += d;
   }
   reload(std::move(moved));

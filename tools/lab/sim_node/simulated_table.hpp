@@ -48,7 +48,10 @@ class SimulatedTable {
   /// An operator's hand puts each of `cubes` (valid indices) down alone — or, when `whole`,
   /// each structure holding one of them, bonds kept — at rest with its heading, at the nearest
   /// place where no other cube is within magnet reach plus a cube radius, clear of the walls;
-  /// failing one, where the nearest other cube is farthest. Bonds between the parted are gone.
+  /// failing one, where the nearest other cube is farthest. A structure to be moved whole that
+  /// is out of everyone's reach already is set down at least two cube widths away, at the free
+  /// place nearest the middle of the table (mmcd asks because its planner found no way from
+  /// where things are). Bonds between the parted are gone.
   void pull_apart(const std::vector<int>& cubes, bool whole = false);
   /// Times pull_apart was done.
   int hand_separations() const { return hand_separations_; }
