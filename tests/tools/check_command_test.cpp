@@ -48,6 +48,20 @@ TEST(MmcCheck, SchemaErrorsNameThePlaceAndEveryFileIsReported) {
   EXPECT_THAT(r.out, HasSubstr("l_tetromino.json: ok (target, schema and reader)"));
 }
 
+TEST(MmcCheck, LabSideFilesAreCheckedByTheSchemaToo) {
+  testing::TempDir dir;
+  nlohmann::json vision = read_json_file(kExamples / "vision/vision.json");
+  vision["source"] = {{"lcm", "MMC_CAMERA"}, {"video", "v.avi"}};  // one source, not two
+  vision["tracking"]["position_gain"] = 1.5;
+  write_json_file(dir.path() / "vision.json", vision);
+  const auto r = mmc({"check", (dir.path() / "vision.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("vision.json: /tracking/position_gain: "));
+  EXPECT_THAT(r.out, HasSubstr("vision.json: /source"));
+  const auto tags = mmc({"check", (kExamples / "vision/tags.json").string()});
+  EXPECT_THAT(tags.out, HasSubstr("ok (tag-table, schema and reader)"));
+}
+
 TEST(MmcCheck, TheReaderCatchesWhatTheSchemaCannot) {
   testing::TempDir dir;
   nlohmann::json config = read_json_file(kExamples / "configurations/two_cubes.json");
