@@ -21,9 +21,8 @@ const std::vector<FileFormat>& all_file_formats() {
 
 std::string format_tag(FileFormat format) { return std::string(format.kind) + "/" + std::to_string(format.version); }
 
-std::optional<std::pair<std::string, int>> stated_format(const nlohmann::json& doc, const std::string& source) {
-  if (!doc.is_object() || !doc.contains("format")) return std::nullopt;
-  const JsonReader in(doc, source);
+std::optional<std::pair<std::string, int>> stated_format(const JsonReader& in) {
+  if (!in.has("format")) return std::nullopt;
   const std::string text = in.at("format").string();
   const std::size_t slash = text.rfind('/');
   int version = 0;
@@ -34,10 +33,9 @@ std::optional<std::pair<std::string, int>> stated_format(const nlohmann::json& d
   return std::pair{text.substr(0, slash), version};
 }
 
-nlohmann::json read_json_document(const std::filesystem::path& path, std::initializer_list<FileFormat> accepted) {
-  nlohmann::json doc = read_json_file(path);
-  const auto stated = stated_format(doc, path.string());
-  if (!stated) return doc;
+void check_format(const JsonReader& in, std::initializer_list<FileFormat> accepted) {
+  const auto stated = stated_format(in);
+  if (!stated) return;
   const auto& [kind, version] = *stated;
   std::string expected;
   for (const FileFormat& f : accepted) {
@@ -46,13 +44,19 @@ nlohmann::json read_json_document(const std::filesystem::path& path, std::initia
       continue;
     }
     if (version > f.version) {
-      throw UserError(path.string() + ": /format: \"" + kind + "/" + std::to_string(version) +
-                      "\" is newer than this mmc reads (" + format_tag(f) + "); use the mmc that wrote it, or a newer one");
+      in.at("format").fail("\"" + kind + "/" + std::to_string(version) + "\" is newer than this mmc reads (" +
+                           format_tag(f) + "); use the mmc that wrote it, or a newer one");
     }
-    doc.erase("format");
-    return doc;
+    return;
   }
-  throw UserError(path.string() + ": /format: this is a " + kind + " file, expected " + expected);
+  in.at("format").fail("this is a " + kind + " file, expected " + expected);
+}
+
+nlohmann::json read_json_document(const std::filesystem::path& path, std::initializer_list<FileFormat> accepted) {
+  nlohmann::json doc = read_json_file(path);
+  check_format(JsonReader(doc, path.string()), accepted);
+  if (doc.is_object()) doc.erase("format");
+  return doc;
 }
 
 nlohmann::json with_format(nlohmann::json value, FileFormat format) {

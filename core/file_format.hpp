@@ -18,6 +18,8 @@
 
 namespace mmc {
 
+class JsonReader;
+
 /// A kind of file and the newest version of its format this build reads (and the one it writes).
 struct FileFormat {
   std::string_view kind;
@@ -43,17 +45,24 @@ inline constexpr FileFormat kCoilCalibration{"coil-calibration", 1};
 inline constexpr FileFormat kTraces{"traces", 1};
 inline constexpr FileFormat kResult{"result", 1};
 inline constexpr FileFormat kProvenance{"provenance", 1};
+/// Lines of results files (JSON Lines), not files of their own.
+inline constexpr FileFormat kExperimentRecord{"experiment-record", 1};
+inline constexpr FileFormat kHilRecord{"hil-record", 1};
 }  // namespace formats
 
-/// Every kind above, in the order of docs/formats.md.
+/// Every kind of file above (not the record kinds), in the order of docs/formats.md.
 const std::vector<FileFormat>& all_file_formats();
 
 /// "configuration/1".
 std::string format_tag(FileFormat format);
 
-/// The document's stated format, if it has a "format" member; a malformed one (not
-/// "KIND/VERSION" with VERSION ≥ 1) is a UserError naming `source`.
-std::optional<std::pair<std::string, int>> stated_format(const nlohmann::json& doc, const std::string& source);
+/// The object's stated format, if it has a "format" member; a malformed one (not
+/// "KIND/VERSION" with VERSION ≥ 1) is a UserError at /format.
+std::optional<std::pair<std::string, int>> stated_format(const JsonReader& in);
+
+/// Checks the "format" member of the object `in`, if it has one, against `accepted`: another
+/// kind, or a newer version, is a UserError at /format.
+void check_format(const JsonReader& in, std::initializer_list<FileFormat> accepted);
 
 /// Parses `path` as read_json_file does, checks its "format" member against `accepted` (another
 /// kind, or a newer version, is a UserError naming the file) and returns the document without it.

@@ -2,6 +2,7 @@
 
 #include <cassert>
 
+#include "core/file_format.hpp"
 #include "core/version.hpp"
 
 namespace mmc::planner {
@@ -89,7 +90,8 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
   nlohmann::ordered_json outcomes = nlohmann::ordered_json::object();
   for (const auto& [reason, count] : r.local_outcomes) outcomes[reason] = count;
   const Instance& i = r.instance;
-  return {{"key", i.key()},
+  return {{"format", format_tag(formats::kExperimentRecord)},
+          {"key", i.key()},
           {"mmc_version", r.mmc_version},
           {"suite", to_string(i.suite)},
           {"point", i.point.label},
@@ -130,7 +132,8 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"},
-                 {"mmc_version"});
+                 {"format", "mmc_version"});
+  check_format(in, {formats::kExperimentRecord});
   ExperimentRecord r;
   if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
   Instance& i = r.instance;

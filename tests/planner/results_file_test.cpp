@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "tests/support/file_text.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/user_error.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -60,6 +61,18 @@ TEST(ExperimentRecord, JsonRoundTripIsExact) {
   j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
   j["open_loop"][0]["assembled"] = 11;
   EXPECT_THROW(experiment_record_from_json(JsonReader(j, "line")), UserError);
+}
+
+TEST(ExperimentRecord, ARecordStatesItsFormatFirstAndANewerOneIsRefused) {
+  const nlohmann::ordered_json written = to_json(sample_record(2, true));
+  EXPECT_EQ(written.begin().key(), "format");
+  EXPECT_EQ(written.at("format"), "experiment-record/1");
+  nlohmann::json j = nlohmann::json::parse(written.dump());
+  j["format"] = "experiment-record/2";
+  EXPECT_THAT(testing::user_error_of([&] { experiment_record_from_json(JsonReader(j, "results.jsonl:3")); }),
+              ::testing::HasSubstr("results.jsonl:3: /format: \"experiment-record/2\" is newer than this mmc reads"));
+  j.erase("format");  // lines written before records had one
+  EXPECT_EQ(experiment_record_from_json(JsonReader(j, "line")), sample_record(2, true));
 }
 
 TEST(ExperimentRecord, TimeoutMeansFailingAtTheTimeLimit) {

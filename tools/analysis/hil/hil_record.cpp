@@ -1,10 +1,13 @@
 #include "tools/analysis/hil/hil_record.hpp"
 
+#include "core/file_format.hpp"
+
 namespace mmc::hil {
 
 nlohmann::ordered_json to_json(const HilRecord& r) {
   const HilInstance& i = r.instance;
-  return {{"key", i.key()},
+  return {{"format", format_tag(formats::kHilRecord)},
+          {"key", i.key()},
           {"kind", "hil"},
           {"mmc_version", r.mmc_version},
           {"profile", i.profile},
@@ -37,7 +40,8 @@ HilRecord hil_record_from_json(const JsonReader& in) {
   in.expect_keys({"key", "kind", "profile", "n", "sample", "base_seed", "seed", "timeout_s", "assembled",
                   "truth_structures", "believed_assembled", "lab_time_s", "wall_time_s", "plans", "replans",
                   "local_replans", "stale_plans", "messages", "exit_code", "failure", "target"},
-                 {"separations", "mmc_version"});
+                 {"format", "separations", "mmc_version"});
+  check_format(in, {formats::kHilRecord});
   if (in.at("kind").string() != "hil") in.at("kind").fail("expected \"hil\"");
   HilRecord r;
   if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();

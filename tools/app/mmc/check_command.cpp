@@ -60,7 +60,7 @@ std::string kind_list() {
 
 // The kind a file states, or the one it was told, or the only kind whose schema it satisfies.
 std::string kind_of(const nlohmann::json& doc, const std::string& source, const std::optional<std::string>& told) {
-  const auto stated = stated_format(doc, source);
+  const auto stated = stated_format(JsonReader(doc, source));
   if (stated && told && stated->first != *told) {
     throw UserError(source + ": /format: this is a " + stated->first + " file, not a " + *told);
   }
