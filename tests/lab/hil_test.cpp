@@ -60,6 +60,39 @@ TEST(HilSuite, AnInstanceLabHoldsTheTargetsCubesAndTheProfilesTable) {
   EXPECT_EQ(lab.sim->camera.errors.latency, 0.1);
 }
 
+// A stand-in for mmcd that writes the result.json a run ends with, stopped by `signal` (0: not).
+std::filesystem::path fake_mmcd(const std::filesystem::path& dir, int signal) {
+  const std::filesystem::path script = dir / ("mmcd-" + std::to_string(signal));
+  std::ofstream(script) << "#!/bin/sh\n"
+                           "while [ $# -gt 0 ]; do [ \"$1\" = --record ] && run=$2; shift; done\n"
+                           "mkdir -p \"$run\"\n"
+                           "echo '{\"format\": \"result/1\", \"assembled\": false, \"failure\": \"it gave up\", "
+                           "\"stopped_by_signal\": " << signal << "}' > \"$run/result.json\"\n";
+  std::filesystem::permissions(script, std::filesystem::perms::owner_all);
+  return script;
+}
+
+TEST(HilRun, ARunStoppedFromOutsideIsNotRecordedSoThatResumingRunsItAgain) {
+  const testing::TempDir dir;
+  const std::vector<HilInstance> instances = hil_instances({example("sim_lab.json")}, {5}, 1, 1);
+  const std::filesystem::path out = dir.path() / "hil.jsonl";
+  HilSettings settings;
+  settings.work_dir = dir.path() / "work";
+  settings.mmcd = fake_mmcd(dir.path(), 15);
+  const HilProgress stopped = run_hil(instances, out, 1, settings, {});
+  EXPECT_EQ(stopped.interrupted, 1u);
+  EXPECT_EQ(stopped.run, 0u);
+  EXPECT_TRUE(read_hil_results(out).empty());
+  settings.mmcd = fake_mmcd(dir.path(), 0);  // the resumed suite runs it again, to its end
+  const HilProgress resumed = run_hil(instances, out, 1, settings, {});
+  EXPECT_EQ(resumed.already_done, 0u);
+  EXPECT_EQ(resumed.run, 1u);
+  const std::vector<HilRecord> records = read_hil_results(out);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_FALSE(records[0].assembled);
+  EXPECT_EQ(records[0].failure, "it gave up");
+}
+
 TEST(HilRecord, RoundTripAndStrictReading) {
   HilRecord r;
   r.instance = hil_instances({example("sim_lab.json")}, {3}, 1, 1).front();

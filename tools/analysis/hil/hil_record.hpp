@@ -41,6 +41,9 @@ struct HilRecord {
   int exit_code = 0;
   std::string failure;  // empty when assembled
   std::string mmc_version;  // of the mmcd that ran it (core/version.hpp); "" in older files
+  /// mmcd was stopped from outside (a signal) before the run ended: no verdict on the loop, so
+  /// the run is not recorded and a resumed suite runs it again. Not written.
+  bool interrupted = false;
   bool operator==(const HilRecord&) const = default;
 };
 

@@ -62,6 +62,7 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
     r.separations = result.value("separations", 0);
     r.stale_plans = result.value("stale_plans", 0);
     r.lab_time_s = result.value("goal_lab_time_s", 0.0);
+    r.interrupted = result.value("stopped_by_signal", 0) != 0;
     if (result.contains("failure") && result["failure"].is_string()) believed_failure = result["failure"].get<std::string>();
     if (result.value("timed_out", false)) believed_failure = "mmcd's time limit";
     if (const std::string node = result.value("node_failure", std::string()); !node.empty()) believed_failure = "a node failed: " + node;
@@ -74,6 +75,8 @@ HilRecord run_hil_instance(const HilInstance& instance, const HilSettings& setti
       r.assembled = log.last_truth->contains(instance.target.shape);
     }
   }
+  // Killed outright, mmcd writes no result; its exit code is then 128 + the signal.
+  if (!std::filesystem::exists(run / "result.json") && r.exit_code > 128) r.interrupted = true;
   if (!r.assembled) {
     if (!believed_failure.empty()) {
       r.failure = believed_failure;
@@ -123,9 +126,13 @@ HilProgress run_hil(const std::vector<HilInstance>& instances, const std::filesy
   planner::fork_join(todo.size(), jobs, [&](std::size_t k) {
     const HilRecord record = run_hil_instance(*todo[k], settings);
     const std::lock_guard lock(mutex);
-    file.append(to_json(record));
-    ++progress.run;
-    progress.assembled += record.assembled;
+    if (record.interrupted) {
+      ++progress.interrupted;
+    } else {
+      file.append(to_json(record));
+      ++progress.run;
+      progress.assembled += record.assembled;
+    }
     if (on_progress) on_progress(progress);
   });
   return progress;

@@ -28,10 +28,11 @@ struct HilProgress {
   std::size_t already_done = 0;
   std::size_t run = 0;
   std::size_t assembled = 0;
+  std::size_t interrupted = 0;  // runs stopped from outside, not recorded
 };
 
 /// Runs the instances not yet in `output` on `jobs` runs at once, appending a record as each
-/// ends. Throws UserError for an unreadable output file.
+/// ends (an interrupted run is left out, to be run again on resuming). Throws UserError for an unreadable output file.
 HilProgress run_hil(const std::vector<HilInstance>& instances, const std::filesystem::path& output, int jobs,
                     const HilSettings& settings, const std::function<void(const HilProgress&)>& on_progress = {});
 

@@ -137,7 +137,9 @@ int run_hil_suite(const Args& args) {
     });
   }
   std::cout << "hil: " << done.total << " runs, " << done.already_done << " already in " << out << ", " << done.run
-            << " run (" << done.assembled << " assembled, judged by the simulator's truth)\n";
+            << " run (" << done.assembled << " assembled, judged by the simulator's truth)";
+  if (done.interrupted > 0) std::cout << ", " << done.interrupted << " interrupted from outside (not recorded: run again to resume)";
+  std::cout << "\n";
   return cli::kExitOk;
 }
 
