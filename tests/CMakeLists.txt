@@ -116,8 +116,9 @@ mmc_add_test_suite(mmc_tools_tests
     tools/planner_commands_test.cpp
     tools/progress_line_test.cpp
     tools/report_test.cpp
+    tools/schema_validation_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_calibration mmc_cli mmc_command_table mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  LIBS mmc_calibration mmc_check mmc_cli mmc_command_table mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES

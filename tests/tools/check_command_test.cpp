@@ -1,4 +1,4 @@
-// `mmc check`: the shipped examples are valid; a broken file, a newer one and a file of another
+// `mmc check` (tools/app/mmc/check_command.cpp): the shipped examples are valid; a broken file, a newer one and a file of another
 // kind are named with what is wrong, exit 2.
 
 #include <filesystem>
@@ -109,6 +109,20 @@ TEST(MmcCheck, AFileWithoutAFormatIsCheckedAsTheOnlyKindItFits) {
   EXPECT_THAT(r.out, HasSubstr("fits several schemas; name its kind with --kind"));
   r = mmc({"check", "--kind", "sim-params", (dir.path() / "empty.json").string()});
   EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+// `mmc view` (tools/app/mmc/view_command.cpp) refuses what it cannot serve before it opens the
+// bus; tests/lab/live_view_test.cpp runs it against a lab.
+TEST(MmcView, ABadAddressOrLabIsNamedAndExitsTwo) {
+  const std::string lab = (kExamples / "lab/sim_lab.json").string();
+  for (const char* bad : {"8080", "127.0.0.1:", "127.0.0.1:99999", "127.0.0.1:80x"}) {
+    const auto r = mmc({"view", "--lab", lab, "--http", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_THAT(r.err, HasSubstr("is not HOST:PORT")) << bad;
+  }
+  const auto missing = mmc({"view", "--lab", "/no/such/lab.json"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("/no/such/lab.json"));
 }
 
 }  // namespace
