@@ -59,6 +59,7 @@ endif()
 # Every module includes headers by their path from the repository root: "core/polyomino.hpp".
 set(MMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
 include(GNUInstallDirs)
+include(cmake/precompiled_headers.cmake)
 
 add_subdirectory(core)
 add_subdirectory(lcm_types)
@@ -71,3 +72,4 @@ add_subdirectory(tools/install)
 if(MMC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+mmc_precompile_common_headers()

@@ -12,6 +12,10 @@ function(mmc_add_test_suite name)
   cmake_parse_arguments(ARG "" "CLOSED_LOOP" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE mmc_test_support GTest::gtest_main GTest::gmock ${ARG_LIBS})
+  # GCC 12 warns of out-of-bounds copies in std::string concatenations and inserts of short
+  # literals once it inlines them (GCC bug 105651, and its kin), which it does with the
+  # precompiled test header.
+  target_compile_options(${name} PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds;-Wno-stringop-overflow;-Wno-stringop-overread>")
   target_compile_definitions(${name} PRIVATE
     MMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MMC_BINARY="$<TARGET_FILE:mmc>")
@@ -87,6 +91,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/experiment_suites_test.cpp
     planner/fork_join_test.cpp
     planner/global_planner_test.cpp
+    planner/instance_features_test.cpp
     planner/instance_generators_test.cpp
     planner/join_checks_test.cpp
     planner/local_bound_test.cpp
@@ -118,7 +123,8 @@ mmc_add_test_suite(mmc_tools_tests
     tools/report_test.cpp
     tools/schema_validation_test.cpp
     tools/simulate_test.cpp
-  LIBS mmc_calibration mmc_check mmc_cli mmc_command_table mmc_core mmc_report nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+    tools/study_test.cpp
+  LIBS mmc_calibration mmc_check mmc_cli mmc_command_table mmc_core mmc_report mmc_study nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 
 mmc_add_test_suite(mmc_coil_driver_tests
   SOURCES
