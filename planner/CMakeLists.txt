@@ -8,6 +8,7 @@ add_library(mmc_planner
   experiment_suites.cpp
   fork_join.cpp
   global_planner.cpp
+  instance_features.cpp
   instance_generators.cpp
   join_checks.cpp
   local_bound.cpp

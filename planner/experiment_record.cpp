@@ -4,6 +4,7 @@
 
 #include "core/file_format.hpp"
 #include "core/version.hpp"
+#include "sim/sim_params.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -55,13 +56,14 @@ int count_from_json(const JsonReader& in) {
 
 }  // namespace
 
-ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
-                             const GlobalPlan& plan) {
+ExperimentRecord make_record(const Instance& instance, double timeout_s, const InstanceFeatures& features,
+                             bool start_in_graph, const GlobalPlan& plan) {
   ExperimentRecord r;
   r.instance = instance;
   r.mmc_version = mmc_version();
   r.timeout_s = timeout_s;
-  r.start_structures = start_structures;
+  r.features = features;
+  r.start_structures = features.start_structures;
   r.start_in_graph = start_in_graph;
   assert(plan.success == plan.failure.empty() && "a failed plan names its reason");
   r.success = plan.success;
@@ -107,6 +109,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"timeout_s", r.timeout_s},
           {"start_structures", r.start_structures},
           {"start_in_graph", r.start_in_graph},
+          {"features", to_json(r.features)},
           {"success", r.success},
           {"failure", text_or_null(r.failure)},
           {"robust", r.robust},
@@ -132,7 +135,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"},
-                 {"format", "mmc_version"});
+                 {"format", "mmc_version", "features"});
   check_format(in, {formats::kExperimentRecord});
   ExperimentRecord r;
   if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
@@ -163,6 +166,12 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   r.timeout_s = in.at("timeout_s").positive_number();
   r.start_structures = count_from_json(in.at("start_structures"));
   r.start_in_graph = in.at("start_in_graph").boolean();
+  if (in.has("features")) {
+    r.features = instance_features_from_json(in.at("features"));
+  } else {
+    const sim::SimParams defaults;
+    r.features = instance_features(i.target.shape, i.start, defaults.magnet.critical_distance, defaults.connection);
+  }
   r.success = in.at("success").boolean();
   r.failure = text_or_empty(in.at("failure"));
   r.robust = in.at("robust").boolean();

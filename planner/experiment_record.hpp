@@ -10,7 +10,7 @@
 //                   "shape": null, "colouring": null},
 //    "sample": 3, "base_seed": 1, "seed": ..., "config_seed": ..., "perturbation_seed": ...,
 //    "allow_contacts": false, "strategy": "min-dist", "timeout_s": 600,
-//    "start_structures": 8, "start_in_graph": true,
+//    "start_structures": 8, "start_in_graph": true, "features": {"n": 8, "red_fraction": 0.5, ...},
 //    "success": true, "failure": null, "robust": true, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
 //    "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
 //    "local_outcomes": {"success": 7, "stuck": 5},
@@ -18,6 +18,8 @@
 //    "open_loop": [{"perturbation_rc": 0.05, "replays": 10, "assembled": 9}, ...],
 //    "target": {...}, "start": {...}}
 //
+// `features` are the instance's (planner/instance_features.hpp); lines of files written before
+// they were recorded get them computed on reading, with the default simulator parameters.
 // `timeout` is true when the plan failed at the time limit (its planning time reached
 // timeout_s). `replay` (null for a failed plan) is the plan replayed from its start in one
 // world: it must end exactly where the plan says, holding the target (planner/plan_replay.hpp).
@@ -36,6 +38,7 @@
 #include "core/json_io.hpp"
 #include "planner/experiment_suites.hpp"
 #include "planner/global_planner.hpp"
+#include "planner/instance_features.hpp"
 
 namespace mmc::planner {
 
@@ -59,6 +62,7 @@ struct ExperimentRecord {
   double timeout_s = 0.0;
   int start_structures = 0;
   bool start_in_graph = true;  // the start's structures are a node of the target's TCSA graph
+  InstanceFeatures features;
 
   bool success = false;
   std::string failure;  // empty on success
@@ -80,10 +84,10 @@ struct ExperimentRecord {
   bool operator==(const ExperimentRecord&) const = default;
 };
 
-/// The record of `instance` planned with time limit `timeout_s` into `plan` by this program
-/// (mmc_version()); `start_structures` and `start_in_graph` describe the instance's start.
-ExperimentRecord make_record(const Instance& instance, double timeout_s, int start_structures, bool start_in_graph,
-                             const GlobalPlan& plan);
+/// The record of `instance`, whose features are `features`, planned with time limit `timeout_s`
+/// into `plan` by this program (mmc_version()); `start_in_graph` says whether its start is a node.
+ExperimentRecord make_record(const Instance& instance, double timeout_s, const InstanceFeatures& features,
+                             bool start_in_graph, const GlobalPlan& plan);
 
 nlohmann::ordered_json to_json(const ExperimentRecord& record);
 ExperimentRecord experiment_record_from_json(const JsonReader& in);

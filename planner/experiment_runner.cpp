@@ -106,7 +106,8 @@ std::vector<Instance> shard_instances(const std::vector<Instance>& instances, Sh
 }
 
 ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings& settings) {
-  const std::vector<Structure> structures = find_structures(instance.start, settings.sim.connection);
+  const InstanceFeatures features = instance_features(instance.target.shape, instance.start,
+                                                     settings.sim.magnet.critical_distance, settings.sim.connection);
   GlobalPlannerOptions options;
   options.strategy = instance.strategy;
   options.timeout_s = settings.timeout_s;
@@ -115,8 +116,7 @@ ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings&
   options.jobs = settings.lookahead_jobs;
   const GlobalPlan plan = plan_global(instance.start, instance.target.shape, options, settings.sim);
   // Whether the start is a node comes from the planner's graph, built within the time limit.
-  ExperimentRecord record =
-      make_record(instance, settings.timeout_s, static_cast<int>(structures.size()), plan.start_in_graph, plan);
+  ExperimentRecord record = make_record(instance, settings.timeout_s, features, plan.start_in_graph, plan);
   if (!plan.success) return record;
   const Polyomino& target = instance.target.shape;
   const PlanReplay truth = replay_segments(instance.start, plan_segments(plan), settings.sim);

@@ -32,7 +32,7 @@ ExperimentRecord sample_record(int sample, bool success) {
   plan.tcsa_nodes = 5;
   plan.tcsa_edges = 7;
   plan.local_outcomes = {{"success", 2}, {"stuck", 2}};
-  ExperimentRecord r = make_record(instance, 30.0, 3, true, plan);
+  ExperimentRecord r = make_record(instance, 30.0, instance_features(instance.target.shape, instance.start, 5.0, {}), true, plan);
   if (success) {
     r.replay = PlanTruth{true, true};
     r.open_loop = {{0.05, 10, 9}, {0.2, 10, 4}};
@@ -81,10 +81,10 @@ TEST(ExperimentRecord, TimeoutMeansFailingAtTheTimeLimit) {
   GlobalPlan plan;
   plan.failure = "time limit";
   plan.planning_time_s = 30.0004;
-  EXPECT_TRUE(make_record(instance, 30.0, 3, true, plan).timeout);
+  EXPECT_TRUE(make_record(instance, 30.0, {}, true, plan).timeout);
   plan.failure = "no connection option left to try";
   plan.planning_time_s = 12.0;
-  EXPECT_FALSE(make_record(instance, 30.0, 3, true, plan).timeout);
+  EXPECT_FALSE(make_record(instance, 30.0, {}, true, plan).timeout);
 }
 
 TEST(ResultsFile, ReadsEveryLineAndSkipsBlankOnes) {

@@ -54,7 +54,8 @@ ExperimentRecord record(planner::Suite suite, int point_index, int sample, plann
   options.strategies = {strategy};
   const planner::ParameterPoint point = planner::suite_points(suite)[static_cast<std::size_t>(point_index)];
   const planner::Instance instance = planner::point_instances(suite, point, sample, options).front();
-  ExperimentRecord r = planner::make_record(instance, 4.0, static_cast<int>(instance.start.cubes.size()), start_in_graph, plan);
+  const planner::InstanceFeatures features = planner::instance_features(instance.target.shape, instance.start, 5.0, {});
+  ExperimentRecord r = planner::make_record(instance, 4.0, features, start_in_graph, plan);
   if (plan.success) r.replay = planner::PlanTruth{true, true};
   return r;
 }

@@ -22,3 +22,9 @@ add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/exp
             report/log_timeline.cpp report/svg_timeline.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim_render mmc_coil_driver mmc_lcm_log)
+
+# Which parameters make assembly hard: per-parameter intervals and regressions on the instance
+# features (mmc study, docs/study.md).
+add_library(mmc_study study/effect_plot.cpp study/regression.cpp study/study.cpp)
+target_include_directories(mmc_study PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_study PUBLIC mmc_planner mmc_report)

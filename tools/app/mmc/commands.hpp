@@ -25,6 +25,7 @@ int run_vision(const Args& args);
 int run_calibrate_camera(const Args& args);
 int run_experiment(const Args& args);
 int run_report(const Args& args);
+int run_study(const Args& args);
 int run_sim_node(const Args& args);
 int run_goal(const Args& args);
 int run_record(const Args& args);

@@ -23,6 +23,7 @@ constexpr Command kCommands[] = {
     kCalibrateCameraCommand,
     {"experiment", "plan the instances of an experiment suite into a JSON Lines file", run_experiment},
     {"report", "tables and charts (markdown, PNG) of experiment results", run_report},
+    {"study", "which parameters make assembly hard: intervals and regressions on instance features", run_study},
     kSimNodeCommand,
     {"goal", "ask the lab's running mmcd to assemble a target (signed with the lab's key)", run_goal},
     {"record", "record LCM messages into an LCM event log", run_record},
