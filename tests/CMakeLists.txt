@@ -200,3 +200,10 @@ if(NOT MMC_SANITIZE)
            COMMAND ${PROJECT_SOURCE_DIR}/tests/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Install.ALabsOwnProgramBuildsAgainstAnInstalledTree PROPERTIES TIMEOUT 300)
 endif()
+
+# A suite as a SLURM job array on a real single-node cluster, one task killed and resubmitted
+# (needs root, slurm-wlm and munge; skipped without root).
+add_test(NAME Slurm.AJobArrayWithAKilledTaskMergesToTheSingleMachineRun
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/slurm/job_array_test.sh $<TARGET_FILE:mmc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.AJobArrayWithAKilledTaskMergesToTheSingleMachineRun
+                     PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -22,6 +22,7 @@ packages=(
   ffmpeg
   liblcm-java default-jdk-headless python3-venv
   chromium-headless-shell
+  slurm-wlm munge
 )
 
 install_missing() {
@@ -101,7 +102,7 @@ case "${1:-}" in
     build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
     # The closed-loop lab runs take minutes each under the sanitizers; one stays in
     # (Mmcd.AssemblesADominoFromASeededStart), the rest ran in the normal build.
-    run_tests build-asan -LE closed_loop
+    run_tests build-asan -LE 'closed_loop|slurm'
     ;;
   build)
     install_missing
