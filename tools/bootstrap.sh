@@ -22,7 +22,7 @@ packages=(
   ffmpeg
   liblcm-java default-jdk-headless python3-venv
   chromium-headless-shell
-  slurm-wlm munge
+  slurm-wlm munge librsvg2-bin
 )
 
 install_missing() {

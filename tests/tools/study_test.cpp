@@ -150,8 +150,10 @@ TEST(Study, PerParameterRowsAndModelsFromRecords) {
   ASSERT_TRUE(study.time.has_value());
   EXPECT_GT(study.time->r_squared, 0.99);  // log time is linear in n, which is a term
   // The workspace does not vary in the size suite, nor the made-up plans' TCSA graphs.
-  EXPECT_THAT(study.success->constant_terms, ::testing::Contains("workspace area (r_C²)"));
-  EXPECT_THAT(study.success->constant_terms, ::testing::Contains("log TCSA nodes"));
+  EXPECT_THAT(study.success->left_out, ::testing::Contains("workspace area (r_C²)"));
+  EXPECT_THAT(study.success->left_out, ::testing::Contains("log TCSA nodes"));
+  // Every cube starts alone, so the start's structures are n again.
+  EXPECT_THAT(study.success->left_out, ::testing::Contains("start structures (as n (cubes))"));
   EXPECT_THAT(study.answer, HasSubstr("96 planned instances"));
   EXPECT_THAT(study.answer, HasSubstr("slower"));
 }

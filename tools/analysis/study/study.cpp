@@ -82,9 +82,9 @@ ParameterSummary summarise(std::string parameter, std::string value, const std::
 }
 
 // The standardised design matrix of `terms` (with an intercept column), leaving out terms that
-// do not vary; `kept` gets the terms used and their standard deviations.
+// do not vary or repeat an earlier term; `kept` gets the terms used and their standard deviations.
 Eigen::MatrixXd design(const std::vector<ExperimentRecord>& records, const std::vector<Term>& terms,
-                       std::vector<std::pair<std::string, double>>& kept, std::vector<std::string>& constant) {
+                       std::vector<std::pair<std::string, double>>& kept, std::vector<std::string>& left_out) {
   const auto n = static_cast<Eigen::Index>(records.size());
   std::vector<Eigen::VectorXd> columns;
   for (const Term& term : terms) {
@@ -93,10 +93,18 @@ Eigen::MatrixXd design(const std::vector<ExperimentRecord>& records, const std::
     const double mean = v.mean();
     const double sd = std::sqrt((v.array() - mean).square().sum() / std::max<double>(1.0, double(n - 1)));
     if (!(sd > 1e-12 * std::max(1.0, std::abs(mean)))) {
-      constant.push_back(term.name);
+      left_out.push_back(term.name);
       continue;
     }
-    columns.push_back((v.array() - mean) / sd);
+    const Eigen::VectorXd z = (v.array() - mean) / sd;
+    const auto same = std::find_if(columns.begin(), columns.end(), [&](const Eigen::VectorXd& c) {
+      return (c - z).lpNorm<Eigen::Infinity>() < 1e-9 || (c + z).lpNorm<Eigen::Infinity>() < 1e-9;
+    });
+    if (same != columns.end()) {
+      left_out.push_back(term.name + " (as " + kept[static_cast<std::size_t>(same - columns.begin())].first + ")");
+      continue;
+    }
+    columns.push_back(z);
     kept.emplace_back(term.name, sd);
   }
   Eigen::MatrixXd x(n, static_cast<Eigen::Index>(columns.size()) + 1);
@@ -106,10 +114,10 @@ Eigen::MatrixXd design(const std::vector<ExperimentRecord>& records, const std::
 }
 
 ModelSummary summarise_fit(std::string outcome, const RegressionFit& fit, const std::vector<std::pair<std::string, double>>& kept,
-                           std::vector<std::string> constant) {
+                           std::vector<std::string> left_out) {
   ModelSummary m;
   m.outcome = std::move(outcome);
-  m.constant_terms = std::move(constant);
+  m.left_out = std::move(left_out);
   m.observations = fit.observations;
   m.converged = fit.converged;
   m.r_squared = fit.r_squared;
@@ -129,6 +137,7 @@ ModelSummary summarise_fit(std::string outcome, const RegressionFit& fit, const 
   return m;
 }
 
+// "depends most on A (...), B (...) and C (...)", or that no effect is clear.
 std::string describe_effects(const ModelSummary& model, const std::string& ratio_name, const std::string& up,
                              const std::string& down) {
   std::vector<std::string> clear;
@@ -138,8 +147,8 @@ std::string describe_effects(const ModelSummary& model, const std::string& ratio
                                 ratio_name, e.ratio, e.sd, e.ratio_interval.low, e.ratio_interval.high,
                                 e.ratio > 1.0 ? up : down));
   }
-  if (clear.empty()) return "no feature's effect is clear of chance at 95 %";
-  std::string text;
+  if (clear.empty()) return "shows no effect of any feature that is clear of chance at 95 %";
+  std::string text = "depends most on ";
   for (std::size_t k = 0; k < clear.size(); ++k) text += (k == 0 ? "" : k + 1 == clear.size() ? " and " : ", ") + clear[k];
   return text;
 }
@@ -177,8 +186,8 @@ Study analyse_study(const std::vector<ExperimentRecord>& records, const StudyOpt
 
   const std::vector<Term> terms = model_terms();
   std::vector<std::pair<std::string, double>> kept;
-  std::vector<std::string> constant;
-  const Eigen::MatrixXd x = design(records, terms, kept, constant);
+  std::vector<std::string> left_out;
+  const Eigen::MatrixXd x = design(records, terms, kept, left_out);
   Eigen::VectorXd success(x.rows());
   Eigen::VectorXd log_time(x.rows());
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
@@ -188,17 +197,17 @@ Study analyse_study(const std::vector<ExperimentRecord>& records, const StudyOpt
   }
   const double rate = success.mean();
   if (rate > 0.0 && rate < 1.0) {
-    study.success = summarise_fit("success", fit_logistic(x, success, options.ridge), kept, constant);
+    study.success = summarise_fit("success", fit_logistic(x, success, options.ridge), kept, left_out);
   }
   if (x.rows() > x.cols()) {
-    study.time = summarise_fit("log planning time", fit_least_squares(x, log_time, options.ridge), kept, constant);
+    study.time = summarise_fit("log planning time", fit_least_squares(x, log_time, options.ridge), kept, left_out);
   }
 
   study.answer = fmt::format("Over {} planned instances ({:.1f} % assembled), ", records.size(), 100.0 * rate);
-  study.answer += study.success ? "success depends most on " +
+  study.answer += study.success ? "success " +
                                       describe_effects(*study.success, "odds ratio", "more often assembled", "less often assembled")
                                 : "every instance had the same outcome, so no feature can be said to change it";
-  study.answer += study.time ? "; planning time depends most on " +
+  study.answer += study.time ? "; planning time " +
                                    describe_effects(*study.time, "time factor", "slower", "faster") + "."
                              : "; too few instances to model planning time.";
   return study;
@@ -231,9 +240,9 @@ std::filesystem::path write_study(const Study& study, const std::filesystem::pat
         << fmt::format("{} instances; features standardised, ridge-penalised; ranked by effect size.", m.observations);
     if (m.outcome == "success" && !m.converged) out << " **The fit did not converge.**";
     if (m.outcome != "success") out << fmt::format(" R² = {:.3f}.", m.r_squared);
-    if (!m.constant_terms.empty()) {
-      out << " Left out, for they did not vary:";
-      for (const std::string& t : m.constant_terms) out << " " << t << (&t == &m.constant_terms.back() ? "." : ",");
+    if (!m.left_out.empty()) {
+      out << " Left out, as they did not vary or repeat another term:";
+      for (const std::string& t : m.left_out) out << " " << t << (&t == &m.left_out.back() ? "." : ",");
     }
     out << "\n\n![" << m.outcome << "](" << file << ")\n\n"
         << "| rank | term | per SD of | coefficient | std. error | " << ratio << " | 95 % interval | clear |\n"

@@ -59,7 +59,9 @@ struct Effect {
 struct ModelSummary {
   std::string outcome;          // "success", "log planning time"
   std::vector<Effect> effects;  // largest |coefficient| first
-  std::vector<std::string> constant_terms;  // features that did not vary, left out
+  /// Terms not fitted: those that did not vary, and those that repeat an earlier one
+  /// exactly ("start structures (as n (cubes))" when every cube starts alone).
+  std::vector<std::string> left_out;
   std::size_t observations = 0;
   bool converged = true;
   double r_squared = 0.0;  // the time model's
