@@ -4,6 +4,7 @@
 #include "tools/analysis/study/study.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -14,6 +15,7 @@
 #include "planner/portable_random.hpp"
 #include "sim/sim_params.hpp"
 #include "tests/support/file_text.hpp"
+#include "tests/support/mmc_command.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/analysis/study/effect_plot.hpp"
 #include "tools/analysis/study/regression.hpp"
@@ -168,6 +170,26 @@ TEST(Study, WritesTheTablesAndTheEffectPlots) {
   EXPECT_THAT(text, HasSubstr("## Planning time: regression of its logarithm"));
   EXPECT_THAT(testing::file_text(dir.path() / "study" / "effects_success.svg"), HasSubstr("<svg"));
   EXPECT_THAT(testing::file_text(dir.path() / "study" / "effects_time.svg"), HasSubstr("Effects on log planning time"));
+}
+
+TEST(MmcStudy, WritesTheStudyOfAResultsFileAndNamesABadOne) {
+  const testing::TempDir dir;
+  const std::filesystem::path results = dir.path() / "size.jsonl";
+  {
+    std::ofstream out(results);
+    for (const planner::ExperimentRecord& r : made_up_size_records()) out << planner::to_json(r).dump() << "\n";
+  }
+  const testing::ProcessResult ok =
+      testing::run_mmc({"study", results.string(), "--out", (dir.path() / "study").string(), "--bootstrap", "200"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_THAT(ok.out, HasSubstr("96 results"));
+  EXPECT_THAT(testing::file_text(dir.path() / "study" / "study.md"), HasSubstr("| size | n=5 | 12 | 100.0 % |"));
+  const testing::ProcessResult missing = testing::run_mmc({"study", (dir.path() / "none.jsonl").string(), "--out", "x"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr("none.jsonl"));
+  const testing::ProcessResult bad = testing::run_mmc({"study", results.string(), "--out", "x", "--bootstrap", "5"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--bootstrap"));
 }
 
 TEST(Study, NoRecordsIsAnError) { EXPECT_THROW(analyse_study({}, {}), UserError); }
