@@ -62,6 +62,28 @@ TEST(MmcCheck, LabSideFilesAreCheckedByTheSchemaToo) {
   EXPECT_THAT(tags.out, HasSubstr("ok (tag-table, schema and reader)"));
 }
 
+TEST(MmcCheck, LabCoilsAndRunFilesAreCheckedByTheSchema) {
+  auto r = mmc({"check", (kExamples / "lab/sim_lab.json").string(), (kExamples / "coils/coils.json").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("sim_lab.json: ok (lab, schema and reader)"));
+  EXPECT_THAT(r.out, HasSubstr("coils.json: ok (coils, schema and reader)"));
+  testing::TempDir dir;
+  nlohmann::json lab = read_json_file(kExamples / "lab/sim_lab.json");
+  lab["executor"]["drift"] = 20;
+  write_json_file(dir.path() / "lab.json", lab);
+  r = mmc({"check", (dir.path() / "lab.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("lab.json: /executor/drift: "));
+  // provenance.json has no reader of its own: the schema and the format version check it.
+  const nlohmann::json provenance = {{"format", "provenance/1"},
+                                     {"mmc_version", "0.1.0"},
+                                     {"config", {{"lab.json", "/lab/lab.json"}, {"vision.json", "/lab/vision.json"}}}};
+  write_json_file(dir.path() / "provenance.json", provenance);
+  r = mmc({"check", (dir.path() / "provenance.json").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("provenance.json: ok (provenance, schema)"));
+}
+
 TEST(MmcCheck, TheReaderCatchesWhatTheSchemaCannot) {
   testing::TempDir dir;
   nlohmann::json config = read_json_file(kExamples / "configurations/two_cubes.json");

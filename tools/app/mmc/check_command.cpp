@@ -1,5 +1,5 @@
 // mmc check FILE...: whether each file is a valid mmc JSON file of its kind — by the project's
-// JSON Schema where it has a definition, then by the reader mmc itself uses.
+// JSON Schema, then by the reader mmc itself uses.
 
 #include <algorithm>
 #include <functional>
@@ -68,7 +68,7 @@ std::string kind_of(const nlohmann::json& doc, const std::string& source, const 
   if (told) return *told;
   std::vector<std::string> fits;
   for (const FileFormat& f : all_file_formats()) {
-    if (check::has_schema(f.kind) && check::schema_errors(doc, f.kind).empty()) fits.emplace_back(f.kind);
+    if (check::schema_errors(doc, f.kind).empty()) fits.emplace_back(f.kind);
   }
   if (fits.size() == 1) return fits.front();
   throw UserError(source + ": it has no \"format\" member and " +
@@ -85,20 +85,16 @@ bool check_file(const std::filesystem::path& path, const std::optional<std::stri
     const auto format = std::find_if(all_file_formats().begin(), all_file_formats().end(),
                                      [&](const FileFormat& f) { return f.kind == kind; });
     if (format == all_file_formats().end()) throw UserError(source + ": /format: unknown kind \"" + kind + "\" (" + kind_list() + ")");
-    std::string how;
-    if (check::has_schema(kind)) {
-      const std::vector<std::string> errors = check::schema_errors(doc, kind);
-      for (const std::string& e : errors) std::cout << source << ": " << e << "\n";
-      if (!errors.empty()) return false;
-      how = "schema";
-    }
+    const std::vector<std::string> errors = check::schema_errors(doc, kind);
+    for (const std::string& e : errors) std::cout << source << ": " << e << "\n";
+    if (!errors.empty()) return false;
     // The reader also checks what a schema cannot: ranges between keys, shapes, replays, the files named.
+    std::string how = "schema";
     if (const auto reader = readers().find(kind); reader != readers().end()) {
       reader->second(path);
-      how += how.empty() ? "reader" : " and reader";
+      how += " and reader";
     } else {
-      read_json_document(path, {*format});
-      how = "format only";
+      read_json_document(path, {*format});  // refuses a version newer than this mmc's, which the schema lets through
     }
     std::cout << source << ": ok (" << kind << ", " << how << ")\n";
     return true;
