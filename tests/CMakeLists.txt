@@ -168,6 +168,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/hil_test.cpp
     lab/hostile_bus_test.cpp
     lab/join_guard_test.cpp
+    lab/lab_bundle_test.cpp
     lab/lab_clock_test.cpp
     lab/lab_config_test.cpp
     lab/lcm_log_test.cpp

@@ -459,12 +459,9 @@ TEST(Mmcd, ARecordedCalibrationRoutineFitsTheTablesFriction) {
   const nlohmann::json provenance = read_json_file(record / "provenance.json");
   EXPECT_EQ(provenance.at("mmc_version"), mmc_version());
   EXPECT_EQ(provenance.at("config").at("lab.json"), std::filesystem::absolute(lab).string());
-  const auto bytes = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  EXPECT_EQ(bytes(record / "config" / "lab.json"), bytes(lab));
-  EXPECT_TRUE(std::filesystem::exists(record / "config" / "vision.json"));
+  // ...and a lab that runs from the record alone (tests/lab/lab_bundle_test.cpp has the rest).
+  const lab::LabConfig copied = lab::read_lab_config(record / "config" / "lab.json");
+  EXPECT_EQ(copied.vision_file, record / "config" / "vision.json");
   EXPECT_EQ(read_json_file(record / "config" / "table_physics.json").at("friction").at("nominal_fraction"), 0.35);
   const calibration::FitProblem problem = calibration::fit_problem_from_log(record / "lab.lcm");
   // Every command is placed at the lab time it was for: the field changes over as long a time

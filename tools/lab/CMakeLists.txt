@@ -31,7 +31,7 @@ target_include_directories(mmc_vision_node PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_vision_node PUBLIC mmc_vision_bridge mmc_node)
 
 # The lab configuration (mmcd and the sim node) and the lab clock.
-add_library(mmc_lab config/lab_config.cpp)
+add_library(mmc_lab config/lab_bundle.cpp config/lab_config.cpp)
 target_include_directories(mmc_lab PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_lab PUBLIC mmc_coil_driver mmc_lcm_bridge mmc_planner mmc_sim_render mmc_vision)
 

@@ -19,6 +19,7 @@
 #include "core/json_reader.hpp"
 #include "core/version.hpp"
 #include "sim/sim_params.hpp"
+#include "tools/lab/config/lab_bundle.hpp"
 #include "tools/lab/config/lab_clock.hpp"
 #include "tools/lab/lcm_bridge/convert.hpp"
 #include "tools/lab/lcm_bridge/subscription.hpp"
@@ -115,24 +116,13 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
   out << std::flush;
 }
 
-// DIR/config/: the lab, vision and coil files as they were read, and the physics the planner
-// (sim_params.json) and a simulated table (table_physics.json) ran with; DIR/provenance.json:
-// the version and where each file came from. Written before any node starts, so a run that
-// crashes still says what it ran.
+// DIR/config/: the lab and every file it names (tools/lab/config/lab_bundle.hpp), and the physics
+// the planner (sim_params.json) and a simulated table (table_physics.json) ran with;
+// DIR/provenance.json: the version and where each file came from. Written before any node
+// starts, so a run that crashes still says what it ran.
 void write_provenance(const lab::LabConfig& lab, const std::filesystem::path& dir) {
   const std::filesystem::path config = dir / "config";
-  std::error_code error;
-  std::filesystem::create_directories(config, error);
-  if (error) throw UserError("mmcd: cannot make " + config.string() + ": " + error.message());
-  nlohmann::json sources = nlohmann::json::object();
-  const auto copy = [&](const std::string& name, const std::filesystem::path& from) {
-    std::filesystem::copy_file(from, config / name, std::filesystem::copy_options::overwrite_existing, error);
-    if (error) throw UserError("mmcd: cannot copy " + from.string() + " into " + config.string() + ": " + error.message());
-    sources[name] = std::filesystem::absolute(from).string();
-  };
-  copy("lab.json", lab.file);
-  copy("vision.json", lab.vision_file);
-  if (lab.coils_file) copy("coils.json", *lab.coils_file);
+  const nlohmann::json sources = lab::copy_lab_bundle(lab.file, config);
   write_json_document(config / "sim_params.json", formats::kSimParams, sim::to_json(lab.sim_params));
   if (lab.sim) write_json_document(config / "table_physics.json", formats::kSimParams, sim::to_json(lab.sim->physics.value_or(lab.sim_params)));
   write_json_document(dir / "provenance.json", formats::kProvenance, {{"mmc_version", mmc_version()}, {"config", sources}});
