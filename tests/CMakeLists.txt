@@ -174,6 +174,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/lcm_log_test.cpp
     lab/live_view_test.cpp
     lab/mmcd_test.cpp
+    lab/planner_rerun_test.cpp
     lab/reader_fuzz_test.cpp
     lab/run_key_test.cpp
     lab/simulated_table_test.cpp
@@ -182,7 +183,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/test_lab.cpp
     lab/tracked_state_test.cpp
     lab/vision_node_test.cpp
-  LIBS mmc_calibration mmc_daemon mmc_hil mmc_lcm_log mmc_live_view mmc_sim_node mmc_vision_node nlohmann_json::nlohmann_json
+  LIBS mmc_calibration mmc_daemon mmc_hil mmc_lcm_log mmc_live_view mmc_rerun mmc_sim_node mmc_vision_node nlohmann_json::nlohmann_json
        PkgConfig::HTTPLIB
   CLOSED_LOOP "LiveView.ThePageShows*:Mmcd.ACoilDriverKilled*:Mmcd.AJoin*:Mmcd.ARecorderKilled*:Mmcd.StructuresInNoAssembly*:Mmcd.ARecordedCalibration*:HilRun.*")
 target_compile_definitions(mmc_lab_tests PRIVATE MMC_MMCD="$<TARGET_FILE:mmcd>"

@@ -28,3 +28,8 @@ target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim_render mmc_c
 add_library(mmc_study study/effect_plot.cpp study/regression.cpp study/study.cpp)
 target_include_directories(mmc_study PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_study PUBLIC mmc_planner mmc_report)
+
+# Recorded runs done again: the planner of every recorded plan (mmc replay --rerun planner).
+add_library(mmc_rerun rerun/planner_rerun.cpp)
+target_include_directories(mmc_rerun PUBLIC ${MMC_SOURCE_ROOT})
+target_link_libraries(mmc_rerun PUBLIC mmc_daemon mmc_lcm_log mmc_planner)

@@ -50,7 +50,7 @@ add_executable(mmc
 )
 target_link_options(mmc PRIVATE LINKER:--as-needed)
 target_link_libraries(mmc PRIVATE mmc_command_table mmc_core mmc_lcm_bridge mmc_node mmc_sim mmc_sim_render mmc_planner mmc_report
-                      mmc_coil_node mmc_lcm_log mmc_hil mmc_calibration mmc_check mmc_lab mmc_live_view
+                      mmc_coil_node mmc_lcm_log mmc_hil mmc_calibration mmc_check mmc_lab mmc_live_view mmc_rerun
                       mmc_study)
 add_dependencies(mmc mmc-camera)
 if(MMC_BUILD_BENCHMARKS)

@@ -16,13 +16,6 @@
 namespace mmc::calibration {
 namespace {
 
-template <class Message>
-std::optional<Message> decode(const lcm_log::LogEvent& e) {
-  Message m;
-  if (m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) < 0) return std::nullopt;
-  return m;
-}
-
 struct Seen {
   double time = 0.0;  // lab s since the log began
   Configuration config;
@@ -44,18 +37,18 @@ FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_sc
   std::vector<std::pair<std::int64_t, mmcd::TrackedState>> tracked;
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (e->channel == "MMC_FIELD_CMD") {
-      if (const auto m = decode<field_cmd_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<field_cmd_t>(*e)) {
         if (m->elevation == field_cmd_t::ELEVATION_EXPLICIT) continue;  // not a pivoting command
         sent.push_back({{m->utime, m->lab_time}, {m->azimuth, lcm_bridge::elevation_from_lcm(m->elevation)}});
       }
     } else if (e->channel == "MMC_STATE") {
-      if (const auto m = decode<workspace_state_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<workspace_state_t>(*e)) {
         std::size_t cubes = 0;
         for (const cube_state_t& c : m->cubes) cubes = std::max(cubes, static_cast<std::size_t>(std::max(0, c.id + 1)));
         tracked.emplace_back(m->utime, mmcd::tracked_state(*m, cubes));
       }
     } else if (e->channel == "MMC_LAB_CLOCK" && !first_tick) {
-      if (const auto m = decode<lab_clock_t>(*e); m && std::isfinite(m->lab_time) && m->time_scale > 0.0) first_tick = *m;
+      if (const auto m = lcm_log::decode_event<lab_clock_t>(*e); m && std::isfinite(m->lab_time) && m->time_scale > 0.0) first_tick = *m;
     }
   }
   // Lab times. A simulated table publishes its clock: commands are for the lab time they carry,

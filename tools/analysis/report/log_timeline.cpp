@@ -26,13 +26,6 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
 
-template <typename Message>
-std::optional<Message> decode(const lcm_log::LogEvent& e) {
-  Message m{};
-  if (m.decode(e.data.data(), 0, static_cast<int>(e.data.size())) < 0) return std::nullopt;
-  return m;
-}
-
 // Every k-th point, so that at most kMaxPoints remain.
 void thin(TimelineSeries& s) {
   const std::size_t k = (s.t.size() + kMaxPoints - 1) / kMaxPoints;
@@ -92,18 +85,18 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
     if (!first) first = e->timestamp;
     const double t = 1e-6 * static_cast<double>(e->timestamp - *first);
     if (e->channel == "MMC_FIELD_CMD") {
-      if (const auto m = decode<field_cmd_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<field_cmd_t>(*e)) {
         add_angle(commanded, t, m->azimuth);
         add(elevation, t, m->elevation);
       }
     } else if (e->channel == "MMC_COIL_CMD") {
       // Its azimuth in the commands' convention (coil_driver/field_command.hpp); a field with no
       // in-plane part has none.
-      if (const auto m = decode<coil_cmd_t>(*e); m && (m->field[0] != 0.0 || m->field[1] != 0.0)) {
+      if (const auto m = lcm_log::decode_event<coil_cmd_t>(*e); m && (m->field[0] != 0.0 || m->field[1] != 0.0)) {
         add_angle(made, t, coil::field_command_of(coil::Vec3(m->field[0], m->field[1], m->field[2])).azimuth);
       }
     } else if (e->channel == "MMC_COIL_STATUS") {
-      if (const auto m = decode<coil_status_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<coil_status_t>(*e)) {
         for (int k = 0; k < 3; ++k) {
           add(measured[k], t, m->current[k]);
           add(setpoint[k], t, m->setpoint[k]);
@@ -114,9 +107,9 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
       const bool truth = e->channel == "MMC_SIM_TRUTH";
       std::optional<workspace_state_t> state;
       if (truth) {
-        if (const auto m = decode<sim_truth_t>(*e)) state = m->state;
+        if (const auto m = lcm_log::decode_event<sim_truth_t>(*e)) state = m->state;
       } else {
-        state = decode<workspace_state_t>(*e);
+        state = lcm_log::decode_event<workspace_state_t>(*e);
         if (state) add_angle(estimated, t, state->field_azimuth);
       }
       if (!state) continue;
@@ -125,18 +118,18 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
         if (TimelineSeries* y = cube_series(truth ? true_y : tracked_y, c.id, truth)) add(*y, t, 1e3 * c.y);
       }
     } else if (e->channel == "MMC_PLAN") {
-      if (const auto m = decode<plan_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<plan_t>(*e)) {
         markers.push_back({t,
                            m->success ? fmt::format("plan {}: {} motions, cost {:.1f} rad", m->seq, m->num_motions, m->cost)
                                       : fmt::format("plan {} failed: {}", m->seq, m->failure),
                            m->success ? "#2ca02c" : "#d62728"});
       }
     } else if (e->channel == "MMC_SEPARATE") {
-      if (const auto m = decode<separation_request_t>(*e)) {
+      if (const auto m = lcm_log::decode_event<separation_request_t>(*e)) {
         markers.push_back({t, fmt::format("separate {} cubes by hand", m->num_cubes), "#ff7f0e"});
       }
     } else if (e->channel == "MMC_GOAL") {
-      if (const auto m = decode<goal_t>(*e)) markers.push_back({t, "goal " + m->name, "#1f77b4"});
+      if (const auto m = lcm_log::decode_event<goal_t>(*e)) markers.push_back({t, "goal " + m->name, "#1f77b4"});
     }
   }
 

@@ -1,20 +1,73 @@
-// mmc replay log.lcm: publish a recorded LCM log again, as it was received.
+// mmc replay log.lcm: publish a recorded LCM log again, as it was received; with --rerun planner,
+// plan every recorded plan again and say where the plans differ (tools/analysis/rerun/).
 
 #include <poll.h>
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
+#include "core/json_io.hpp"
+#include "tools/analysis/rerun/planner_rerun.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/lab/lcm_log/replayer.hpp"
 #include "tools/app/mmc/commands.hpp"
 #include "tools/lab/node/node_bus.hpp"
 
 namespace mmc::tools {
+namespace {
+
+// Every recorded plan planned again; exit 0 when each is the same, 1 when one differs.
+int rerun_planner(const cli::ArgParser& p) {
+  const std::filesystem::path log = p.positional("log");
+  const std::filesystem::path record = log.parent_path() / "config";
+  const std::filesystem::path lab_file = p.has("--config") ? std::filesystem::path(p.get("--config")) : record / "lab.json";
+  if (!p.has("--config") && !std::filesystem::exists(lab_file)) {
+    throw cli::UsageError("mmc replay --rerun planner: no --config, and " + lab_file.string() +
+                          " (where mmcd --record keeps the lab) does not exist");
+  }
+  const lab::LabConfig lab = lab::read_lab_config(lab_file);
+  std::optional<Target> goal;
+  if (p.has("--goal")) {
+    goal = read_target_file(p.get("--goal"));
+  } else if (std::filesystem::exists(record / "goal.json")) {
+    goal = read_target_file(record / "goal.json");
+  }
+  const rerun::RecordedPlans recorded = rerun::recorded_plans(log, lab, goal);
+  std::optional<std::ofstream> out;
+  if (p.has("--out")) {
+    out.emplace(p.get("--out"));
+    if (!*out) throw UserError("mmc replay: cannot write " + p.get("--out"));
+  }
+  for (const std::string& why : recorded.skipped) std::printf("skipped %s\n", why.c_str());
+  int differ = 0;
+  for (const rerun::RecordedPlan& plan : recorded.plans) {
+    const rerun::PlanComparison c = rerun::rerun_plan(plan, lab);
+    differ += c.same() ? 0 : 1;
+    const auto outcome = [](bool success, const std::string& failure, double cost, int motions, double planning_s) {
+      return (success ? fmt::format("success, {:.2f} rad, {} motions", cost, motions) : "failure (" + failure + ")") +
+             fmt::format(" in {:.1f} s", planning_s);
+    };
+    std::printf("plan %lld (%s): %s; recorded %s, rerun %s%s\n", static_cast<long long>(c.seq), c.strategy.c_str(),
+                c.same() ? "same" : "DIFFERS",
+                outcome(c.recorded_success, c.recorded_failure, c.recorded_cost, c.recorded_motions, c.recorded_planning_s).c_str(),
+                outcome(c.rerun_success, c.rerun_failure, c.rerun_cost, c.rerun_motions, c.rerun_planning_s).c_str(),
+                c.first_difference >= 0 ? fmt::format(", first different motion {}", c.first_difference).c_str() : "");
+    if (out) *out << rerun::to_json(c).dump() << std::endl;
+  }
+  std::printf("%zu plans planned again: %zu the same, %d different; %zu skipped\n", recorded.plans.size(),
+              recorded.plans.size() - static_cast<std::size_t>(differ), differ, recorded.skipped.size());
+  return differ == 0 ? cli::kExitOk : cli::kExitFailure;
+}
+
+}  // namespace
 
 int run_replay(const Args& args) {
   cli::ArgParser p("mmc replay", "Publish the messages of an LCM event log again, in order and spaced as they "
@@ -23,7 +76,18 @@ int run_replay(const Args& args) {
   p.add_option("--speed", "X", "replay X times faster than recorded", "1", cli::Range::positive());
   p.add_option("--channels", "REGEX", "replay only channels matching this regular expression (whole name)");
   p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
+  p.add_option("--rerun", "planner", "publish nothing: plan every recorded plan again from what it was planned from, "
+                                     "and say where the plans differ (exit 1 when one does)");
+  p.add_option("--config", "LAB.json", "with --rerun: the lab whose planner settings and model to use (default: "
+                                       "config/lab.json beside the log, as mmcd --record keeps it)");
+  p.add_option("--goal", "TARGET.json", "with --rerun: the target of plans for mmcd's --goal (default: config/goal.json "
+                                        "beside the log)");
+  p.add_option("--out", "FILE.jsonl", "with --rerun: one JSON object per plan, recorded beside rerun");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
+  if (p.has("--rerun")) {
+    if (p.get("--rerun") != "planner") throw cli::UsageError("--rerun: unknown part \"" + p.get("--rerun") + "\" (planner)");
+    return rerun_planner(p);
+  }
   lcm_log::ReplayOptions options;
   options.speed = p.get_double("--speed");
   if (p.has("--channels")) options.channels = lcm_log::ChannelFilter(p.get("--channels"), "--channels");

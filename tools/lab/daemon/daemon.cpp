@@ -116,13 +116,16 @@ void print_summary(std::ostream& out, const GoalResult& r, const Ending& ending,
   out << std::flush;
 }
 
-// DIR/config/: the lab and every file it names (tools/lab/config/lab_bundle.hpp), and the physics
-// the planner (sim_params.json) and a simulated table (table_physics.json) ran with;
+// DIR/config/: the lab and every file it names (tools/lab/config/lab_bundle.hpp), the goal given
+// on the command line (goal.json, or the motions of a run, motions.json), and the physics the
+// planner (sim_params.json) and a simulated table (table_physics.json) ran with;
 // DIR/provenance.json: the version and where each file came from. Written before any node
 // starts, so a run that crashes still says what it ran.
-void write_provenance(const lab::LabConfig& lab, const std::filesystem::path& dir) {
+void write_provenance(const lab::LabConfig& lab, const std::optional<Goal>& goal, const std::filesystem::path& dir) {
   const std::filesystem::path config = dir / "config";
   const nlohmann::json sources = lab::copy_lab_bundle(lab.file, config);
+  if (goal && !goal->run.empty()) write_json_document(config / "motions.json", formats::kMotions, to_json(goal->run));
+  if (goal && goal->run.empty()) write_json_document(config / "goal.json", formats::kTarget, to_json(goal->target));
   write_json_document(config / "sim_params.json", formats::kSimParams, sim::to_json(lab.sim_params));
   if (lab.sim) write_json_document(config / "table_physics.json", formats::kSimParams, sim::to_json(lab.sim->physics.value_or(lab.sim_params)));
   write_json_document(dir / "provenance.json", formats::kProvenance, {{"mmc_version", mmc_version()}, {"config", sources}});
@@ -165,7 +168,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
     if (std::filesystem::exists(*options.record_dir / "lab.lcm")) {
       throw UserError("mmcd: " + options.record_dir->string() + " already holds a recorded run (lab.lcm); choose another --record folder");
     }
-    write_provenance(lab, *options.record_dir);
+    write_provenance(lab, options.goal, *options.record_dir);
     log_dir = *options.record_dir / "logs";
     std::error_code error;
     std::filesystem::create_directories(*log_dir, error);

@@ -26,16 +26,6 @@ void give_way() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
 
 constexpr int kStrategies = 3;
 
-// The goal's strategy first, then the others in enum order.
-planner::Strategy strategy_for(planner::Strategy goal, int attempt) {
-  if (attempt == 0) return goal;
-  int k = 0;
-  for (const planner::Strategy s : {planner::Strategy::kMinDist, planner::Strategy::kGrowLargest, planner::Strategy::kGrowSmallest}) {
-    if (s != goal && ++k == attempt) return s;
-  }
-  return goal;
-}
-
 std::string cube_list(const std::vector<int>& cubes) {
   std::string list;
   for (const int c : cubes) list += (list.empty() ? "" : " ") + std::to_string(c);
@@ -61,6 +51,15 @@ std::vector<std::vector<Motion>> chunks_of(const std::vector<Motion>& motions, c
 }
 
 }  // namespace
+
+planner::Strategy strategy_of_attempt(planner::Strategy goal, int attempt) {
+  if (attempt == 0) return goal;
+  int k = 0;
+  for (const planner::Strategy s : {planner::Strategy::kMinDist, planner::Strategy::kGrowLargest, planner::Strategy::kGrowSmallest}) {
+    if (s != goal && ++k == attempt) return s;
+  }
+  return goal;
+}
 
 std::vector<PlanExecutor::Chunk> PlanExecutor::predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const {
   std::vector<Chunk> chunks;
@@ -245,7 +244,7 @@ void PlanExecutor::start_planning(const TrackedState& state, int attempt) {
   start.field = {hold_->azimuth, Elevation::kNeutral};
   for (CubeState& c : start.cubes) c.velocity.reset();  // at rest: vision velocities are noise here
   planner::GlobalPlannerOptions options;
-  options.strategy = strategy_for(goal_->planner.strategy, attempt);
+  options.strategy = strategy_of_attempt(goal_->planner.strategy, attempt);
   planning_state_ = state;
   planning_attempt_ = attempt;
   options.timeout_s = goal_->planner.timeout_s;

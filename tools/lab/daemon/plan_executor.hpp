@@ -80,6 +80,11 @@ struct PlanReport {
   std::int64_t state_seq = -1;  // the tracked state it was planned from
 };
 
+/// The strategy of planning attempt `attempt` (0, 1, 2) for a goal of strategy `goal`: the
+/// goal's first, then the others in enum order — mmcd plans again with them after a plan from
+/// the same state fails by its time limit or with every option tried.
+planner::Strategy strategy_of_attempt(planner::Strategy goal, int attempt);
+
 /// A hand asked for on the table (MMC_SEPARATE).
 struct HandRequest {
   std::vector<int> cubes;  // ascending

@@ -27,6 +27,14 @@ struct LogEvent {
   bool operator==(const LogEvent&) const = default;
 };
 
+/// The event's message as an LCM type, or nullopt when it does not decode as one.
+template <class Message>
+std::optional<Message> decode_event(const LogEvent& event) {
+  Message m{};
+  if (m.decode(event.data.data(), 0, static_cast<int>(event.data.size())) < 0) return std::nullopt;
+  return m;
+}
+
 class EventLogWriter {
  public:
   enum class Mode { kReplace, kAppend };

@@ -16,13 +16,6 @@
 namespace mmc::lcm_log {
 namespace {
 
-template <class Message>
-std::optional<Message> decode(const LogEvent& event) {
-  Message m;
-  if (m.decode(event.data.data(), 0, static_cast<int>(event.data.size())) < 0) return std::nullopt;
-  return m;
-}
-
 const char* status_name(int status) {
   if (status == heartbeat_t::STATUS_OK) return "ok";
   if (status == heartbeat_t::STATUS_WARN) return "warn";
@@ -59,14 +52,14 @@ class Summarizer {
   double since_start(const LogEvent& e) const { return 1e-6 * static_cast<double>(e.timestamp - summary_.first_utime); }
 
   void on_plan(const LogEvent& e) {
-    const auto m = decode<plan_t>(e);
+    const auto m = decode_event<plan_t>(e);
     if (!m) return count_undecodable();
     summary_.plans.push_back({since_start(e), m->seq, m->goal_seq, m->state_seq, m->success != 0, m->failure, m->cost,
                               m->planning_time_s, m->n_local, m->num_motions});
   }
 
   void on_state(const LogEvent& e) {
-    const auto m = decode<workspace_state_t>(e);
+    const auto m = decode_event<workspace_state_t>(e);
     if (!m) return count_undecodable();
     ++summary_.states;
     PolyominoMultiset shapes;
@@ -81,7 +74,7 @@ class Summarizer {
   }
 
   void on_truth(const LogEvent& e) {
-    const auto m = decode<sim_truth_t>(e);
+    const auto m = decode_event<sim_truth_t>(e);
     if (!m) return count_undecodable();
     try {
       summary_.last_truth = lcm_bridge::shapes_from_lcm(m->state);
@@ -92,7 +85,7 @@ class Summarizer {
   }
 
   void on_heartbeat(const LogEvent& e) {
-    const auto m = decode<heartbeat_t>(e);
+    const auto m = decode_event<heartbeat_t>(e);
     if (!m) return count_undecodable();
     HeartbeatRecord& node = summary_.nodes[m->node];
     node.status = m->status;
@@ -101,7 +94,7 @@ class Summarizer {
   }
 
   void on_coil_status(const LogEvent& e) {
-    const auto m = decode<coil_status_t>(e);
+    const auto m = decode_event<coil_status_t>(e);
     if (!m) return count_undecodable();
     summary_.last_coil_currents = std::vector<double>{m->current[0], m->current[1], m->current[2]};
   }
