@@ -156,8 +156,9 @@ mmc_add_test_suite(mmc_vision_tests
     vision/tag_detector_test.cpp
     vision/vision_json_test.cpp
     vision/vision_pipeline_test.cpp
+    vision/vision_rerun_test.cpp
     vision/vision_tools_test.cpp
-  LIBS mmc_synthetic_lab mmc_vision_bridge)
+  LIBS mmc_rerun mmc_synthetic_lab mmc_vision_bridge)
 
 # The lab: the sim node, mmcd end to end, LCM logs, the lab configuration.
 mmc_add_test_suite(mmc_lab_tests

@@ -147,14 +147,6 @@ TEST(LcmLog, ReplayCutsForwardJumpsOfTheLogsClockAndCountsThem) {
   EXPECT_LE(waits[1], 1.0 + 1e-9);
 }
 
-// Appends `message` to `log`, received at `utime`.
-template <typename Message>
-void put(lcm_log::EventLogWriter& log, std::int64_t utime, const std::string& channel, const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  log.write(utime, channel, bytes.data(), bytes.size());
-}
-
 TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
   const testing::TempDir dir;
   const auto path = dir.path() / "run.lcm";
@@ -166,7 +158,7 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
     lcm_log::EventLogWriter log(path);
     for (int k = 0; k < 11; ++k) {
       if (k == 6) c.cubes[1].pose.position = {0.005, 0.007};  // joined north of cube 0
-      put(log, 1000000 + k * 100000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {k, k}));
+      log.write_message(1000000 + k * 100000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {k, k}));
     }
     plan_t plan{};
     plan.seq = 0;
@@ -176,11 +168,11 @@ TEST(LcmLog, SummaryCountsChannelsAndDecodesPlansAndStates) {
     plan.cost = 12.5;
     plan.motions = {lcm_bridge::to_lcm(Rotate{0.5}), lcm_bridge::to_lcm(PivotWalk{0.3, 2})};
     plan.num_motions = 2;
-    put(log, 1350000, "MMC_PLAN", plan);
-    put(log, 1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
+    log.write_message(1350000, "MMC_PLAN", plan);
+    log.write_message(1400000, "MMC_HEARTBEAT", beat(0, "mmcd"));
     sim_truth_t truth{};
     truth.state = lcm_bridge::to_lcm(c, find_structures(c), {11, 11});
-    put(log, 1450000, "MMC_SIM_TRUTH", truth);
+    log.write_message(1450000, "MMC_SIM_TRUTH", truth);
     const std::uint8_t junk[3] = {1, 2, 3};
     log.write(1500000, "MMC_PLAN", junk, sizeof junk);
   }
@@ -352,11 +344,11 @@ TEST(LogExport, EveryChannelBecomesATableWithUnitsAndARowPerCube) {
   c.cubes = {{CubeType::kRed, {{0.005, 0.004}, 0.5}, std::nullopt}, {CubeType::kBlue, {{0.015, 0.006}, -1.0}, std::nullopt}};
   {
     lcm_log::EventLogWriter log(path);
-    put(log, 1000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {10, 1}));
+    log.write_message(1000, "MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {10, 1}));
     Configuration empty = c;
     empty.cubes.clear();
-    put(log, 2000, "MMC_STATE", lcm_bridge::to_lcm(empty, {}, {20, 2}));
-    put(log, 3000, "ELSEWHERE", beat(3, "a, \"quoted\" node"));
+    log.write_message(2000, "MMC_STATE", lcm_bridge::to_lcm(empty, {}, {20, 2}));
+    log.write_message(3000, "ELSEWHERE", beat(3, "a, \"quoted\" node"));
     const std::uint8_t junk[12] = {1, 2, 3};
     log.write(4000, "SOMEONE_ELSE", junk, sizeof junk);
   }
@@ -452,12 +444,12 @@ TEST(LogExport, TheSummaryCountsRowsPerFileAndWhatWasNotExported) {
   const auto path = dir.path() / "run.lcm";
   {
     lcm_log::EventLogWriter log(path);
-    for (int k = 0; k < 3; ++k) put(log, 1000 + k, "MMC_HEARTBEAT", beat(k, "vision"));
+    for (int k = 0; k < 3; ++k) log.write_message(1000 + k, "MMC_HEARTBEAT", beat(k, "vision"));
     const std::uint8_t junk[3] = {9, 9, 9};
     log.write(2000, "OTHER", junk, sizeof junk);
-    put(log, 3000, "TWICE", beat(7, "x"));
+    log.write_message(3000, "TWICE", beat(7, "x"));
     field_cmd_t field{};
-    put(log, 3001, "TWICE", field);
+    log.write_message(3001, "TWICE", field);
   }
   lcm_log::ExportOptions options;
   options.out_dir = dir.path() / "out";
@@ -482,19 +474,19 @@ TEST(LogPlot, ARunsTimelineHasItsPanelsMarkersAndCubes) {
     for (int k = 0; k < 3; ++k) {
       field_cmd_t field{};
       field.azimuth = 0.3 * k;
-      put(log, 1'000'000 + 100'000 * k, "MMC_FIELD_CMD", field);
+      log.write_message(1'000'000 + 100'000 * k, "MMC_FIELD_CMD", field);
     }
     plan_t plan{};
     plan.success = true;
     plan.cost = 12.5;
     plan.num_motions = 2;
     plan.motions.resize(2);
-    put(log, 1'150'000, "MMC_PLAN", plan);
+    log.write_message(1'150'000, "MMC_PLAN", plan);
     sim_truth_t truth{};
     truth.state.num_cubes = 1;
     truth.state.cubes.resize(1);
     truth.state.cubes[0].x = 0.004;
-    put(log, 1'200'000, "MMC_SIM_TRUTH", truth);
+    log.write_message(1'200'000, "MMC_SIM_TRUTH", truth);
   }
   const auto svg = dir.path() / "run.svg";
   const testing::ProcessResult r = testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", svg.string()});

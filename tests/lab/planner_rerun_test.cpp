@@ -32,13 +32,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-template <class Message>
-void put(lcm_log::EventLogWriter& log, const char* channel, const Message& m) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  log.write(m.utime, channel, bytes.data(), bytes.size());
-}
-
 // A recorded run of the test lab: a red and a blue cube apart, a domino asked for on the command
 // line, and the plans made for it from state 7 (each as mmcd publishes it; `change` edits them).
 struct RecordedRun {
@@ -62,8 +55,8 @@ struct RecordedRun {
     field.utime = 1;
     field.azimuth = 0.4;
     field.elevation = lcm_bridge::to_lcm(Elevation::kNeutral);
-    put(writer, "MMC_FIELD_CMD", field);
-    put(writer, "MMC_STATE", lcm_bridge::to_lcm(start, find_structures(start), {2, 7}));
+    writer.write_message(field.utime, "MMC_FIELD_CMD", field);
+    writer.write_message(2, "MMC_STATE", lcm_bridge::to_lcm(start, find_structures(start), {2, 7}));
     planner::GlobalPlannerOptions options;
     options.strategy = lab.planner.strategy;
     options.timeout_s = lab.planner.timeout_s;
@@ -73,7 +66,7 @@ struct RecordedRun {
     for (int k = 0; k < plans; ++k) {
       plan_t m = mmcd::to_lcm({plan, -1, 7}, {3 + k, k});
       if (change) change(m);
-      put(writer, "MMC_PLAN", m);
+      writer.write_message(m.utime, "MMC_PLAN", m);
     }
   }
 };

@@ -54,13 +54,6 @@ TEST(SvgTimeline, LinesBreakAtNaNTextIsEscapedAndEmptyPanelsSaySo) {
   EXPECT_EQ(count(d, "L"), 1u) << d;
 }
 
-template <typename Message>
-void put(lcm_log::EventLogWriter& log, std::int64_t utime, const std::string& channel, const Message& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  log.write(utime, channel, bytes.data(), bytes.size());
-}
-
 TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
   const testing::TempDir dir;
   const auto path = dir.path() / "run.lcm";
@@ -68,15 +61,15 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
     lcm_log::EventLogWriter log(path);
     field_cmd_t field{};
     field.azimuth = 0.5;
-    put(log, 1'000'000, "MMC_FIELD_CMD", field);
+    log.write_message(1'000'000, "MMC_FIELD_CMD", field);
     coil_status_t status{};
     status.current[1] = 1.25;
     status.temperature[0] = 31.0;
-    put(log, 1'500'000, "MMC_COIL_STATUS", status);
+    log.write_message(1'500'000, "MMC_COIL_STATUS", status);
     separation_request_t separate{};
     separate.num_cubes = 2;
     separate.cubes = {0, 1};
-    put(log, 2'000'000, "MMC_SEPARATE", separate);
+    log.write_message(2'000'000, "MMC_SEPARATE", separate);
   }
   const Timeline t = log_timeline(path);
   ASSERT_EQ(t.panels.size(), 6u);

@@ -29,7 +29,8 @@ add_library(mmc_study study/effect_plot.cpp study/regression.cpp study/study.cpp
 target_include_directories(mmc_study PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_study PUBLIC mmc_planner mmc_report)
 
-# Recorded runs done again: the planner of every recorded plan (mmc replay --rerun planner).
-add_library(mmc_rerun rerun/planner_rerun.cpp)
+# Recorded runs done again: the planner of every recorded plan, the vision of every recorded
+# frame (mmc replay --rerun planner|vision).
+add_library(mmc_rerun rerun/planner_rerun.cpp rerun/vision_rerun.cpp)
 target_include_directories(mmc_rerun PUBLIC ${MMC_SOURCE_ROOT})
-target_link_libraries(mmc_rerun PUBLIC mmc_daemon mmc_lcm_log mmc_planner)
+target_link_libraries(mmc_rerun PUBLIC mmc_daemon mmc_lcm_log mmc_planner mmc_vision_bridge)

@@ -14,16 +14,6 @@
 #include "tools/lab/lcm_log/event_log.hpp"
 
 namespace mmc::calibration {
-namespace {
-
-template <class Message>
-void put(lcm_log::EventLogWriter& log, std::int64_t utime, const char* channel, const Message& m) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  log.write(utime, channel, bytes.data(), bytes.size());
-}
-
-}  // namespace
 
 void write_synthetic_log(const std::filesystem::path& path, const Configuration& start, const std::vector<Motion>& motions,
                          const sim::SimParams& truth, const SyntheticCamera& camera) {
@@ -41,7 +31,7 @@ void write_synthetic_log(const std::filesystem::path& path, const Configuration&
     m.azimuth = sim.field().azimuth;
     m.elevation = lcm_bridge::to_lcm(sim.field().elevation);
     m.magnitude = 0.003;
-    put(log, m.utime, "MMC_FIELD_CMD", m);
+    log.write_message(m.utime, "MMC_FIELD_CMD", m);
   };
   const auto observe = [&] {
     if (sim.time() + 1e-9 < next_frame) return;
@@ -52,7 +42,7 @@ void write_synthetic_log(const std::filesystem::path& path, const Configuration&
       const double dx = planner::standard_normal(rng);
       c.pose.position += camera.pose_noise * Vec2(dx, planner::standard_normal(rng));
     }
-    put(log, utime(), "MMC_STATE", lcm_bridge::to_lcm(seen, find_structures(seen), {utime(), seq++}));
+    log.write_message(utime(), "MMC_STATE", lcm_bridge::to_lcm(seen, find_structures(seen), {utime(), seq++}));
   };
   // A second at rest under the start's field, then the motions, each step's field commanded.
   for (std::int64_t k = 0; k < std::llround(1.0 / truth.time_step); ++k) {

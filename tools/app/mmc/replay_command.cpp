@@ -1,5 +1,6 @@
 // mmc replay log.lcm: publish a recorded LCM log again, as it was received; with --rerun planner,
-// plan every recorded plan again and say where the plans differ (tools/analysis/rerun/).
+// plan every recorded plan again, with --rerun vision process every recorded frame again, and say
+// where the outputs differ (tools/analysis/rerun/).
 
 #include <poll.h>
 
@@ -16,6 +17,8 @@
 #include "core/error.hpp"
 #include "core/json_io.hpp"
 #include "tools/analysis/rerun/planner_rerun.hpp"
+#include "tools/analysis/rerun/vision_rerun.hpp"
+#include "vision/vision_config.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/lab/lcm_log/replayer.hpp"
 #include "tools/app/mmc/commands.hpp"
@@ -24,16 +27,55 @@
 namespace mmc::tools {
 namespace {
 
+// The lab of --config, or the one mmcd --record kept beside the log.
+lab::LabConfig rerun_lab(const cli::ArgParser& p) {
+  const std::filesystem::path kept = std::filesystem::path(p.positional("log")).parent_path() / "config" / "lab.json";
+  if (p.has("--config")) return lab::read_lab_config(p.get("--config"));
+  if (!std::filesystem::exists(kept)) {
+    throw cli::UsageError("mmc replay --rerun: no --config, and " + kept.string() + " (where mmcd --record keeps the lab) does not exist");
+  }
+  return lab::read_lab_config(kept);
+}
+
+std::optional<std::ofstream> rerun_out(const cli::ArgParser& p) {
+  std::optional<std::ofstream> out;
+  if (p.has("--out")) {
+    out.emplace(p.get("--out"));
+    if (!*out) throw UserError("mmc replay: cannot write " + p.get("--out"));
+  }
+  return out;
+}
+
+// Every camera frame through the vision again; exit 0 when each frame is the same, 1 when one differs.
+int rerun_vision(const cli::ArgParser& p) {
+  const lab::LabConfig lab = rerun_lab(p);
+  const vision::VisionConfig config = p.has("--vision") ? vision::read_vision_config(p.get("--vision")) : lab.vision;
+  const auto* lcm_source = std::get_if<vision::LcmFrameSpec>(&lab.vision.source);
+  const std::string channel = lcm_source ? lcm_source->channel : vision::LcmFrameSpec{}.channel;
+  std::optional<std::ofstream> out = rerun_out(p);
+  const rerun::VisionComparison c = rerun::rerun_vision(p.positional("log"), config.pipeline, channel, [&](const rerun::FrameComparison& f) {
+    if (!out) return;
+    *out << nlohmann::json{{"frame_seq", f.frame_seq}, {"utime", f.utime}, {"same", f.same()},
+                           {"tags", {{"recorded", f.recorded_tags}, {"rerun", f.rerun_tags}}},
+                           {"cubes", {{"recorded", f.recorded_cubes}, {"rerun", f.rerun_cubes}}},
+                           {"same_structures", f.same_structures}, {"max_pose_difference", f.max_pose_difference}}
+                .dump()
+         << '\n';
+  });
+  std::printf("%d frames of %s processed again (%d without the vision node's messages, not compared; %d rejected%s)\n",
+              c.frames, channel.c_str(), c.unrecorded, c.rejected,
+              c.rejected > 0 ? (": " + c.first_rejection).c_str() : "");
+  std::printf("tags found: %ld recorded, %ld rerun; frames that differ: %d (tags %d, cubes tracked %d, structures %d); "
+              "largest pose difference %.4f r_C\n",
+              c.recorded_tags, c.rerun_tags, c.differing, c.tags_differ, c.cubes_differ, c.structures_differ, c.max_pose_difference);
+  return c.differing == 0 ? cli::kExitOk : cli::kExitFailure;
+}
+
 // Every recorded plan planned again; exit 0 when each is the same, 1 when one differs.
 int rerun_planner(const cli::ArgParser& p) {
   const std::filesystem::path log = p.positional("log");
   const std::filesystem::path record = log.parent_path() / "config";
-  const std::filesystem::path lab_file = p.has("--config") ? std::filesystem::path(p.get("--config")) : record / "lab.json";
-  if (!p.has("--config") && !std::filesystem::exists(lab_file)) {
-    throw cli::UsageError("mmc replay --rerun planner: no --config, and " + lab_file.string() +
-                          " (where mmcd --record keeps the lab) does not exist");
-  }
-  const lab::LabConfig lab = lab::read_lab_config(lab_file);
+  const lab::LabConfig lab = rerun_lab(p);
   std::optional<Target> goal;
   if (p.has("--goal")) {
     goal = read_target_file(p.get("--goal"));
@@ -41,11 +83,7 @@ int rerun_planner(const cli::ArgParser& p) {
     goal = read_target_file(record / "goal.json");
   }
   const rerun::RecordedPlans recorded = rerun::recorded_plans(log, lab, goal);
-  std::optional<std::ofstream> out;
-  if (p.has("--out")) {
-    out.emplace(p.get("--out"));
-    if (!*out) throw UserError("mmc replay: cannot write " + p.get("--out"));
-  }
+  std::optional<std::ofstream> out = rerun_out(p);
   for (const std::string& why : recorded.skipped) std::printf("skipped %s\n", why.c_str());
   int differ = 0;
   for (const rerun::RecordedPlan& plan : recorded.plans) {
@@ -76,17 +114,20 @@ int run_replay(const Args& args) {
   p.add_option("--speed", "X", "replay X times faster than recorded", "1", cli::Range::positive());
   p.add_option("--channels", "REGEX", "replay only channels matching this regular expression (whole name)");
   p.add_option("--lcm-url", "URL", "LCM provider URL (default: LCM's own default)", "");
-  p.add_option("--rerun", "planner", "publish nothing: plan every recorded plan again from what it was planned from, "
-                                     "and say where the plans differ (exit 1 when one does)");
-  p.add_option("--config", "LAB.json", "with --rerun: the lab whose planner settings and model to use (default: "
+  p.add_option("--rerun", "planner|vision", "publish nothing: plan every recorded plan again from what it was planned "
+                                            "from, or process every recorded camera frame again, and say where the "
+                                            "outputs differ from the recorded ones (exit 1 when one does)");
+  p.add_option("--config", "LAB.json", "with --rerun: the lab whose planner, model and vision to use (default: "
                                        "config/lab.json beside the log, as mmcd --record keeps it)");
-  p.add_option("--goal", "TARGET.json", "with --rerun: the target of plans for mmcd's --goal (default: config/goal.json "
-                                        "beside the log)");
-  p.add_option("--out", "FILE.jsonl", "with --rerun: one JSON object per plan, recorded beside rerun");
+  p.add_option("--goal", "TARGET.json", "with --rerun planner: the target of plans for mmcd's --goal (default: "
+                                        "config/goal.json beside the log)");
+  p.add_option("--vision", "VISION.json", "with --rerun vision: these vision settings instead of the lab's");
+  p.add_option("--out", "FILE.jsonl", "with --rerun: one JSON object per plan or frame, recorded beside rerun");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   if (p.has("--rerun")) {
-    if (p.get("--rerun") != "planner") throw cli::UsageError("--rerun: unknown part \"" + p.get("--rerun") + "\" (planner)");
-    return rerun_planner(p);
+    if (p.get("--rerun") == "planner") return rerun_planner(p);
+    if (p.get("--rerun") == "vision") return rerun_vision(p);
+    throw cli::UsageError("--rerun: unknown part \"" + p.get("--rerun") + "\" (planner or vision)");
   }
   lcm_log::ReplayOptions options;
   options.speed = p.get_double("--speed");

@@ -47,6 +47,13 @@ class EventLogWriter {
 
   /// Appends an event. Throws UserError when the file cannot be written (disk full).
   void write(std::int64_t timestamp, const std::string& channel, const void* data, std::size_t size);
+  /// Appends an LCM message, encoded.
+  template <class Message>
+  void write_message(std::int64_t timestamp, const std::string& channel, const Message& message) {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+    message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    write(timestamp, channel, bytes.data(), bytes.size());
+  }
   /// Pushes buffered events to the file, so a crash loses at most what came after.
   void flush();
   std::int64_t events() const { return events_; }
