@@ -3,7 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -222,6 +224,36 @@ TEST(ReportCharts, CountsTheXTitleAndIntervalsAreDrawn) {
   const int plot_height = full.rows - 96 - 74;
   const int above_bar = bottom - static_cast<int>(0.6 * plot_height);
   EXPECT_GT(ink(full, above_bar - 3, above_bar + 3), ink(plain, above_bar - 3, above_bar + 3));
+}
+
+// The SVG is the PNG's layout as vector shapes: the same bars (heights in proportion), texts
+// and error bar, in a document the size of the picture.
+TEST(ReportCharts, TheSvgDrawsWhatThePngDraws) {
+  ChartSpec spec;
+  spec.title = "success <by n>";
+  spec.y_label = "success (%)";
+  spec.x_label = "cubes in the target (n)";
+  spec.categories = {"a", "b"};
+  spec.series = {{"one", {200, 30, 30}, {{100.0}, {50.0}}, {20, 10}, {std::pair{90.0, 100.0}, std::pair{30.0, 70.0}}}};
+  spec.y_min = 0.0;
+  spec.y_max = 100.0;
+  const std::string svg = bar_chart_svg(spec);
+  const cv::Size size = chart_size(spec);
+  EXPECT_THAT(svg, HasSubstr(fmt::format("width=\"{}\" height=\"{}\"", size.width, size.height)));
+  EXPECT_THAT(svg, HasSubstr(">success &lt;by n&gt;</text>"));
+  EXPECT_THAT(svg, HasSubstr(">cubes in the target (n)</text>"));
+  EXPECT_THAT(svg, HasSubstr("rotate(-90)"));
+  EXPECT_THAT(svg, HasSubstr(">20</text>"));
+  EXPECT_EQ(svg.rfind("</svg>\n"), svg.size() - 7);
+  // Each bar is a polygon in the series' colour, from the axis up: heights 2 to 1.
+  std::vector<double> heights;
+  const std::regex bar(R"re(<polygon points="[\d.]+,([\d.]+) [\d.]+,[\d.]+ [\d.]+,([\d.]+) [\d.]+,[\d.]+" fill="#c81e1e"/>)re");
+  for (auto m = std::sregex_iterator(svg.begin(), svg.end(), bar); m != std::sregex_iterator(); ++m) {
+    heights.push_back(std::stod((*m)[2]) - std::stod((*m)[1]));
+  }
+  ASSERT_EQ(heights.size(), 3u);  // the legend's swatch, then the two bars
+  EXPECT_GT(heights[1], 250.0);
+  EXPECT_NEAR(heights[2], heights[1] / 2.0, 0.2);
 }
 
 TEST(ReportCharts, ManyCategoriesWidenTheChart) {

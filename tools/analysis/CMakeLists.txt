@@ -18,8 +18,8 @@ if(MMC_BUILD_BENCHMARKS)
 endif()
 
 # Statistics, tables and charts of experiment results (mmc report).
-add_library(mmc_report report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp
-            report/log_timeline.cpp report/svg_timeline.cpp)
+add_library(mmc_report report/chart_canvas.cpp report/charts.cpp report/experiment_report.cpp report/experiment_statistics.cpp
+            report/log_timeline.cpp report/svg_text.cpp report/svg_timeline.cpp)
 target_include_directories(mmc_report PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_report PUBLIC mmc_planner mmc_hil mmc_sim_render mmc_coil_driver mmc_lcm_log)
 

@@ -5,7 +5,8 @@
 #
 # writes docs/study/study.md (tables, answer) and its forest plots (SVG, and PNG when
 # rsvg-convert from librsvg2-bin is installed), and docs/study/report/ (mmc report: per-suite
-# charts of success with Wilson intervals, planning time and cost, with n under every bar).
+# charts of success with Wilson intervals, planning time and cost, with n under every bar, as
+# PNG and SVG).
 # Nothing is planned again: the analysis reads results/*.jsonl only, and is deterministic.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "tools/analysis/report/chart_canvas.hpp"
 #include "tools/analysis/report/experiment_statistics.hpp"
 
 namespace mmc::tools {
@@ -32,7 +33,6 @@ constexpr double kSlot = 26.0;
 constexpr double kGlyph = 18.0;
 constexpr double kCategoryPadding = 22.0;
 
-constexpr Rgb kWhite{255, 255, 255};
 constexpr Rgb kInk{40, 40, 40};
 constexpr Rgb kGrid{222, 222, 222};
 constexpr Rgb kSeparator{238, 238, 238};
@@ -129,31 +129,12 @@ Axis make_axis(const ChartSpec& spec) {
   return axis;
 }
 
-// Text turned a quarter turn counter-clockwise, centred on `centre`.
-void draw_vertical_text(cv::Mat& image, const std::string& text, cv::Point centre) {
-  const int w = static_cast<int>(std::ceil(sim::text_width(text, kText))) + 8;
-  const int h = static_cast<int>(std::ceil(2.0 * kText)) + 8;
-  cv::Mat strip(h, w, image.type(), sim::to_bgr(kWhite));
-  sim::draw_text(strip, text, {w / 2.0, 4.0 + 1.4 * kText}, kText, kInk, TextAlign::kCentre);
-  cv::Mat turned;
-  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
-  const cv::Point origin(centre.x - turned.cols / 2, centre.y - turned.rows / 2);
-  const cv::Rect visible = cv::Rect(origin, turned.size()) & cv::Rect(0, 0, image.cols, image.rows);
-  cv::Mat target = image(visible);
-  // Dark text on white: the darker of the two pixels keeps both.
-  cv::min(target, turned(visible - origin), target);
+void fill_rect(ChartCanvas& canvas, double left, double top, double right, double bottom, Rgb colour) {
+  canvas.fill_polygon({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour);
 }
 
-void draw_dashed(cv::Mat& image, double x0, double x1, double y, Rgb colour) {
-  for (double x = x0; x < x1; x += 13.0) sim::draw_line(image, {x, y}, {std::min(x + 8.0, x1), y}, colour, 1.5);
-}
-
-void fill_rect(cv::Mat& image, double left, double top, double right, double bottom, Rgb colour) {
-  sim::fill_convex(image, {{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour);
-}
-
-void outline_rect(cv::Mat& image, double left, double top, double right, double bottom, Rgb colour) {
-  sim::draw_polyline(image, {{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour, 1.5, true);
+void outline_rect(ChartCanvas& canvas, double left, double top, double right, double bottom, Rgb colour) {
+  canvas.outline_polygon({{left, top}, {right, top}, {right, bottom}, {left, bottom}}, colour, 1.5);
 }
 
 // Where things go on the canvas.
@@ -172,36 +153,36 @@ struct Frame {
   }
 };
 
-void draw_legend(cv::Mat& image, const ChartSpec& spec) {
+void draw_legend(ChartCanvas& canvas, const ChartSpec& spec, double width) {
   const auto entry_width = [](const ChartSeries& s) { return 16.0 + sim::text_width(s.name, kText) + 22.0; };
   double total = 0.0;
   for (const ChartSeries& s : spec.series) total += entry_width(s);
-  double x = (image.cols - total) / 2.0;
+  double x = (width - total) / 2.0;
   const double y = 52.0;
   for (const ChartSeries& s : spec.series) {
-    fill_rect(image, x, y - kText, x + 11.0, y, s.colour);
-    sim::draw_text(image, s.name, {x + 16.0, y}, kText, kInk);
+    fill_rect(canvas, x, y - kText, x + 11.0, y, s.colour);
+    canvas.text(s.name, {x + 16.0, y}, kText, kInk);
     x += entry_width(s);
   }
 }
 
 // Each box's or bar's sample count in its series' colour, in a row under the axis headed "n".
-void draw_counts(cv::Mat& image, const ChartSpec& spec, const Frame& f) {
+void draw_counts(ChartCanvas& canvas, const ChartSpec& spec, const Frame& f) {
   bool any = false;
   for (std::size_t s = 0; s < spec.series.size(); ++s) {
     const ChartSeries& series = spec.series[s];
     for (std::size_t c = 0; c < spec.categories.size() && c < series.counts.size(); ++c) {
-      sim::draw_text(image, std::to_string(series.counts[c]), {f.x(c, s, spec.series.size()), f.plot_bottom + kCountsDepth},
+      canvas.text(std::to_string(series.counts[c]), {f.x(c, s, spec.series.size()), f.plot_bottom + kCountsDepth},
                      0.8 * kText, series.colour, TextAlign::kCentre);
       any = true;
     }
   }
-  if (any) sim::draw_text(image, "n", {f.plot_left - 9.0, f.plot_bottom + kCountsDepth}, 0.8 * kText, kInk, TextAlign::kRight);
+  if (any) canvas.text("n", {f.plot_left - 9.0, f.plot_bottom + kCountsDepth}, 0.8 * kText, kInk, TextAlign::kRight);
 }
 
 // Canvas, title, legend, grid, ticks, separators, reference line and category labels; the
 // caller draws the data, then the axes go on top.
-cv::Mat draw_chart(const ChartSpec& spec, const std::function<void(cv::Mat&, const Frame&)>& draw_data) {
+void draw_chart(ChartCanvas& canvas, const ChartSpec& spec, const std::function<void(ChartCanvas&, const Frame&)>& draw_data) {
   Frame f;
   f.size = chart_size(spec);
   f.plot_left = kLeft;
@@ -211,44 +192,42 @@ cv::Mat draw_chart(const ChartSpec& spec, const std::function<void(cv::Mat&, con
   f.category_width = (f.plot_right - f.plot_left) / static_cast<double>(std::max<std::size_t>(spec.categories.size(), 1));
   f.axis = make_axis(spec);
 
-  cv::Mat image(f.size, CV_8UC3, sim::to_bgr(kWhite));
-  sim::draw_text(image, spec.title, {f.size.width / 2.0, 26.0}, kTitleText, kInk, TextAlign::kCentre, true);
-  draw_legend(image, spec);
+  canvas.text(spec.title, {f.size.width / 2.0, 26.0}, kTitleText, kInk, TextAlign::kCentre, true);
+  draw_legend(canvas, spec, f.size.width);
   for (const double t : f.axis.ticks) {
-    sim::draw_line(image, {f.plot_left, f.y(t)}, {f.plot_right, f.y(t)}, kGrid, 1.0);
-    sim::draw_line(image, {f.plot_left - 5.0, f.y(t)}, {f.plot_left, f.y(t)}, kInk, 1.5);
-    sim::draw_text(image, number_text(t), {f.plot_left - 9.0, f.y(t) + kText / 2.0}, kText, kInk, TextAlign::kRight);
+    canvas.line({f.plot_left, f.y(t)}, {f.plot_right, f.y(t)}, kGrid, 1.0);
+    canvas.line({f.plot_left - 5.0, f.y(t)}, {f.plot_left, f.y(t)}, kInk, 1.5);
+    canvas.text(number_text(t), {f.plot_left - 9.0, f.y(t) + kText / 2.0}, kText, kInk, TextAlign::kRight);
   }
   for (std::size_t c = 1; c < spec.categories.size(); ++c) {
     const double x = f.plot_left + static_cast<double>(c) * f.category_width;
-    sim::draw_line(image, {x, f.plot_top}, {x, f.plot_bottom}, kSeparator, 1.0);
+    canvas.line({x, f.plot_top}, {x, f.plot_bottom}, kSeparator, 1.0);
   }
   if (spec.reference) {
     const double y = f.y(spec.reference->value);
-    draw_dashed(image, f.plot_left, f.plot_right, y, kInk);
-    sim::draw_text(image, spec.reference->label, {f.plot_right - 4.0, y - 5.0}, kText, kInk, TextAlign::kRight);
+    canvas.line({f.plot_left, y}, {f.plot_right, y}, kInk, 1.5, true);
+    canvas.text(spec.reference->label, {f.plot_right - 4.0, y - 5.0}, kText, kInk, TextAlign::kRight);
   }
-  draw_data(image, f);
-  sim::draw_line(image, {f.plot_left, f.plot_top}, {f.plot_left, f.plot_bottom}, kInk, 1.5);
-  sim::draw_line(image, {f.plot_left, f.plot_bottom}, {f.plot_right, f.plot_bottom}, kInk, 1.5);
-  draw_counts(image, spec, f);
+  draw_data(canvas, f);
+  canvas.line({f.plot_left, f.plot_top}, {f.plot_left, f.plot_bottom}, kInk, 1.5);
+  canvas.line({f.plot_left, f.plot_bottom}, {f.plot_right, f.plot_bottom}, kInk, 1.5);
+  draw_counts(canvas, spec, f);
   for (std::size_t c = 0; c < spec.categories.size(); ++c) {
     const double centre = f.plot_left + (static_cast<double>(c) + 0.5) * f.category_width;
     const std::vector<std::string> lines = label_lines(spec.categories[c], f.category_width - 6.0);
     for (std::size_t k = 0; k < lines.size(); ++k) {
-      sim::draw_text(image, lines[k], {centre, f.plot_bottom + kCategoryDepth + 16.0 * static_cast<double>(k)}, kText,
+      canvas.text(lines[k], {centre, f.plot_bottom + kCategoryDepth + 16.0 * static_cast<double>(k)}, kText,
                      kInk, TextAlign::kCentre);
     }
   }
   if (!spec.x_label.empty()) {
-    sim::draw_text(image, spec.x_label, {(f.plot_left + f.plot_right) / 2.0, f.plot_bottom + kXLabelDepth}, kText, kInk,
+    canvas.text(spec.x_label, {(f.plot_left + f.plot_right) / 2.0, f.plot_bottom + kXLabelDepth}, kText, kInk,
                    TextAlign::kCentre);
   }
-  draw_vertical_text(image, spec.y_label, {18, static_cast<int>((f.plot_top + f.plot_bottom) / 2.0)});
-  return image;
+  canvas.vertical_text(spec.y_label, {18.0, (f.plot_top + f.plot_bottom) / 2.0}, kText, kInk);
 }
 
-void draw_box(cv::Mat& image, const Frame& f, double x, const std::vector<double>& values, Rgb colour) {
+void draw_box(ChartCanvas& canvas, const Frame& f, double x, const std::vector<double>& values, Rgb colour) {
   const double q1 = quantile(values, 0.25);
   const double median = quantile(values, 0.5);
   const double q3 = quantile(values, 0.75);
@@ -260,16 +239,48 @@ void draw_box(cv::Mat& image, const Frame& f, double x, const std::vector<double
     if (v <= q3 + reach) high = std::max(high, v);
   }
   const double half = kGlyph / 2.0;
-  sim::draw_line(image, {x, f.y(q1)}, {x, f.y(low)}, colour, 1.5);
-  sim::draw_line(image, {x, f.y(q3)}, {x, f.y(high)}, colour, 1.5);
-  sim::draw_line(image, {x - half / 2.0, f.y(low)}, {x + half / 2.0, f.y(low)}, colour, 1.5);
-  sim::draw_line(image, {x - half / 2.0, f.y(high)}, {x + half / 2.0, f.y(high)}, colour, 1.5);
-  fill_rect(image, x - half, f.y(q3), x + half, f.y(q1), blend_with_white(colour, 0.45));
-  outline_rect(image, x - half, f.y(q3), x + half, f.y(q1), colour);
-  sim::draw_line(image, {x - half, f.y(median)}, {x + half, f.y(median)}, kInk, 2.0);
+  canvas.line({x, f.y(q1)}, {x, f.y(low)}, colour, 1.5);
+  canvas.line({x, f.y(q3)}, {x, f.y(high)}, colour, 1.5);
+  canvas.line({x - half / 2.0, f.y(low)}, {x + half / 2.0, f.y(low)}, colour, 1.5);
+  canvas.line({x - half / 2.0, f.y(high)}, {x + half / 2.0, f.y(high)}, colour, 1.5);
+  fill_rect(canvas, x - half, f.y(q3), x + half, f.y(q1), blend_with_white(colour, 0.45));
+  outline_rect(canvas, x - half, f.y(q3), x + half, f.y(q1), colour);
+  canvas.line({x - half, f.y(median)}, {x + half, f.y(median)}, kInk, 2.0);
   for (const double v : values) {
-    if (v < low || v > high) sim::draw_circle(image, {x, f.y(v)}, 2.5, colour, 1.2);
+    if (v < low || v > high) canvas.circle({x, f.y(v)}, 2.5, colour, 1.2);
   }
+}
+
+void box_plot(ChartCanvas& target, const ChartSpec& spec) {
+  draw_chart(target, spec, [&](ChartCanvas& canvas, const Frame& f) {
+    for (std::size_t s = 0; s < spec.series.size(); ++s) {
+      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
+        if (spec.series[s].values[c].empty()) continue;
+        draw_box(canvas, f, f.x(c, s, spec.series.size()), spec.series[s].values[c], spec.series[s].colour);
+      }
+    }
+  });
+}
+
+void bar_chart(ChartCanvas& target, const ChartSpec& spec) {
+  draw_chart(target, spec, [&](ChartCanvas& canvas, const Frame& f) {
+    for (std::size_t s = 0; s < spec.series.size(); ++s) {
+      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
+        if (spec.series[s].values[c].empty()) continue;
+        const double x = f.x(c, s, spec.series.size());
+        // A zero still shows, as a thin bar, so that it reads apart from "no data".
+        const double top = std::min(f.y(spec.series[s].values[c].front()), f.plot_bottom - 2.0);
+        fill_rect(canvas, x - kGlyph / 2.0, top, x + kGlyph / 2.0, f.plot_bottom, spec.series[s].colour);
+        if (c < spec.series[s].intervals.size() && spec.series[s].intervals[c]) {
+          const auto [low, high] = *spec.series[s].intervals[c];
+          const double cap = kGlyph / 4.0;
+          canvas.line({x, f.y(low)}, {x, f.y(high)}, kInk, 1.5);
+          canvas.line({x - cap, f.y(low)}, {x + cap, f.y(low)}, kInk, 1.5);
+          canvas.line({x - cap, f.y(high)}, {x + cap, f.y(high)}, kInk, 1.5);
+        }
+      }
+    }
+  });
 }
 
 }  // namespace
@@ -280,35 +291,27 @@ cv::Size chart_size(const ChartSpec& spec) {
 }
 
 cv::Mat draw_box_plot(const ChartSpec& spec) {
-  return draw_chart(spec, [&](cv::Mat& image, const Frame& f) {
-    for (std::size_t s = 0; s < spec.series.size(); ++s) {
-      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
-        if (spec.series[s].values[c].empty()) continue;
-        draw_box(image, f, f.x(c, s, spec.series.size()), spec.series[s].values[c], spec.series[s].colour);
-      }
-    }
-  });
+  RasterCanvas canvas(chart_size(spec));
+  box_plot(canvas, spec);
+  return canvas.image();
 }
 
 cv::Mat draw_bar_chart(const ChartSpec& spec) {
-  return draw_chart(spec, [&](cv::Mat& image, const Frame& f) {
-    for (std::size_t s = 0; s < spec.series.size(); ++s) {
-      for (std::size_t c = 0; c < spec.categories.size() && c < spec.series[s].values.size(); ++c) {
-        if (spec.series[s].values[c].empty()) continue;
-        const double x = f.x(c, s, spec.series.size());
-        // A zero still shows, as a thin bar, so that it reads apart from "no data".
-        const double top = std::min(f.y(spec.series[s].values[c].front()), f.plot_bottom - 2.0);
-        fill_rect(image, x - kGlyph / 2.0, top, x + kGlyph / 2.0, f.plot_bottom, spec.series[s].colour);
-        if (c < spec.series[s].intervals.size() && spec.series[s].intervals[c]) {
-          const auto [low, high] = *spec.series[s].intervals[c];
-          const double cap = kGlyph / 4.0;
-          sim::draw_line(image, {x, f.y(low)}, {x, f.y(high)}, kInk, 1.5);
-          sim::draw_line(image, {x - cap, f.y(low)}, {x + cap, f.y(low)}, kInk, 1.5);
-          sim::draw_line(image, {x - cap, f.y(high)}, {x + cap, f.y(high)}, kInk, 1.5);
-        }
-      }
-    }
-  });
+  RasterCanvas canvas(chart_size(spec));
+  bar_chart(canvas, spec);
+  return canvas.image();
+}
+
+std::string box_plot_svg(const ChartSpec& spec) {
+  SvgCanvas canvas(chart_size(spec));
+  box_plot(canvas, spec);
+  return canvas.document();
+}
+
+std::string bar_chart_svg(const ChartSpec& spec) {
+  SvgCanvas canvas(chart_size(spec));
+  bar_chart(canvas, spec);
+  return canvas.document();
 }
 
 }  // namespace mmc::tools

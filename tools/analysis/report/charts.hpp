@@ -1,6 +1,7 @@
 #pragma once
-// The charts of `mmc report`, drawn with OpenCV: box plots (planning time, cost) and grouped
-// bars (success rate) over the parameter points of a suite, one box or bar per strategy.
+// The charts of `mmc report`, as PNG images and as SVG documents from one layout
+// (tools/analysis/report/chart_canvas.hpp): box plots (planning time, cost) and grouped bars
+// (success rate) over the parameter points of a suite, one box or bar per strategy.
 //
 // Layout: title on top, the legend below it, the y axis on the left with its label turned up,
 // a light grid at the ticks, under the x axis a row "n" with each box's or bar's sample count,
@@ -64,5 +65,9 @@ cv::Mat draw_box_plot(const ChartSpec& spec);
 /// One bar per series and category, from the bottom of the axis up to the value, with its
 /// interval as an error bar when the series has one.
 cv::Mat draw_bar_chart(const ChartSpec& spec);
+
+/// The same charts as SVG documents.
+std::string box_plot_svg(const ChartSpec& spec);
+std::string bar_chart_svg(const ChartSpec& spec);
 
 }  // namespace mmc::tools

@@ -154,12 +154,13 @@ std::string charts(const SuiteView& view, const std::filesystem::path& dir) {
       [](const GroupStatistics& g) { return g.costs.size(); });
 
   std::string md;
-  for (const auto& [spec, kind, draw] : {std::tuple{&success, "success", &draw_bar_chart},
-                                          std::tuple{&time, "time", &draw_box_plot},
-                                          std::tuple{&cost, "cost", &draw_box_plot}}) {
-    const std::string name = view.name + "_" + kind + ".png";
-    sim::write_png(dir / name, draw(*spec));
-    md += "![" + spec->title + "](" + name + ")\n";
+  for (const auto& [spec, kind, draw, svg] : {std::tuple{&success, "success", &draw_bar_chart, &bar_chart_svg},
+                                               std::tuple{&time, "time", &draw_box_plot, &box_plot_svg},
+                                               std::tuple{&cost, "cost", &draw_box_plot, &box_plot_svg}}) {
+    const std::string name = view.name + "_" + kind;
+    sim::write_png(dir / (name + ".png"), draw(*spec));
+    write_text_file(dir / (name + ".svg"), svg(*spec));
+    md += "![" + spec->title + "](" + name + ".png)\n";
   }
   return md;
 }

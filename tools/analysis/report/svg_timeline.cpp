@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/analysis/report/svg_text.hpp"
+
 namespace mmc::tools {
 namespace {
 
@@ -17,20 +19,6 @@ constexpr double kTop = 60.0;     // the title and the marker labels
 constexpr double kPanelHeight = 170.0;
 constexpr double kPanelGap = 50.0;
 constexpr double kBottom = 50.0;
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -88,25 +76,25 @@ std::string timeline_svg(const Timeline& timeline) {
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       kWidth, height);
   svg << fmt::format("<text x=\"{}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n", kLeft,
-                     escaped(timeline.title));
+                     xml_escaped(timeline.title));
   const double bottom_of_panels = kTop + static_cast<double>(timeline.panels.size()) * (kPanelHeight + kPanelGap);
   for (const TimelineMarker& m : timeline.markers) {
     svg << fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"1\" opacity=\"0.6\">"
         "<title>{4}</title></line>\n",
-        px(m.t), kTop - 8, bottom_of_panels - kPanelGap, m.colour, escaped(m.label));
+        px(m.t), kTop - 8, bottom_of_panels - kPanelGap, m.colour, xml_escaped(m.label));
   }
   for (std::size_t k = 0; k < timeline.panels.size(); ++k) {
     const TimelinePanel& panel = timeline.panels[k];
     const double top = kTop + static_cast<double>(k) * (kPanelHeight + kPanelGap) + 16.0;
     const double bottom = top + kPanelHeight - 16.0;
     svg << fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\">{}</text>\n", kLeft, top - 6,
-                       escaped(panel.title));
+                       xml_escaped(panel.title));
     svg << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", kLeft,
                        top, plot_w, bottom - top);
     svg << fmt::format(
         "<text transform=\"translate({},{}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n", 18,
-        (top + bottom) / 2, escaped(panel.y_label));
+        (top + bottom) / 2, xml_escaped(panel.y_label));
     Range y_range;
     bool any = false;
     for (const TimelineSeries& s : panel.series) {
@@ -131,7 +119,7 @@ std::string timeline_svg(const Timeline& timeline) {
       svg << fmt::format(
           "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#c00\" stroke-dasharray=\"6 4\"/>"
           "<text x=\"{3}\" y=\"{4:.1f}\" fill=\"#c00\" font-size=\"10\">{5}</text>\n",
-          kLeft, py(l.y), kLeft + plot_w, kLeft + 4, py(l.y) - 3, escaped(l.label));
+          kLeft, py(l.y), kLeft + plot_w, kLeft + 4, py(l.y) - 3, xml_escaped(l.label));
     }
     double legend_y = top + 12;
     for (const TimelineSeries& s : panel.series) {
@@ -151,7 +139,7 @@ std::string timeline_svg(const Timeline& timeline) {
           "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>"
           "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
           kLeft + plot_w + 12, legend_y, kLeft + plot_w + 36, s.colour, s.dashed ? " stroke-dasharray=\"5 3\"" : "",
-          kLeft + plot_w + 42, legend_y + 4, escaped(s.label));
+          kLeft + plot_w + 42, legend_y + 4, xml_escaped(s.label));
       legend_y += 16;
     }
     for (const double v : ticks(t_range)) {
@@ -160,7 +148,7 @@ std::string timeline_svg(const Timeline& timeline) {
     }
   }
   svg << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", kLeft + plot_w / 2,
-                     height - 14, escaped(timeline.t_label));
+                     height - 14, xml_escaped(timeline.t_label));
   svg << "</svg>\n";
   return svg.str();
 }
