@@ -283,6 +283,20 @@ void bar_chart(ChartCanvas& target, const ChartSpec& spec) {
   });
 }
 
+using Drawing = void (*)(ChartCanvas&, const ChartSpec&);
+
+cv::Mat raster(const ChartSpec& spec, Drawing draw) {
+  RasterCanvas canvas(chart_size(spec));
+  draw(canvas, spec);
+  return canvas.image();
+}
+
+std::string svg(const ChartSpec& spec, Drawing draw) {
+  SvgCanvas canvas(chart_size(spec));
+  draw(canvas, spec);
+  return canvas.document();
+}
+
 }  // namespace
 
 cv::Size chart_size(const ChartSpec& spec) {
@@ -290,28 +304,9 @@ cv::Size chart_size(const ChartSpec& spec) {
   return {std::max(kChartMinWidth, kLeft + kRight + static_cast<int>(std::ceil(plot))), kChartHeight};
 }
 
-cv::Mat draw_box_plot(const ChartSpec& spec) {
-  RasterCanvas canvas(chart_size(spec));
-  box_plot(canvas, spec);
-  return canvas.image();
-}
-
-cv::Mat draw_bar_chart(const ChartSpec& spec) {
-  RasterCanvas canvas(chart_size(spec));
-  bar_chart(canvas, spec);
-  return canvas.image();
-}
-
-std::string box_plot_svg(const ChartSpec& spec) {
-  SvgCanvas canvas(chart_size(spec));
-  box_plot(canvas, spec);
-  return canvas.document();
-}
-
-std::string bar_chart_svg(const ChartSpec& spec) {
-  SvgCanvas canvas(chart_size(spec));
-  bar_chart(canvas, spec);
-  return canvas.document();
-}
+cv::Mat draw_box_plot(const ChartSpec& spec) { return raster(spec, box_plot); }
+cv::Mat draw_bar_chart(const ChartSpec& spec) { return raster(spec, bar_chart); }
+std::string box_plot_svg(const ChartSpec& spec) { return svg(spec, box_plot); }
+std::string bar_chart_svg(const ChartSpec& spec) { return svg(spec, bar_chart); }
 
 }  // namespace mmc::tools
