@@ -7,7 +7,7 @@ add_library(mmc_sim_render
   camera_model.cpp
   cube_drawing.cpp
   cube_traces.cpp
-  ffmpeg_encoder.cpp
+  piped_program.cpp
   picture.cpp
   picture_layout.cpp
   picture_panel.cpp

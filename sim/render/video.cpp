@@ -62,7 +62,7 @@ VideoRecorder::VideoRecorder(const std::filesystem::path& path, cv::Size frame_s
     : path_(path),
       frame_size_(frame_size),
       fps_(fps),
-      encoder_(ffmpeg_arguments(path, frame_size, fps), path.string()) {}
+      encoder_(kFfmpeg, ffmpeg_arguments(path, frame_size, fps), path.string()) {}
 
 void VideoRecorder::write(const cv::Mat& frame) {
   if (frame.size() != frame_size_ || frame.type() != CV_8UC3) {

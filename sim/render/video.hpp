@@ -21,7 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/configuration.hpp"
-#include "sim/render/ffmpeg_encoder.hpp"
+#include "sim/render/piped_program.hpp"
 #include "sim/render/picture.hpp"
 
 namespace mmc::sim {
@@ -50,7 +50,7 @@ class VideoRecorder {
   cv::Size frame_size_;
   double fps_;
   int frames_ = 0;
-  FfmpegEncoder encoder_;
+  PipedProgram encoder_;
 };
 
 struct VideoOptions {

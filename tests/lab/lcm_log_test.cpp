@@ -498,10 +498,20 @@ TEST(LogPlot, ARunsTimelineHasItsPanelsMarkersAndCubes) {
                                "plan 0: 2 motions, cost 12.5 rad", "cube 0 true", "</svg>"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected;
   }
-  const testing::ProcessResult png =
-      testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", (dir.path() / "run.png").string()});
-  EXPECT_EQ(png.exit_code, 2);
-  EXPECT_NE(png.err.find("must end in .svg"), std::string::npos) << png.err;
+  // A PNG is the same figure drawn by rsvg-convert (librsvg2-bin, installed by the bootstrap script).
+  const auto png_path = dir.path() / "run.png";
+  const testing::ProcessResult png = testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", png_path.string()});
+  ASSERT_EQ(png.exit_code, 0) << png.err;
+  std::ifstream png_in(png_path, std::ios::binary);
+  const std::string bytes(std::istreambuf_iterator<char>(png_in), {});
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned>(static_cast<unsigned char>(bytes[k])); };
+  EXPECT_EQ((byte(16) << 24) | (byte(17) << 16) | (byte(18) << 8) | byte(19), 1200u);  // the SVG's width
+  const testing::ProcessResult pdf =
+      testing::run_process({MMC_BINARY, "log-plot", path.string(), "--out", (dir.path() / "run.pdf").string()});
+  EXPECT_EQ(pdf.exit_code, 2);
+  EXPECT_NE(pdf.err.find("must end in .svg or .png"), std::string::npos) << pdf.err;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
-#include "sim/render/ffmpeg_encoder.hpp"
+#include "sim/render/piped_program.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace mmc::sim {
@@ -152,20 +152,31 @@ TEST(VideoRecorder, AnFfmpegFailureIsAnErrorWithItsMessage) {
   }
 }
 
-// The encoder itself (sim/render/ffmpeg_encoder.hpp): bytes in, ffmpeg's file out; a second
+// The encoder itself (sim/render/piped_program.hpp): bytes in, ffmpeg's file out; a second
 // finish does nothing, and writing after it is a programming error.
-TEST(FfmpegEncoder, RawFramesBecomeAFileAndFinishingTwiceIsHarmless) {
+TEST(PipedProgram, RawFramesBecomeAFileAndFinishingTwiceIsHarmless) {
   testing::TempDir dir;
   const auto path = dir.path() / "grey.avi";
-  FfmpegEncoder encoder({"-nostdin", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "gray", "-video_size", "16x8",
-                         "-framerate", "5", "-i", "-", "-c:v", "mjpeg", "-f", "avi", path.string()},
-                        path.string());
+  PipedProgram encoder(kFfmpeg, {"-nostdin", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "gray", "-video_size", "16x8",
+                                 "-framerate", "5", "-i", "-", "-c:v", "mjpeg", "-f", "avi", path.string()},
+                       path.string());
   const std::vector<std::uint8_t> frame(16 * 8, 128);
   for (int k = 0; k < 3; ++k) encoder.write(frame.data(), frame.size());
   encoder.finish();
   encoder.finish();
   EXPECT_THROW(encoder.write(frame.data(), frame.size()), std::logic_error);
   EXPECT_EQ(read_video(path).frames, 3);
+}
+
+// A program that is not there is an error naming what it was for and the package to install.
+TEST(PipedProgram, AMissingProgramNamesItsPackage) {
+  try {
+    PipedProgram missing({"mmc-no-such-program", "mmc-no-such-package", "testing"}, {}, "out.png");
+    FAIL() << "started a program that does not exist";
+  } catch (const UserError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("out.png: testing needs the mmc-no-such-program program"));
+    EXPECT_THAT(e.what(), HasSubstr("apt-get install mmc-no-such-package"));
+  }
 }
 
 Configuration one_red_cube(double x) {
