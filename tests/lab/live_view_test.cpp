@@ -61,9 +61,19 @@ TEST(LiveView, TheSnapshotHoldsTheLatestOfEachChannelAsJson) {
   coils.current[0] = std::nan("");
   coils.link_ok = 0;
   snapshot.on_coils(coils);
-  EXPECT_EQ(snapshot.version(), 3u);
+  heartbeat_t vision{};
+  vision.node = "vision";
+  snapshot.on_heartbeat(vision);  // not shown
+  heartbeat_t mmcd{};
+  mmcd.node = "mmcd";
+  mmcd.status = heartbeat_t::STATUS_OK;
+  mmcd.message = "executing step 1/2 (cube 1:S to cube 0:N)";
+  snapshot.on_heartbeat(mmcd);
+  EXPECT_EQ(snapshot.version(), 4u);
   view = nlohmann::json::parse(snapshot.json());
-  EXPECT_EQ(view.at("version"), 3);
+  EXPECT_EQ(view.at("version"), 4);
+  EXPECT_EQ(view.at("mmcd").at("doing"), "executing step 1/2 (cube 1:S to cube 0:N)");
+  EXPECT_EQ(view.at("mmcd").at("status"), "ok");
   EXPECT_EQ(view.at("tracked").at("cubes").size(), 2u);
   EXPECT_EQ(view.at("tracked").at("cubes")[1].at("type"), "blue");
   EXPECT_TRUE(view.at("tracked").at("cubes")[1].at("x").is_null());
@@ -122,8 +132,9 @@ std::string browser() {
 
 // Inside a private network: mmcd on a two-cube lab, mmc view beside it, and the browser.
 enum Seen { kOk = 0, kNoView = 20, kNoCubes = 21, kNoDom = 22, kWrongDom = 23, kNoScreenshot = 24 };
-constexpr const char* kSeenCodes = "20 mmc view did not serve, 21 the view never held every cube, 22 the browser "
-                                   "gave no page, 23 the page did not draw every cube, 24 no screenshot";
+constexpr const char* kSeenCodes = "20 mmc view did not serve, 21 the view never held every cube and mmcd's status, "
+                                   "22 the browser gave no page, 23 the page did not draw every cube and what mmcd does "
+                                   "now, 24 no screenshot";
 
 int watch_in_browser(const std::filesystem::path& lab, const std::filesystem::path& dir, const std::string& chromium,
                      const std::filesystem::path& screenshot) {
@@ -152,7 +163,7 @@ int watch_in_browser(const std::filesystem::path& lab, const std::filesystem::pa
   while (!ready && std::chrono::steady_clock::now() < deadline) {
     if (const auto r = client.Get("/state")) {
       const auto v = nlohmann::json::parse(r->body);
-      ready = full(v.at("tracked")) && full(v.at("truth")) && !v.at("field").is_null();
+      ready = full(v.at("tracked")) && full(v.at("truth")) && !v.at("field").is_null() && !v.at("mmcd").is_null();
     }
     if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -168,7 +179,8 @@ int watch_in_browser(const std::filesystem::path& lab, const std::filesystem::pa
     for (std::size_t at = dom.out.find(what); at != std::string::npos; at = dom.out.find(what, at + 1)) ++n;
     return n;
   };
-  if (count("class=\"cube tracked red") != 1 || count("class=\"cube tracked blue") != 1 || count("class=\"cube truth\"") != 2) {
+  if (count("class=\"cube tracked red") != 1 || count("class=\"cube tracked blue") != 1 || count("class=\"cube truth\"") != 2 ||
+      count(">now<") != 1) {
     std::fprintf(stderr, "%s\n", dom.out.c_str());
     return kWrongDom;
   }

@@ -68,6 +68,7 @@ int run_view(const Args& args) {
   lcm_bridge::Subscription<plan_t> plans(bus.lcm(), "MMC_PLAN", feed(&live_view::LiveSnapshot::on_plan), &rejections);
   lcm_bridge::Subscription<field_cmd_t> field(bus.lcm(), "MMC_FIELD_CMD", feed(&live_view::LiveSnapshot::on_field), &rejections);
   lcm_bridge::Subscription<coil_status_t> coils(bus.lcm(), "MMC_COIL_STATUS", feed(&live_view::LiveSnapshot::on_coils), &rejections);
+  lcm_bridge::Subscription<heartbeat_t> beats(bus.lcm(), "MMC_HEARTBEAT", feed(&live_view::LiveSnapshot::on_heartbeat), &rejections);
   live_view::LiveServer server(snapshot, at.host, at.port);
   std::cout << "mmc view: serving http://" << at.host << ":" << server.port() << "/" << std::endl;
   loop.run();

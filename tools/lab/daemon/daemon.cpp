@@ -180,7 +180,9 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
   NodeSupervisor nodes(log_dir, lab.supervision.max_restarts, lab.supervision.stop_timeout, log);
   for (NodeSpec& spec : lab_nodes(lab, options, key)) nodes.start(std::move(spec));
 
-  node::NodeLoop loop(lcm, bus.stop(), "mmcd");
+  // Its heartbeat says what it does (the live view shows it), so it goes out four times a second.
+  constexpr double kStatusPeriod = 0.25;
+  node::NodeLoop loop(lcm, bus.stop(), "mmcd", kStatusPeriod);
   PlanExecutor executor(lab, log);
   if (options.goal) executor.set_goal(*options.goal);
   lcm_bridge::Rejections rejections(log, "mmcd");
@@ -245,7 +247,7 @@ int run_daemon(const lab::LabConfig& lab, const DaemonOptions& options, std::ost
       loop.request_stop();
     });
   }
-  loop.every(1.0, [&] {
+  loop.every(kStatusPeriod, [&] {
     const GoalResult& r = executor.result();
     loop.set_status(r.finished && !r.assembled && !r.played ? heartbeat_t::STATUS_ERROR : heartbeat_t::STATUS_OK, executor.status());
   });

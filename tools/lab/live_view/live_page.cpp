@@ -61,11 +61,12 @@ function draw(v) {
                      ["magnitude", fixed(f.magnitude * 1000, 2) + " mT"], ["lab time", fixed(f.lab_time, 1) + " s"]]
                   : [["", "no field command yet"]]);
   const p = v.plan;
-  rows("plan", p ? [["goal", p.goal_seq < 0 ? "mmcd --goal" : p.goal_seq], ["result", p.success ? "planned" : "failed: " + p.failure],
+  const now = v.mmcd ? [["now", v.mmcd.doing + (v.mmcd.status === "ok" ? "" : " (" + v.mmcd.status + ")")]] : [];
+  rows("plan", p ? [...now, ["goal", p.goal_seq < 0 ? "mmcd --goal" : p.goal_seq], ["result", p.success ? "planned" : "failed: " + p.failure],
                     ["motions", p.motions], ["cost", fixed(p.cost, 2) + " rad"], ["planning", fixed(p.planning_time_s, 2) + " s"],
                     ["structures tracked", v.tracked ? v.tracked.structures : "–"],
                     ["structures (truth)", v.truth ? v.truth.structures : "–"]]
-                 : [["", "no plan yet"]]);
+                 : [...now, ["", "no plan yet"]]);
   const k = v.coils;
   if (!k) { rows("coils", [["", "no coil status"]]); } else {
     const out = [["link", k.link_ok ? `up (${k.backend})` : "DOWN " + k.message], ["faults", k.faults]];

@@ -36,7 +36,7 @@ std::string elevation_text(std::int8_t code) {
 
 LiveSnapshot::LiveSnapshot(const LabFacts& facts) {
   view_ = {{"workspace", {{"width", facts.width}, {"height", facts.height}, {"cube_radius", facts.cube_radius}}},
-           {"tracked", nullptr}, {"truth", nullptr}, {"plan", nullptr}, {"field", nullptr}, {"coils", nullptr},
+           {"tracked", nullptr}, {"truth", nullptr}, {"plan", nullptr}, {"field", nullptr}, {"coils", nullptr}, {"mmcd", nullptr},
            {"max_current", facts.max_current ? nlohmann::json(*facts.max_current) : nlohmann::json(nullptr)}};
 }
 
@@ -64,6 +64,15 @@ void LiveSnapshot::on_coils(const coil_status_t& c) {
   changed("coils", {{"backend", c.backend}, {"link_ok", static_cast<bool>(c.link_ok)}, {"current", triple(c.current)},
                     {"setpoint", triple(c.setpoint)}, {"temperature", triple(c.temperature)}, {"faults", c.faults},
                     {"message", c.message}});
+}
+
+void LiveSnapshot::on_heartbeat(const heartbeat_t& beat) {
+  if (beat.node != "mmcd") return;
+  const char* status = beat.status == heartbeat_t::STATUS_OK     ? "ok"
+                       : beat.status == heartbeat_t::STATUS_WARN ? "warn"
+                       : beat.status == heartbeat_t::STATUS_ERROR ? "error"
+                                                                  : "unknown";
+  changed("mmcd", {{"seq", beat.seq}, {"status", status}, {"doing", beat.message}});
 }
 
 void LiveSnapshot::changed(const char* key, nlohmann::json value) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the live view shows, kept up to date from the bus: the latest tracked state, simulator
-// truth, plan, field command and coil status, as one JSON document (docs/formats.md, "Live view").
+// truth, plan, field command, coil status and what mmcd is doing (its heartbeat's message: the
+// plan step it executes), as one JSON document (docs/formats.md, "Live view").
 //
 // LCM handlers update it on the node's thread; the HTTP server reads it from its own threads.
 // Every update raises a version number, so a page's event stream sends only what is new.
@@ -15,6 +16,7 @@
 
 #include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
+#include <mmc/heartbeat_t.hpp>
 #include <mmc/plan_t.hpp>
 #include <mmc/sim_truth_t.hpp>
 #include <mmc/workspace_state_t.hpp>
@@ -41,6 +43,8 @@ class LiveSnapshot {
   void on_plan(const plan_t& plan);
   void on_field(const field_cmd_t& field);
   void on_coils(const coil_status_t& status);
+  /// Only mmcd's heartbeats; the other nodes' are left out.
+  void on_heartbeat(const heartbeat_t& beat);
 
   /// The whole view as JSON text, with its version as "version".
   std::string json() const;
