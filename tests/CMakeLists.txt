@@ -60,9 +60,12 @@ add_dependencies(mmc_lcm_tests lcm_probe)
 set(MMC_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH "Python with tools/python/requirements.txt")
 if(EXISTS ${MMC_PYTHON} AND MMC_LCM_TYPES_JAR)
   mmc_add_test_suite(mmc_bindings_tests SOURCES lcm/bindings_test.cpp LIBS mmc_lcm_types nlohmann_json::nlohmann_json)
+  # lcm-spy's own classes, from the pip lcm package the README runs lcm-spy from.
+  file(GLOB MMC_SPY_JAR ${PROJECT_SOURCE_DIR}/.venv/lib/python3*/site-packages/share/java/lcm.jar)
   target_compile_definitions(mmc_bindings_tests PRIVATE MMC_PYTHON="${MMC_PYTHON}"
                              MMC_LCM_PYTHON_DIR="${MMC_LCM_PYTHON_DIR}" MMC_LCM_TYPES_JAR="${MMC_LCM_TYPES_JAR}"
-                             MMC_JAR_PROGRAM="${Java_JAR_EXECUTABLE}")
+                             MMC_JAR_PROGRAM="${Java_JAR_EXECUTABLE}" MMC_JAVA_PROGRAM="${Java_JAVA_EXECUTABLE}"
+                             MMC_SPY_JAR="${MMC_SPY_JAR}")
   add_dependencies(mmc_bindings_tests mmc_lcm_python mmc_lcm_java)
 else()
   message(WARNING "The Python and Java binding tests are not built: run tools/bootstrap.sh build (it makes .venv/), "

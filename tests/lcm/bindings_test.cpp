@@ -127,5 +127,26 @@ TEST(JavaBindings, TheJarHoldsAClassForEveryDefinition) {
   EXPECT_GE(definitions, 16);
 }
 
+// lcm-spy needs a display, but the part that finds the types does not: its type database, with
+// the jar on the class path, finds every mmc type by the fingerprint a message carries.
+TEST(JavaBindings, LcmSpysTypeDatabaseFindsEveryType) {
+  ASSERT_TRUE(std::filesystem::exists(MMC_SPY_JAR)) << "no lcm.jar of the pip lcm package in .venv/ (tools/bootstrap.sh)";
+  std::vector<std::string> command = {MMC_JAVA_PROGRAM, "-Djava.awt.headless=true", "-cp",
+                                      std::string(MMC_SPY_JAR) + ":" + MMC_LCM_TYPES_JAR,
+                                      std::string(MMC_SOURCE_DIR) + "/tests/lcm/SpyTypes.java"};
+  int definitions = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(MMC_SOURCE_DIR) / "lcm_types")) {
+    if (entry.path().extension() != ".lcm") continue;
+    command.push_back(entry.path().stem().string());
+    ++definitions;
+  }
+  const testing::ProcessResult r = testing::run_process(command);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::size_t found = 0;
+  for (std::size_t at = r.out.find("found "); at != std::string::npos; at = r.out.find("found ", at + 1)) ++found;
+  EXPECT_EQ(found, static_cast<std::size_t>(definitions)) << r.out;
+  EXPECT_EQ(r.out.find("missing "), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace mmc
