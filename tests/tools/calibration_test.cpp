@@ -67,6 +67,9 @@ TEST(SimFit, RecoversTheNominalFrictionFractionOfASyntheticTable) {
   EXPECT_NEAR(fit.values[0].fitted, 0.35, 0.035);
   EXPECT_LT(fit.rms_fitted, 0.2 * fit.rms_start);
   EXPECT_LT(fit.rms_fitted, 0.15);  // about the camera's noise, r_C
+  // The noisy tracked start is corrected by about that noise.
+  EXPECT_GT(fit.start_shift, 0.0);
+  EXPECT_LT(fit.start_shift, 0.3);
   constexpr double kAlpha = radians(40.0);
   const double step = single_cube_step(truth, kAlpha);
   EXPECT_NEAR(single_cube_step(fit.params, kAlpha), step, 0.03 * step);

@@ -161,17 +161,18 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   const auto n = static_cast<unsigned>(which.size());
   const Coordinates coordinates(which);
   FitResult result;
+  FitProblem working = problem;  // its start corrected below
   std::vector<double> x = coordinates.of(start), low(n), high(n);
   for (unsigned k = 0; k < n; ++k) {
     low[k] = coordinates.low(k);
     high[k] = coordinates.high(k);
   }
-  const std::vector<double> first = residuals(problem, start);
+  const std::vector<double> first = residuals(working, start);
   result.residuals = static_cast<int>(first.size());
   result.rms_start = std::sqrt(sum_of_squares(first) / std::max<std::size_t>(1, first.size()));
   const auto objective = [&](const std::vector<double>& v) {
     ++result.evaluations;
-    return sum_of_squares(residuals(problem, coordinates.apply(start, v)));
+    return sum_of_squares(residuals(working, coordinates.apply(start, v)));
   };
   double best = sum_of_squares(first);
   // BOBYQA over `free` coordinates (the others held), within [lo, hi]; keeps the best point.
@@ -243,8 +244,37 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   std::vector<unsigned> all(n);
   for (unsigned k = 0; k < n; ++k) all[k] = k;
   if (n > 0) bobyqa(all, low, high, 2 * budget);
+  // The start is one tracked frame, as noisy as any, and a pull's duration goes with the fifth
+  // power of the distance it starts from: its error would pass into the strength. Early on the
+  // cubes have hardly moved, so there the mean of the residuals is the start's error; each
+  // cube's start is moved by it, and the parameters fitted again.
+  for (int round = 0; round < options.start_rounds && n > 0; ++round) {
+    const std::vector<double> r = residuals(working, coordinates.apply(start, x));
+    std::vector<Vec2> sum(working.start.cubes.size(), Vec2::Zero());
+    std::vector<int> count(working.start.cubes.size(), 0);
+    std::size_t at = 0;
+    for (const TrackedPoses& seen : working.observations) {
+      for (std::size_t i = 0; i < seen.cubes.size() && i < sum.size(); ++i) {
+        if (!seen.cubes[i]) continue;
+        if (seen.time <= options.start_window_s) {
+          sum[i] += Vec2(r[at], r[at + 1]);
+          ++count[i];
+        }
+        at += 2;
+      }
+    }
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+      if (count[i] > 0) working.start.cubes[i].pose.position -= working.start.cube_radius * sum[i] / count[i];
+    }
+    best = objective(x);
+    bobyqa(all, low, high, 2 * budget);
+  }
+  for (std::size_t i = 0; i < working.start.cubes.size(); ++i) {
+    const Vec2 moved = (working.start.cubes[i].pose.position - problem.start.cubes[i].pose.position) / problem.start.cube_radius;
+    result.start_shift = std::max(result.start_shift, moved.norm());
+  }
   result.params = coordinates.apply(start, x);
-  const std::vector<double> fitted = residuals(problem, result.params);
+  const std::vector<double> fitted = residuals(working, result.params);
   const double ssr = sum_of_squares(fitted);
   result.rms_fitted = std::sqrt(ssr / std::max<std::size_t>(1, fitted.size()));
   // The covariance 2σ²H⁻¹ in the optimiser's coordinates, H the Hessian of the sum of squares
@@ -254,7 +284,7 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   const auto f = [&](std::vector<std::pair<unsigned, double>> moves) {
     std::vector<double> v = x;
     for (const auto& [k, by] : moves) v[k] += by;
-    return sum_of_squares(residuals(problem, coordinates.apply(start, v)));
+    return sum_of_squares(residuals(working, coordinates.apply(start, v)));
   };
   Eigen::MatrixXd hessian(n, n);
   for (unsigned i = 0; i < n; ++i) {

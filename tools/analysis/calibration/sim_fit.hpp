@@ -17,6 +17,10 @@
 // that ratio and the rate); the friction rate alone, the alignment stiffness and the angular
 // drag only set time constants of tens of milliseconds, which frames 100 ms apart barely see.
 // Their intervals say so (a wide interval is an unidentified parameter, not a measured one).
+//
+// The start is one tracked frame, as noisy as any, and a slow pull's duration goes with the
+// fifth power of the distance it starts from. So the fit corrects each cube's start by the mean
+// residual of the first second (before the cubes have moved much) and fits again.
 
 #include <optional>
 #include <string>
@@ -67,6 +71,8 @@ struct FitResult {
   std::vector<FittedValue> values;
   double rms_start = 0.0;           // r_C, per tracked coordinate
   double rms_fitted = 0.0;
+  /// How far the fit moved a cube's tracked start, at most (r_C).
+  double start_shift = 0.0;
   int residuals = 0;
   int evaluations = 0;
 };
@@ -75,6 +81,10 @@ struct FitOptions {
   std::vector<FitParameter> parameters = {FitParameter::kNominalFraction, FitParameter::kMagnetStrength,
                                           FitParameter::kFrictionRate};
   int max_evaluations = 300;
+  /// Rounds of correcting the tracked start from the residuals of the first `start_window_s`
+  /// lab seconds (where cubes have hardly moved), each followed by a refit; 0 keeps the start.
+  int start_rounds = 2;
+  double start_window_s = 1.0;
 };
 
 /// The residuals (r_C, x and y of every tracked cube at every observation) of `params`.

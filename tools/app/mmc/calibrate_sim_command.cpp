@@ -59,6 +59,8 @@ int run_calibrate_sim(const Args& args) {
               problem.observations.back().time, fit.evaluations);
   std::printf("residual RMS per coordinate: %.4f r_C with the start parameters, %.4f r_C fitted (%d residuals)\n",
               fit.rms_start, fit.rms_fitted, fit.residuals);
+  std::printf("tracked start corrected by up to %.3f r_C per cube (the mean residual of its first %g s)\n", fit.start_shift,
+              options.start_window_s);
   std::printf("%-28s %12s %12s %14s   %s\n", "parameter", "start", "fitted", "std. error", "plausible (residual within 10 %)");
   for (const calibration::FittedValue& v : fit.values) {
     const std::string error = std::isfinite(v.standard_error) ? std::to_string(v.standard_error) : "not identified";
