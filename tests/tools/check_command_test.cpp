@@ -77,7 +77,11 @@ TEST(MmcCheck, LabCoilsAndRunFilesAreCheckedByTheSchema) {
   // provenance.json has no reader of its own: the schema and the format version check it.
   const nlohmann::json provenance = {{"format", "provenance/1"},
                                      {"mmc_version", "0.1.0"},
-                                     {"config", {{"lab.json", "/lab/lab.json"}, {"vision.json", "/lab/vision.json"}}}};
+                                     {"config",
+                                      {{"lab.json", "/lab/lab.json"},
+                                       {"vision.json", "/lab/vision.json"},
+                                       {"tags.json", "/lab/tags.json"},
+                                       {"camera_calibration.json", "/lab/calibration.json"}}}};
   write_json_file(dir.path() / "provenance.json", provenance);
   r = mmc({"check", (dir.path() / "provenance.json").string()});
   EXPECT_EQ(r.exit_code, 0) << r.out;

@@ -12,7 +12,9 @@
 #include "core/file_format.hpp"
 #include "core/json_reader.hpp"
 #include "core/version.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tools/app/check/schema_text.hpp"
+#include "tools/lab/config/lab_bundle.hpp"
 
 namespace mmc::check {
 namespace {
@@ -150,13 +152,15 @@ TEST(SchemaValidation, ResultAndProvenanceAsMmcdWritesThemAreValid) {
   result.erase("node_failure");
   EXPECT_TRUE(names(schema_errors(result, "result"), "/", "node_failure"));
 
-  // write_provenance in tools/lab/daemon/daemon.cpp; coils.json only for a lab with coils.
-  nlohmann::json provenance = {{"format", "provenance/1"},
-                               {"mmc_version", std::string(mmc_version())},
-                               {"config", {{"lab.json", "/lab/sim_lab.json"}, {"vision.json", "/lab/vision.json"}}}};
-  EXPECT_TRUE(schema_errors(provenance, "provenance").empty());
-  provenance["config"]["coils.json"] = "/lab/coils.json";
-  EXPECT_TRUE(schema_errors(provenance, "provenance").empty());
+  // write_provenance in tools/lab/daemon/daemon.cpp: "config" is what copying the lab's files
+  // into the record returned.
+  const testing::TempDir dir;
+  nlohmann::json provenance = {
+      {"format", "provenance/1"},
+      {"mmc_version", std::string(mmc_version())},
+      {"config", lab::copy_lab_bundle(std::filesystem::path(MMC_SOURCE_DIR) / "tools/examples/lab/sim_lab.json", dir.path())}};
+  EXPECT_TRUE(schema_errors(provenance, "provenance").empty()) << provenance.dump();
+  EXPECT_TRUE(provenance["config"].contains("coils.json"));
   provenance["config"].erase("vision.json");
   EXPECT_TRUE(names(schema_errors(provenance, "provenance"), "/config", "vision.json"));
 }
