@@ -8,7 +8,8 @@
 // coil_calibration.json and start.json (a simulated table's start). Simulator parameters that
 // the lab names by path are put inline into the copied lab.json. Two things are not copied:
 // the lab's key (a secret; the copy names the original by its absolute path) and a vision
-// node's recorded video or image folder (large; named by absolute path).
+// node's recorded video or image folder (large; named by absolute path). Paths of files a node
+// writes (the vision overlay) stay as written, so a relative one points into the copy's folder.
 
 #include <filesystem>
 
