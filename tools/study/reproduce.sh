@@ -6,8 +6,8 @@
 # writes docs/study/study.md (tables, answer) and its forest plots (SVG, and PNG when
 # rsvg-convert from librsvg2-bin is installed), and docs/study/report/ (mmc report: per-suite
 # charts of success with Wilson intervals, planning time and cost, with n under every bar, as
-# PNG and SVG).
-# Nothing is planned again: the analysis reads results/*.jsonl only, and is deterministic.
+# PNG and SVG), and docs/study/hil/ (mmc report of the closed-loop runs in results/hil/).
+# Nothing is planned or run again: the analysis reads results/ only, and is deterministic.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 mmc=${1:-$root/build}/tools/mmc
@@ -16,6 +16,7 @@ out=$root/docs/study
 results=("$root"/results/*.jsonl)
 "$mmc" report "${results[@]}" --out "$out/report"
 "$mmc" study "${results[@]}" --out "$out"
+"$mmc" report "$root"/results/hil/*.jsonl --out "$out/hil"
 if command -v rsvg-convert >/dev/null; then
   for svg in "$out"/*.svg; do rsvg-convert --background-color=white -o "${svg%.svg}.png" "$svg"; done
 else
