@@ -14,8 +14,10 @@
 #include <gtest/gtest.h>
 #include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
+#include <mmc/plan_t.hpp>
 #include <mmc/separation_request_t.hpp>
 
+#include "coil_driver/faults.hpp"
 #include "core/error.hpp"
 #include "core/geometry.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -70,6 +72,17 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
     separate.num_cubes = 2;
     separate.cubes = {0, 1};
     log.write_message(2'000'000, "MMC_SEPARATE", separate);
+    // A watchdog trip (and a saturation, which comes and goes with commands and is not marked),
+    // then two plans for one goal: the second is a replan.
+    status.faults = coil::fault::kWatchdog | coil::fault::kSaturated;
+    log.write_message(2'500'000, "MMC_COIL_STATUS", status);
+    status.faults = coil::fault::kSaturated;
+    log.write_message(2'600'000, "MMC_COIL_STATUS", status);
+    plan_t plan{};
+    plan.success = true;
+    log.write_message(3'000'000, "MMC_PLAN", plan);
+    plan.seq = 1;
+    log.write_message(3'500'000, "MMC_PLAN", plan);
   }
   const Timeline t = log_timeline(path);
   ASSERT_EQ(t.panels.size(), 6u);
@@ -79,13 +92,17 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
   EXPECT_EQ(commanded.t[0], 0.0) << "time from the log's first message";
   const TimelineSeries& measured_y = t.panels[2].series[2];
   EXPECT_EQ(measured_y.label, "measured y");
-  ASSERT_EQ(measured_y.y.size(), 1u);
+  ASSERT_EQ(measured_y.y.size(), 3u);  // the three statuses
   EXPECT_EQ(measured_y.y[0], 1.25);
   EXPECT_EQ(measured_y.t[0], 0.5);
   EXPECT_EQ(t.panels[3].series[0].y.at(0), 31.0);
-  ASSERT_EQ(t.markers.size(), 1u);
+  ASSERT_EQ(t.markers.size(), 5u);
   EXPECT_EQ(t.markers[0].t, 1.0);
   EXPECT_THAT(t.markers[0].label, HasSubstr("separate 2 cubes"));
+  EXPECT_EQ(t.markers[1].label, "coil faults: " + coil::fault::describe(coil::fault::kWatchdog));
+  EXPECT_EQ(t.markers[2].label, "coil faults cleared");
+  EXPECT_THAT(t.markers[3].label, HasSubstr("plan 0:"));
+  EXPECT_THAT(t.markers[4].label, HasSubstr("replan 1:"));
   EXPECT_TRUE(t.panels[4].series.empty()) << "no cube in this log";
   EXPECT_THROW(log_timeline(dir.path() / "none.lcm"), UserError);
 }

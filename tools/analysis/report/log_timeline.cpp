@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <mmc/coil_cmd_t.hpp>
@@ -14,6 +15,7 @@
 #include <mmc/sim_truth_t.hpp>
 #include <mmc/workspace_state_t.hpp>
 
+#include "coil_driver/faults.hpp"
 #include "coil_driver/field_command.hpp"
 #include "core/geometry.hpp"
 #include "tools/lab/lcm_log/event_log.hpp"
@@ -81,6 +83,8 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
     if (inserted) it->second = {fmt::format("cube {} {}", id, truth ? "true" : "tracked"), kColours[id % 10], truth, {}, {}};
     return &it->second;
   };
+  std::uint32_t coil_faults = 0;
+  std::set<std::int64_t> planned_goals;
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (!first) first = e->timestamp;
     const double t = 1e-6 * static_cast<double>(e->timestamp - *first);
@@ -102,6 +106,13 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
           add(setpoint[k], t, m->setpoint[k]);
           add(temperature[k], t, m->temperature[k]);
         }
+        // The faults that stop the coils or limit them; saturation and a refused command come
+        // and go with single commands.
+        const auto faults = static_cast<std::uint32_t>(m->faults) & (coil::fault::kLatching | coil::fault::kDerated);
+        if (faults != coil_faults) {
+          markers.push_back({t, faults != 0 ? "coil faults: " + coil::fault::describe(faults) : "coil faults cleared", "#9467bd"});
+          coil_faults = faults;
+        }
       }
     } else if (e->channel == "MMC_STATE" || e->channel == "MMC_SIM_TRUTH") {
       const bool truth = e->channel == "MMC_SIM_TRUTH";
@@ -119,9 +130,12 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
       }
     } else if (e->channel == "MMC_PLAN") {
       if (const auto m = lcm_log::decode_event<plan_t>(*e)) {
+        // A plan for a goal that was planned before is a replan: after a departure, a hand's
+        // separation or a failed plan.
+        const char* what = planned_goals.insert(m->goal_seq).second ? "plan" : "replan";
         markers.push_back({t,
-                           m->success ? fmt::format("plan {}: {} motions, cost {:.1f} rad", m->seq, m->num_motions, m->cost)
-                                      : fmt::format("plan {} failed: {}", m->seq, m->failure),
+                           m->success ? fmt::format("{} {}: {} motions, cost {:.1f} rad", what, m->seq, m->num_motions, m->cost)
+                                      : fmt::format("{} {} failed: {}", what, m->seq, m->failure),
                            m->success ? "#2ca02c" : "#d62728"});
       }
     } else if (e->channel == "MMC_SEPARATE") {

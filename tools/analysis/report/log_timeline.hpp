@@ -6,7 +6,9 @@
 //   coil currents: measured and set-point per channel, with the limits of the coil file
 //   coil temperatures: measured or estimated, with the derate and trip temperatures
 //   cube x and y: tracked (MMC_STATE) against the truth of a simulated table (MMC_SIM_TRUTH)
-//   markers: goals, plans (green: a plan, red: a failed plan) and requests to separate by hand
+//   markers: goals, plans and replans (a plan for a goal planned before; green: a plan, red: a
+//            failed one), requests to separate by hand, and every change of the latching and
+//            derating coil faults
 // Long series are thinned to ~3000 points each; angle lines break where they wrap.
 
 #include <filesystem>
