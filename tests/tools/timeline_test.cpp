@@ -12,6 +12,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <mmc/coil_cmd_t.hpp>
 #include <mmc/coil_status_t.hpp>
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/plan_t.hpp>
@@ -64,6 +65,10 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
     field_cmd_t field{};
     field.azimuth = 0.5;
     log.write_message(1'000'000, "MMC_FIELD_CMD", field);
+    coil_cmd_t coils{};
+    coils.field[0] = 0.003;
+    coils.field[2] = 0.003;  // tilted 45° out of the table
+    log.write_message(1'200'000, "MMC_COIL_CMD", coils);
     coil_status_t status{};
     status.current[1] = 1.25;
     status.temperature[0] = 31.0;
@@ -85,17 +90,20 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
     log.write_message(3'500'000, "MMC_PLAN", plan);
   }
   const Timeline t = log_timeline(path);
-  ASSERT_EQ(t.panels.size(), 6u);
+  ASSERT_EQ(t.panels.size(), 7u);
   const TimelineSeries& commanded = t.panels[0].series[0];
   ASSERT_EQ(commanded.y.size(), 1u);
   EXPECT_NEAR(commanded.y[0], degrees(0.5), 1e-9);
   EXPECT_EQ(commanded.t[0], 0.0) << "time from the log's first message";
-  const TimelineSeries& measured_y = t.panels[2].series[2];
+  const TimelineSeries& made_tilt = t.panels[2].series[0];
+  ASSERT_EQ(made_tilt.y.size(), 1u);
+  EXPECT_NEAR(made_tilt.y[0], 45.0, 1e-9);
+  const TimelineSeries& measured_y = t.panels[3].series[2];
   EXPECT_EQ(measured_y.label, "measured y");
   ASSERT_EQ(measured_y.y.size(), 3u);  // the three statuses
   EXPECT_EQ(measured_y.y[0], 1.25);
   EXPECT_EQ(measured_y.t[0], 0.5);
-  EXPECT_EQ(t.panels[3].series[0].y.at(0), 31.0);
+  EXPECT_EQ(t.panels[4].series[0].y.at(0), 31.0);
   ASSERT_EQ(t.markers.size(), 5u);
   EXPECT_EQ(t.markers[0].t, 1.0);
   EXPECT_THAT(t.markers[0].label, HasSubstr("separate 2 cubes"));
@@ -103,7 +111,7 @@ TEST(LogTimeline, TakesTheFieldTheCoilsAndTheSeparationsFromTheLog) {
   EXPECT_EQ(t.markers[2].label, "coil faults cleared");
   EXPECT_THAT(t.markers[3].label, HasSubstr("plan 0:"));
   EXPECT_THAT(t.markers[4].label, HasSubstr("replan 1:"));
-  EXPECT_TRUE(t.panels[4].series.empty()) << "no cube in this log";
+  EXPECT_TRUE(t.panels[5].series.empty()) << "no cube in this log";
   EXPECT_THROW(log_timeline(dir.path() / "none.lcm"), UserError);
 }
 

@@ -71,6 +71,7 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
   TimelineSeries made{"coil field (model)", kColours[1], true, {}, {}};
   TimelineSeries estimated{"vision estimate", kColours[2], false, {}, {}};
   TimelineSeries elevation{"commanded", kColours[0], false, {}, {}};
+  TimelineSeries made_tilt{"coil field (model)", kColours[1], true, {}, {}};
   std::vector<TimelineSeries> measured = channels("measured", false);
   std::vector<TimelineSeries> setpoint = channels("set-point", true);
   std::vector<TimelineSeries> temperature = channels("coil", false);
@@ -98,6 +99,7 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
       // in-plane part has none.
       if (const auto m = lcm_log::decode_event<coil_cmd_t>(*e); m && (m->field[0] != 0.0 || m->field[1] != 0.0)) {
         add_angle(made, t, coil::field_command_of(coil::Vec3(m->field[0], m->field[1], m->field[2])).azimuth);
+        add(made_tilt, t, degrees(std::atan2(m->field[2], std::hypot(m->field[0], m->field[1]))));
       }
     } else if (e->channel == "MMC_COIL_STATUS") {
       if (const auto m = lcm_log::decode_event<coil_status_t>(*e)) {
@@ -153,6 +155,7 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
   timeline.markers = std::move(markers);
   TimelinePanel azimuth{"field azimuth", "azimuth (deg)", {commanded, made, estimated}, {}};
   TimelinePanel tilt{"field elevation", "code (0 level, 1 S up, 2 N up)", {elevation}, {}};
+  TimelinePanel made_tilt_panel{"field tilt made by the coils", "tilt out of the table (deg)", {made_tilt}, {}};
   TimelinePanel currents{"coil currents", "current (A)", {}, {}};
   TimelinePanel heat{"coil temperatures", "temperature (°C)", temperature, {}};
   for (int k = 0; k < 3; ++k) {
@@ -177,7 +180,7 @@ Timeline log_timeline(const std::filesystem::path& log, const LogTimelineOptions
   for (auto* pair : {&tracked_y, &true_y}) {
     for (auto& [id, s] : *pair) ys.series.push_back(std::move(s));
   }
-  timeline.panels = {azimuth, tilt, currents, heat, xs, ys};
+  timeline.panels = {azimuth, tilt, made_tilt_panel, currents, heat, xs, ys};
   for (TimelinePanel& p : timeline.panels) {
     for (TimelineSeries& s : p.series) thin(s);
   }

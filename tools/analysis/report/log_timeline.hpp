@@ -2,7 +2,8 @@
 // The timeline of a recorded run (`mmc log-plot`), over the log's receive time:
 //   field azimuth: commanded (MMC_FIELD_CMD), made by the coil currents (MMC_COIL_CMD's model
 //                  field) and estimated by the vision (MMC_STATE)
-//   field elevation: the commanded elevation code
+//   field elevation: the commanded elevation code, and the tilt out of the table plane of the
+//                    field the coil currents make (MMC_COIL_CMD's model field)
 //   coil currents: measured and set-point per channel, with the limits of the coil file
 //   coil temperatures: measured or estimated, with the derate and trip temperatures
 //   cube x and y: tracked (MMC_STATE) against the truth of a simulated table (MMC_SIM_TRUTH)
