@@ -247,7 +247,7 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
   // The start is one tracked frame, as noisy as any, and a pull's duration goes with the fifth
   // power of the distance it starts from: its error would pass into the strength. Early on the
   // cubes have hardly moved, so there the mean of the residuals is the start's error; each
-  // cube's start is moved by it, and the parameters fitted again.
+  // cube's start is moved by it, and the parameters fitted again, while that fits better.
   for (int round = 0; round < options.start_rounds && n > 0; ++round) {
     const std::vector<double> r = residuals(working, coordinates.apply(start, x));
     std::vector<Vec2> sum(working.start.cubes.size(), Vec2::Zero());
@@ -263,11 +263,22 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
         at += 2;
       }
     }
+    // A corrected start is kept only if the refit from it fits the log better: with a camera of
+    // little noise the correction is tiny, and can move a join by a step.
+    const FitProblem before = working;
+    const std::vector<double> x_before = x;
+    const double best_before = best;
     for (std::size_t i = 0; i < sum.size(); ++i) {
       if (count[i] > 0) working.start.cubes[i].pose.position -= working.start.cube_radius * sum[i] / count[i];
     }
     best = objective(x);
     bobyqa(all, low, high, 2 * budget);
+    if (best >= best_before) {
+      working = before;
+      x = x_before;
+      best = best_before;
+      break;
+    }
   }
   for (std::size_t i = 0; i < working.start.cubes.size(); ++i) {
     const Vec2 moved = (working.start.cubes[i].pose.position - problem.start.cubes[i].pose.position) / problem.start.cube_radius;

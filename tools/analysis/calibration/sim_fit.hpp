@@ -20,7 +20,8 @@
 //
 // The start is one tracked frame, as noisy as any, and a slow pull's duration goes with the
 // fifth power of the distance it starts from. So the fit corrects each cube's start by the mean
-// residual of the first second (before the cubes have moved much) and fits again.
+// residual of the first second (before the cubes have moved much) and fits again, keeping the
+// corrected start only when the refit fits the log better.
 
 #include <optional>
 #include <string>
