@@ -115,6 +115,7 @@ mmc_add_test_suite(mmc_tools_tests
   SOURCES
     tools/arg_parser_test.cpp
     tools/calibration_test.cpp
+    tools/chart_canvas_test.cpp
     tools/check_command_test.cpp
     tools/command_table_test.cpp
     tools/timeline_test.cpp
