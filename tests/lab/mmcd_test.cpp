@@ -480,13 +480,15 @@ TEST(Mmcd, ARecordedCalibrationRoutineFitsTheTablesFriction) {
   calibration::FitOptions options;
   options.parameters = {calibration::FitParameter::kNominalFraction};
   options.max_evaluations = 40;
+  options.fit_start = false;  // the pivot step needs no better start (tests/tools/calibration_test.cpp fits one)
   const calibration::FitResult fit = calibration::fit_sim_params(problem, {}, options);
   EXPECT_NEAR(fit.values.at(0).fitted, 0.35, 0.035);
   EXPECT_LT(fit.rms_fitted, 0.5 * fit.rms_start);
   // ...and mmc calibrate-sim's file is the physics the lab then plans with.
   const auto fitted = dir.path() / "fitted.json";
   const testing::ProcessResult cli = testing::run_mmc({"calibrate-sim", (record / "lab.lcm").string(), "--out", fitted.string(),
-                                                       "--fit", "friction.nominal_fraction", "--max-evaluations", "40"});
+                                                       "--fit", "friction.nominal_fraction", "--max-evaluations", "40",
+                                                       "--start-evaluations", "0"});
   ASSERT_EQ(cli.exit_code, 0) << cli.err;
   nlohmann::json calibrated = read_json_file(lab);
   calibrated["sim_params"] = fitted.string();

@@ -62,18 +62,47 @@ TEST(SimFit, RecoversTheNominalFrictionFractionOfASyntheticTable) {
   FitOptions options;
   options.parameters = {FitParameter::kNominalFraction};
   options.max_evaluations = 60;
+  options.fit_start = false;
   const FitResult fit = fit_sim_params(problem, {}, options);
   ASSERT_EQ(fit.values.size(), 1u);
   EXPECT_NEAR(fit.values[0].fitted, 0.35, 0.035);
   EXPECT_LT(fit.rms_fitted, 0.2 * fit.rms_start);
   EXPECT_LT(fit.rms_fitted, 0.15);  // about the camera's noise, r_C
-  // The noisy tracked start is corrected by about that noise.
-  EXPECT_GT(fit.start_shift, 0.0);
-  EXPECT_LT(fit.start_shift, 0.3);
   constexpr double kAlpha = radians(40.0);
   const double step = single_cube_step(truth, kAlpha);
   EXPECT_NEAR(single_cube_step(fit.params, kAlpha), step, 0.03 * step);
   EXPECT_GT(std::abs(single_cube_step({}, kAlpha) - step), 0.3 * step);  // the default model is far off
+}
+
+// A pull's duration goes with the fifth power of the distance it starts from, so the noise of the
+// tracked start would pass into the magnet strength: fitted with the start, the strength of a
+// weak table (60 % of the default) comes out within a few percent from a short log of one pair.
+TEST(SimFit, FitsTheStartSoThatItsNoiseDoesNotPassIntoTheStrength) {
+  const testing::TempDir dir;
+  const auto log = dir.path() / "run.lcm";
+  Configuration pair = start();
+  pair.cubes.pop_back();
+  pair.cubes[1].pose.position = pair.cubes[0].pose.position + Vec2(0.0, 3.0e-3);
+  sim::SimParams truth;
+  truth.magnet.strength = 1.2;
+  const std::vector<Motion> motions = {Wait{kPullWait}, Rotate{radians(60.0)}, PivotWalk{radians(40.0), 3}};
+  write_synthetic_log(log, pair, motions, truth, {10.0, 5e-5, 6});
+  const FitProblem problem = fit_problem_from_log(log);
+  FitOptions options;
+  options.parameters = {FitParameter::kMagnetStrength};
+  options.max_evaluations = 40;
+  options.start_evaluations = 60;
+  options.polish_iterations = 3;
+  const FitResult with_start = fit_sim_params(problem, {}, options);
+  ASSERT_EQ(with_start.values.size(), 1u);
+  EXPECT_NEAR(with_start.values[0].fitted, 1.2, 0.05 * 1.2);
+  EXPECT_GT(with_start.start_shift, 0.0);  // moved by about the camera's noise (0.05 r_C per axis)
+  EXPECT_LT(with_start.start_shift, 0.3);
+  EXPECT_LT(with_start.rms_fitted, 0.06);  // the camera's noise, r_C
+  EXPECT_TRUE(std::isfinite(with_start.values[0].standard_error));
+  // From the tracked start as it is, the same fit is far off (about 30 % here).
+  options.fit_start = false;
+  EXPECT_GT(std::abs(fit_sim_params(problem, {}, options).values.at(0).fitted - 1.2), 0.1 * 1.2);
 }
 
 // Read back from a noiseless log, the problem is the run itself: the truth's parameters replay
@@ -112,9 +141,10 @@ TEST(MmcCalibrateSim, WritesTheFittedParametersAndRejectsBadInput) {
   write_synthetic_log(log, start(), calibration_routine(2, 1), truth, {10.0, 5e-5, 5});
   const auto out = dir.path() / "fitted.json";
   const auto r = testing::run_mmc({"calibrate-sim", log.string(), "--out", out.string(), "--fit",
-                                   "friction.nominal_fraction", "--max-evaluations", "40"});
+                                   "friction.nominal_fraction", "--max-evaluations", "40", "--start-evaluations", "20"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("friction.nominal_fraction"));
+  EXPECT_THAT(r.out, HasSubstr("tracked start fitted too"));
   EXPECT_THAT(r.out, HasSubstr("residual RMS per coordinate"));
   EXPECT_NEAR(sim::read_sim_params_file(out).friction.nominal_fraction, 0.3, 0.03);
   const auto bad = testing::run_mmc({"calibrate-sim", log.string(), "--out", out.string(), "--fit", "friction.colour"});

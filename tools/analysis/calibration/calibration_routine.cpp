@@ -9,7 +9,7 @@ namespace mmc::calibration {
 std::vector<Motion> calibration_routine(std::uint64_t seed, int rounds) {
   std::mt19937_64 rng(seed);
   constexpr double kDeg = radians(1.0);
-  std::vector<Motion> motions = {Wait{3.0}};
+  std::vector<Motion> motions = {Wait{kPullWait}};
   for (int round = 0; round < rounds; ++round) {
     for (const double direction : {1.0, -1.0}) {
       const double turn = planner::uniform_real(rng, 30.0, 120.0) * kDeg * (planner::uniform_unit(rng) < 0.5 ? -1.0 : 1.0);

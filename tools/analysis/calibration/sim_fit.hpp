@@ -8,8 +8,11 @@
 // time) and its cube positions are compared with the tracked ones at the observation times;
 // the fit minimises the sum of squared differences (r_C) with NLopt's BOBYQA, a derivative-free
 // optimiser with bounds, over each parameter's logarithm (the nominal friction fraction as it
-// is). Uncertainty comes from the Gauss–Newton approximation at the optimum: the covariance
-// σ²(JᵀJ)⁻¹ of the fitted parameters, σ² the residual variance, J the residuals' Jacobian.
+// is), and finishes with Levenberg–Marquardt steps on a secant Jacobian (finite differences wide
+// enough to step over the kinks a join a step earlier makes). Uncertainty comes from the
+// Gauss–Newton approximation at the optimum: the covariance σ²(JᵀJ)⁻¹ of the fitted values, σ²
+// the residual variance, J that Jacobian. It is local: on the benchmark's synthetic tables
+// (build/tools/mmc_calibration_bench) the errors seen were up to about twice it.
 //
 // What a camera can tell apart: motions this slow are quasi-static, so the pivot step fixes
 // the nominal friction fraction, and the pull of two nearby cubes the magnet strength against
@@ -19,9 +22,9 @@
 // Their intervals say so (a wide interval is an unidentified parameter, not a measured one).
 //
 // The start is one tracked frame, as noisy as any, and a slow pull's duration goes with the
-// fifth power of the distance it starts from. So the fit corrects each cube's start by the mean
-// residual of the first second (before the cubes have moved much) and fits again, keeping the
-// corrected start only when the refit fits the log better.
+// fifth power of the distance it starts from: a start 0.05 r_C off moves a fitted strength by
+// several percent. So each cube's start position is fitted too, beside the parameters, and the
+// parameters' intervals allow for it.
 
 #include <optional>
 #include <string>
@@ -81,11 +84,17 @@ struct FitResult {
 struct FitOptions {
   std::vector<FitParameter> parameters = {FitParameter::kNominalFraction, FitParameter::kMagnetStrength,
                                           FitParameter::kFrictionRate};
+  /// Simulations of the parameter search (the grids and BOBYQA).
   int max_evaluations = 300;
-  /// Rounds of correcting the tracked start from the residuals of the first `start_window_s`
-  /// lab seconds (where cubes have hardly moved), each followed by a refit; 0 keeps the start.
-  int start_rounds = 2;
+  /// Fit each cube's start position with the parameters (within `start_bound` r_C of the
+  /// tracked one), from a first guess: its mean residual over the first `start_window_s` lab
+  /// seconds; at most `start_evaluations` more simulations. Kept only when it fits better.
+  bool fit_start = true;
+  double start_bound = 0.3;
   double start_window_s = 1.0;
+  int start_evaluations = 400;
+  /// Levenberg–Marquardt iterations that finish the fit (each 2 simulations per fitted value).
+  int polish_iterations = 6;
 };
 
 /// The residuals (r_C, x and y of every tracked cube at every observation) of `params`.

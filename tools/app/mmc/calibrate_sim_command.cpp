@@ -32,7 +32,9 @@ int run_calibrate_sim(const Args& args) {
                "friction.nominal_fraction,magnet.strength,friction.rate");
   p.add_option("--time-scale", "S", "lab seconds per wall second of the recorded lab (its time_scale)", "1",
                cli::Range::above_up_to(0, 1000));
-  p.add_option("--max-evaluations", "N", "simulations the optimiser may run", "300", cli::Range::between(1, 100000));
+  p.add_option("--max-evaluations", "N", "simulations the parameter search may run", "300", cli::Range::between(1, 100000));
+  p.add_option("--start-evaluations", "N", "simulations fitting the tracked start with the parameters may add (0: keep the tracked start)",
+               "400", cli::Range::between(0, 100000));
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 
   calibration::FitOptions options;
@@ -44,6 +46,8 @@ int run_calibrate_sim(const Args& args) {
   }
   const long long evaluations = p.get_int("--max-evaluations");
   options.max_evaluations = static_cast<int>(evaluations);
+  options.start_evaluations = static_cast<int>(p.get_int("--start-evaluations"));
+  options.fit_start = options.start_evaluations > 0;
   const double time_scale = p.get_double("--time-scale");
   const sim::SimParams start = p.has("--params") ? sim::read_sim_params_file(p.get("--params")) : sim::SimParams{};
   const calibration::FitProblem problem = calibration::fit_problem_from_log(p.positionals("RUN.lcm").front(), time_scale);
@@ -59,8 +63,7 @@ int run_calibrate_sim(const Args& args) {
               problem.observations.back().time, fit.evaluations);
   std::printf("residual RMS per coordinate: %.4f r_C with the start parameters, %.4f r_C fitted (%d residuals)\n",
               fit.rms_start, fit.rms_fitted, fit.residuals);
-  std::printf("tracked start corrected by up to %.3f r_C per cube (the mean residual of its first %g s)\n", fit.start_shift,
-              options.start_window_s);
+  if (options.fit_start) std::printf("tracked start fitted too: moved by up to %.3f r_C per cube\n", fit.start_shift);
   std::printf("%-28s %12s %12s %14s   %s\n", "parameter", "start", "fitted", "std. error", "plausible (residual within 10 %)");
   for (const calibration::FittedValue& v : fit.values) {
     const std::string error = std::isfinite(v.standard_error) ? std::to_string(v.standard_error) : "not identified";
