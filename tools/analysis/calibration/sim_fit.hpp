@@ -17,8 +17,10 @@
 // What a camera can tell apart: motions this slow are quasi-static, so the pivot step fixes
 // the nominal friction fraction, and the pull of two nearby cubes the magnet strength against
 // the friction rate (slow pulls go at strength / rate: fitted together, the optimiser searches
-// that ratio and the rate); the friction rate alone, the alignment stiffness and the angular
-// drag only set time constants of tens of milliseconds, which frames 100 ms apart barely see.
+// that ratio and the rate). The friction rate alone shows only where a cube's inertia does, in
+// the last fast moments of a pull before the join, so it needs whole pulls in the log; the
+// alignment stiffness and the angular drag set time constants of tens of milliseconds under a
+// field turning this slowly, which frames 100 ms apart barely see.
 // Their intervals say so (a wide interval is an unidentified parameter, not a measured one).
 //
 // The start is one tracked frame, as noisy as any, and a slow pull's duration goes with the
