@@ -79,8 +79,9 @@ int run_calibrate_sim(const Args& args) {
 
 int run_calibration_routine(const Args& args) {
   cli::ArgParser p("mmc calibration-routine",
-                   "Write the calibration routine, a seeded list of motions for mmcd --run-motions: a wait for "
-                   "nearby cubes to pull together, then rotations and pivot walks in both directions.");
+                   "Write the calibration routine, a seeded list of motions for mmcd --run-motions: a 14 s wait "
+                   "for pairs placed 3 to 3.4 r_C apart on the field's axis to pull together (place two such "
+                   "pairs and a lone cube), then rotations and pivot walks in both directions.");
   p.add_option("--seed", "S", "seed of the rotations", "1");
   p.add_option("--rounds", "N", "rounds of two rotations and walks (~35 s of lab time each)", "3");
   p.add_required_option("--out", "M.json", "the motions file");
