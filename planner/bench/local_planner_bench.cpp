@@ -3,7 +3,8 @@
 // with the success rate, the failure reasons, median and 90th-percentile wall time, the median
 // cost and steps and their ratio to the lower bound; and the reference job, two single cubes
 // 10 r_C apart joined east–west.
-// Usage: mmc_local_planner_bench [PROBLEMS] [SEED]   (defaults 200, 1)
+// Usage: mmc_local_planner_bench [PROBLEMS] [SEED] [--failures]   (defaults 200, 1; --failures
+// also prints every failed plan: the two shapes, the faces asked, the way in and what formed)
 
 #include <algorithm>
 #include <chrono>
@@ -153,6 +154,39 @@ void reference_job() {
   }
 }
 
+const char* face_name(Face f) { return f == Face::kNorth ? "N" : f == Face::kSouth ? "S" : f == Face::kEast ? "E" : "W"; }
+
+// Rows of a shape's ASCII drawing joined by '/'.
+std::string one_line(const Polyomino& shape) {
+  std::string text = shape.to_ascii();
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', '/');
+  return text;
+}
+
+// One line per failed plan: what was asked, how it went in, and what the workspace ended as.
+void print_failure(int index, const Problem& problem, planner::LocalPlannerKind kind, const planner::LocalPlan& plan) {
+  const auto start = find_structures(problem.start);
+  const double r = problem.start.cube_radius;
+  const Vec2 gap = problem.start.cubes[static_cast<std::size_t>(problem.request.cube_b)].pose.position -
+                   problem.start.cubes[static_cast<std::size_t>(problem.request.cube_a)].pose.position;
+  std::string formed;
+  for (const Structure& s : find_structures(plan.final_state)) {
+    if (s.cubes.size() > 1) formed += " [" + one_line(s.shape) + "]";
+  }
+  double wall = 1e9;  // nearest cube centre to a wall at the end, r_C
+  for (const CubeState& c : plan.final_state.cubes) {
+    const Vec2 p = c.pose.position / r;
+    wall = std::min({wall, p.x(), p.y(), plan.final_state.workspace.width / r - p.x(), plan.final_state.workspace.height / r - p.y()});
+  }
+  std::printf("  #%d %s: %s; A [%s] face %s of cube %d, B [%s] face %s of cube %d, %.1f r_C apart; way in %s, %s; formed%s; "
+              "nearest wall %.1f r_C\n",
+              index, std::string(to_string(kind)).c_str(), plan.failure_reason().c_str(), one_line(start[0].shape).c_str(),
+              face_name(problem.request.face_a), problem.request.cube_a, one_line(start[1].shape).c_str(),
+              face_name(problem.request.face_b), problem.request.cube_b, gap.norm() / r,
+              std::string(planner::to_string(plan.slide_in)).c_str(), plan.toward ? "toward" : "away", formed.c_str(), wall);
+}
+
 // One planner's figures over the suite.
 struct Tally {
   std::map<std::string, int> outcomes;
@@ -164,6 +198,7 @@ struct Tally {
 int main(int argc, char** argv) {
   const int problems = argc > 1 ? std::atoi(argv[1]) : 200;
   const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  const bool list_failures = argc > 3 && std::string(argv[3]) == "--failures";
   reference_job();
   Draw draw(seed);
   Tally tally[2];
@@ -179,6 +214,7 @@ int main(int argc, char** argv) {
       tally[p].cpus.push_back(planner::thread_cpu_seconds() - cpu);
       tally[p].times.push_back(plans[p].stats.wall_time_s);
       ++tally[p].outcomes[plans[p].success() ? "success" : plans[p].failure_reason()];
+      if (list_failures && !plans[p].success()) print_failure(k, problem, kPlanners[p], plans[p]);
     }
     if (!plans[0].success() || !plans[1].success()) continue;
     const planner::LocalBound bound = planner::local_lower_bound(
