@@ -13,6 +13,9 @@ endif()
 option(MMC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MMC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MMC_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+# Debug information costs about 40 % of a normal build's compile time; the test command's build
+# (tools/bootstrap.sh test) goes without it.
+option(MMC_DEBUG_INFO "Debug information in RelWithDebInfo builds" ON)
 
 # With ccache installed (not required), a new build folder or a reconfigure reuses earlier compiles.
 find_program(MMC_CCACHE ccache)
@@ -22,6 +25,10 @@ if(MMC_CCACHE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(NOT MMC_DEBUG_INFO AND NOT MMC_SANITIZE)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -DNDEBUG")
+endif()
 if(MMC_SANITIZE)
   # -O1 -g1: what the sanitizers' reports need (line tables), at half the compile time of -O2 -g.
   set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")

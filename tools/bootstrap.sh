@@ -97,7 +97,8 @@ case "${1:-}" in
   test)
     install_missing
     setup_python
-    build build
+    # Without debug information: a third faster to compile, and the tests run the same code.
+    build build -DMMC_DEBUG_INFO=OFF
     run_tests build
     build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
     # The closed-loop lab runs take minutes each under the sanitizers; one stays in
