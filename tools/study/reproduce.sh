@@ -12,11 +12,14 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 mmc=${1:-$root/build}/tools/mmc
 [ -x "$mmc" ] || { echo "no mmc at $mmc: build first (tools/bootstrap.sh build)" >&2; exit 1; }
-out=$root/docs/study
-results=("$root"/results/*.jsonl)
+mmc=$(realpath "$mmc")
+# Paths relative to the checkout, so that the pages name the files the same on every machine.
+cd "$root"
+out=docs/study
+results=(results/*.jsonl)
 "$mmc" report "${results[@]}" --out "$out/report"
 "$mmc" study "${results[@]}" --out "$out"
-"$mmc" report "$root"/results/hil/*.jsonl --out "$out/hil"
+"$mmc" report results/hil/*.jsonl --out "$out/hil"
 if command -v rsvg-convert >/dev/null; then
   for svg in "$out"/*.svg; do rsvg-convert --background-color=white -o "${svg%.svg}.png" "$svg"; done
 else
