@@ -364,7 +364,7 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
         return 0;
       }
     };
-    const std::vector<double> rows = residuals_of(z);
+    const auto rows = static_cast<std::size_t>(result.residuals);  // as many for any parameters
     LeastSquares functor{
         [&](const Eigen::VectorXd& x) {
           std::vector<double> v = z;
@@ -378,8 +378,8 @@ FitResult fit_sim_params(const FitProblem& problem, const sim::SimParams& start,
           ++result.evaluations;
           return residuals_of(v);
         },
-        [&](const std::vector<double>& v) { return secant_jacobian(v, fitted_entries, rows.size()); },
-        static_cast<int>(rows.size()), static_cast<int>(fitted_entries.size())};
+        [&](const std::vector<double>& v) { return secant_jacobian(v, fitted_entries, rows); },
+        static_cast<int>(rows), static_cast<int>(fitted_entries.size())};
     Eigen::LevenbergMarquardt<LeastSquares> lm(functor);
     lm.parameters.factor = 1.0;  // steps within the region the secants were taken over
     lm.parameters.maxfev = 4 * options.polish_iterations;
