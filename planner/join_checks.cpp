@@ -1,5 +1,6 @@
 #include "planner/join_checks.hpp"
 
+#include <cmath>
 #include <utility>
 
 namespace mmc::planner {
@@ -55,6 +56,7 @@ std::string_view to_string(SlideIn slide_in) {
     case SlideIn::kStraight: return "straight";
     case SlideIn::kFromWest: return "from west";
     case SlideIn::kFromEast: return "from east";
+    case SlideIn::kAlongTheWalk: return "along the walk";
   }
   return "?";
 }
@@ -75,6 +77,46 @@ bool slide_in_passes_cells(const Polyomino& a, CellFace face_a, const Polyomino&
     return false;
   };
   return row_has(a, face_a.cell, ahead) || row_has(b, face_b.cell, -ahead);
+}
+
+bool way_in_is_clear(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b, Vec2 direction) {
+  const JoinResult placed = join(a, face_a, b, face_b);
+  if (placed.status != JoinStatus::kOk || direction.norm() == 0.0) return false;
+  // Back along the way in, in steps of a twentieth of a cell, until A is clear of B's box.
+  const Vec2 back = -direction / direction.norm();
+  const GridBox box_a = a.bounding_box();
+  const GridBox box_b = b.bounding_box();
+  const int reach = 20 * (box_a.width() + box_a.height() + box_b.width() + box_b.height());
+  for (int s = 1; s <= reach; ++s) {
+    const Vec2 shift = back * (s / 20.0);
+    for (const Cell& c : a.cells()) {
+      const Vec2 p = Vec2(c.pos.x + placed.a_shift.dx - placed.b_shift.dx, c.pos.y + placed.a_shift.dy - placed.b_shift.dy) + shift;
+      for (const Cell& q : b.cells()) {
+        if (std::abs(p.x() - q.pos.x) < 1.0 - 1e-9 && std::abs(p.y() - q.pos.y) < 1.0 - 1e-9) return false;
+      }
+    }
+  }
+  return true;
+}
+
+Vec2 relative_walk_direction(const Polyomino& a, const Polyomino& b) {
+  const Vec2 w = perp(a.pivot_axis(1.0) - b.pivot_axis(1.0));
+  return w.norm() > 1e-12 ? Vec2(w / w.norm()) : Vec2::Zero();
+}
+
+std::vector<Vec2> ways_in_along_the_walk(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b) {
+  const Vec2 w = relative_walk_direction(a, b);
+  if (w.norm() == 0.0) return {};
+  const Vec2 toward_b = face_normal(face_a.face);
+  const Vec2 tangent = perp(toward_b);
+  std::vector<Vec2> ways;
+  for (const Vec2& way : {w, Vec2(-w)}) {
+    if (way.dot(toward_b) < -1e-9) continue;
+    const double across = is_north_south(face_a.face) ? way.dot(toward_b) : std::abs(way.dot(tangent));
+    if (across < kMinWalkSine) continue;
+    if (way_in_is_clear(a, face_a, b, face_b, way)) ways.push_back(way);
+  }
+  return ways;
 }
 
 JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, CellFace face_b) {
@@ -109,6 +151,7 @@ JoinCheck check_join(const Polyomino& a, CellFace face_a, const Polyomino& b, Ce
     }
     if (check.slide_ins.empty()) check.slide_ins = trapped;
   }
+  if (!ways_in_along_the_walk(a, face_a, b, face_b).empty()) check.slide_ins.push_back(SlideIn::kAlongTheWalk);
   if (check.slide_ins.empty()) check.failure = JoinFailure::kNoSlideIn;
   return check;
 }

@@ -23,6 +23,7 @@ struct Variant {
   bool toward = true;
   SlideIn slide_in = SlideIn::kStraight;
   double offset = 0.0;  // r_C, of a sideways slide-in's aim
+  Vec2 direction{1.0, 0.0};  // of A's way in, cubes' frame (not used for straight ones)
 };
 
 // The structures holding the two connection cubes, and the faces in their own frames.
@@ -167,7 +168,7 @@ class VariantRun {
       g.direction = face_normal(request_.face_a);
     } else {
       g.aim_offset = v.offset * r_ * face_normal(request_.face_b);
-      g.direction = {v.slide_in == SlideIn::kFromWest ? 1.0 : -1.0, 0.0};
+      g.direction = v.direction;
     }
     return g;
   }
@@ -191,7 +192,10 @@ class VariantRun {
     const Parties p = parties_of(structures, request_);
     const AlignmentGoal g = goal_for(variant_);
     const Vec2 direction = rotate(g.direction, g.azimuth);
-    const Vec2 left = perp(rotate(p.a->shape.pivot_axis(r_), p.a->frame.theta));  // where α > 0 walks
+    // Where α > 0 walks A: by itself, or, for a way in along the walk, relative to B.
+    const Vec2 left = variant_.slide_in == SlideIn::kAlongTheWalk
+                          ? rotate(relative_walk_direction(p.a->shape, p.b->shape), g.azimuth)
+                          : perp(rotate(p.a->shape.pivot_axis(r_), p.a->frame.theta));
     const double sign = left.dot(direction) >= 0.0 ? 1.0 : -1.0;
     return (variant_.toward ? sign : -sign) * alpha;
   }
@@ -319,9 +323,16 @@ LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest
   std::vector<Variant> variants;
   for (const bool toward : {true, false}) {
     for (const SlideIn s : check.slide_ins) {
+      if (request.slide_in && *request.slide_in != s) continue;
+      if (s == SlideIn::kAlongTheWalk) {
+        for (const Vec2& way : ways_in_along_the_walk(p.a->shape, p.face_a, p.b->shape, p.face_b)) {
+          variants.push_back({toward, s, options.offset, way});
+        }
+        continue;
+      }
       const bool passes = slide_in_passes_cells(p.a->shape, p.face_a, p.b->shape, p.face_b, s);
       const double offset = passes ? std::max(options.offset, options.passing_offset) : options.offset;
-      if (!request.slide_in || *request.slide_in == s) variants.push_back({toward, s, offset});
+      variants.push_back({toward, s, offset, {s == SlideIn::kFromWest ? 1.0 : -1.0, 0.0}});
     }
   }
   if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));

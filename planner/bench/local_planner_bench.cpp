@@ -4,7 +4,8 @@
 // cost and steps and their ratio to the lower bound; and the reference job, two single cubes
 // 10 r_C apart joined east–west.
 // Usage: mmc_local_planner_bench [PROBLEMS] [SEED] [--failures]   (defaults 200, 1; --failures
-// also prints every failed plan: the two shapes, the faces asked, the way in and what formed)
+// also prints every failed plan: the two shapes, the faces asked, the way in, the shape wanted
+// and what formed)
 
 #include <algorithm>
 #include <chrono>
@@ -179,12 +180,18 @@ void print_failure(int index, const Problem& problem, planner::LocalPlannerKind 
     const Vec2 p = c.pose.position / r;
     wall = std::min({wall, p.x(), p.y(), plan.final_state.workspace.width / r - p.x(), plan.final_state.workspace.height / r - p.y()});
   }
-  std::printf("  #%d %s: %s; A [%s] face %s of cube %d, B [%s] face %s of cube %d, %.1f r_C apart; way in %s, %s; formed%s; "
-              "nearest wall %.1f r_C\n",
-              index, std::string(to_string(kind)).c_str(), plan.failure_reason().c_str(), one_line(start[0].shape).c_str(),
-              face_name(problem.request.face_a), problem.request.cube_a, one_line(start[1].shape).c_str(),
+  const int a = structure_of(start, problem.request.cube_a);
+  const int b = structure_of(start, problem.request.cube_b);
+  const planner::JoinCheck wanted = planner::check_join(
+      start[a].shape, {start[a].cell_of(problem.request.cube_a), problem.request.face_a}, start[b].shape,
+      {start[b].cell_of(problem.request.cube_b), problem.request.face_b});
+  std::printf("  #%d %s: %s; A [%s] face %s of cube %d, B [%s] face %s of cube %d, %.1f r_C apart; way in %s, %s; "
+              "wanted [%s], formed%s; nearest wall %.1f r_C\n",
+              index, std::string(to_string(kind)).c_str(), plan.failure_reason().c_str(), one_line(start[a].shape).c_str(),
+              face_name(problem.request.face_a), problem.request.cube_a, one_line(start[b].shape).c_str(),
               face_name(problem.request.face_b), problem.request.cube_b, gap.norm() / r,
-              std::string(planner::to_string(plan.slide_in)).c_str(), plan.toward ? "toward" : "away", formed.c_str(), wall);
+              std::string(planner::to_string(plan.slide_in)).c_str(), plan.toward ? "toward" : "away",
+              one_line(wanted.joined).c_str(), formed.c_str(), wall);
 }
 
 // One planner's figures over the suite.

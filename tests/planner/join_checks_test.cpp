@@ -2,6 +2,8 @@
 
 #include "planner/join_checks.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -43,11 +45,12 @@ TEST(JoinChecks, SlideInsAvoidCornersBesideTheFace) {
   const Polyomino l = shape_from_rows({"B.", "RB"});
   const JoinCheck onto_l = check_join(kRed, {{0, 0}, Face::kSouth}, l, {{0, 1}, Face::kNorth});
   EXPECT_EQ(onto_l.failure, JoinFailure::kNone);
-  EXPECT_EQ(onto_l.slide_ins, std::vector<SlideIn>{SlideIn::kFromWest});
+  // (The pair's pivot axes differ, so it also walks in along its diagonal: from above.)
+  EXPECT_EQ(onto_l.slide_ins, (std::vector<SlideIn>{SlideIn::kFromWest, SlideIn::kAlongTheWalk}));
   // The same from A's side: an L comes down onto a single cube. Sliding in from the west, the
   // cube passes the L's corner east of its face; from the east, nothing.
   const JoinCheck l_onto = check_join(shape_from_rows({"RB", "B."}), {{0, 0}, Face::kSouth}, kRed, {{0, 0}, Face::kNorth});
-  EXPECT_EQ(l_onto.slide_ins, std::vector<SlideIn>{SlideIn::kFromEast});
+  EXPECT_EQ(l_onto.slide_ins, (std::vector<SlideIn>{SlideIn::kFromEast, SlideIn::kAlongTheWalk}));
   // With both ways past a corner, both stay: better a risky way than none.
   const Polyomino t = shape_from_rows({".B.", "BRB"});
   const JoinCheck onto_t = check_join(kRed, {{0, 0}, Face::kSouth}, t, {{1, 1}, Face::kNorth});
@@ -71,6 +74,52 @@ TEST(JoinChecks, ASlideInPassesTheCellsAheadOfAAndBehindB) {
   const Polyomino tall = shape_from_rows({"R", "B"});
   EXPECT_FALSE(slide_in_passes_cells(tall, {{0, 1}, Face::kNorth}, kRed, {{0, 0}, Face::kSouth}, SlideIn::kFromWest));
   EXPECT_FALSE(slide_in_passes_cells(domino, {{1, 0}, Face::kEast}, kRed, {{0, 0}, Face::kWest}, SlideIn::kStraight));
+}
+
+TEST(JoinChecks, PairsWithEqualPivotAxesHaveNoWayInAlongTheWalk) {
+  // A cube and a row of three pivot about axes of one length and direction: walking, they
+  // keep their distance, so there is no relative walking direction to come in along.
+  const Polyomino row = shape_from_rows({"BRB"});
+  EXPECT_EQ(relative_walk_direction(kRed, row), Vec2::Zero());
+  EXPECT_TRUE(ways_in_along_the_walk(kRed, {{0, 0}, Face::kSouth}, row, {{1, 0}, Face::kNorth}).empty());
+  const JoinCheck check = check_join(kRed, {{0, 0}, Face::kSouth}, row, {{1, 0}, Face::kNorth});
+  EXPECT_EQ(check.slide_ins, (std::vector<SlideIn>{SlideIn::kFromWest, SlideIn::kFromEast}));
+}
+
+TEST(JoinChecks, AWayInAlongTheWalkComesFromASideOfTheJoinClearOfB) {
+  // A row of three onto the top of an L-shaped tetromino. The pivot axes are (0, 2) and (2, 4)
+  // (in r_C), so the pair walks along ±(1, −1)/√2; only (1, −1) brings A down onto B's face,
+  // from the north-west, where no cell of B's row is at the join's height.
+  const Polyomino row = shape_from_rows({"RBR"});
+  const Polyomino l = shape_from_rows({"..R", "BRB"});
+  const CellFace a_face{{1, 0}, Face::kSouth};
+  const CellFace b_face{{2, 1}, Face::kNorth};
+  const Vec2 w = relative_walk_direction(row, l);
+  EXPECT_NEAR(std::abs(w.x()), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(w.x(), -w.y(), 1e-12);
+  const std::vector<Vec2> ways = ways_in_along_the_walk(row, a_face, l, b_face);
+  ASSERT_EQ(ways.size(), 1u);
+  EXPECT_NEAR(ways[0].x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(ways[0].y(), -std::sqrt(0.5), 1e-12);
+  // From the west, the row passes the corner beside the L's top: only the east and the walk.
+  EXPECT_EQ(check_join(row, a_face, l, b_face).slide_ins, (std::vector<SlideIn>{SlideIn::kFromEast, SlideIn::kAlongTheWalk}));
+  // The way back along the walk is clear; the opposite way would take A through B.
+  EXPECT_TRUE(way_in_is_clear(row, a_face, l, b_face, ways[0]));
+  EXPECT_FALSE(way_in_is_clear(row, a_face, l, b_face, -ways[0]));
+}
+
+TEST(JoinChecks, AnEastWestPairThatWalksNorthSouthComesDownAlongTheWalk) {
+  // An L tetromino's lower cube west onto the top of a standing domino: the pair walks only
+  // north–south (axes (−2, 4) and (0, 4)), and from the south A's top row would cross B.
+  const Polyomino l = shape_from_rows({"RBR", "..R"});
+  const Polyomino domino = shape_from_rows({"B", "R"});
+  const CellFace a_face{{2, 0}, Face::kWest};
+  const CellFace b_face{{0, 1}, Face::kEast};
+  const std::vector<Vec2> ways = ways_in_along_the_walk(l, a_face, domino, b_face);
+  ASSERT_EQ(ways.size(), 1u);
+  EXPECT_NEAR(ways[0].x(), 0.0, 1e-12);
+  EXPECT_NEAR(ways[0].y(), -1.0, 1e-12);
+  EXPECT_FALSE(way_in_is_clear(l, a_face, domino, b_face, {0.0, 1.0}));
 }
 
 TEST(JoinChecks, EachFailureInOrder) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/structures.hpp"
 #include "sim/simulator.hpp"
 #include "tests/support/shapes.hpp"
 
@@ -68,10 +69,10 @@ TEST(LocalPlanner, JoinsADominoToAnLTrominoSlidingPastItsCorner) {
   // Cubes: L is 0..2 in canonical order (0,0)B (0,1)R (1,0)R; the domino 3 (B) and 4 (R).
   const LocalRequest r{3, Face::kSouth, 2, Face::kNorth};
   const JoinCheck check = check_join(domino, {{0, 0}, Face::kSouth}, l, {{1, 0}, Face::kNorth});
-  ASSERT_EQ(check.slide_ins, std::vector<SlideIn>{SlideIn::kFromEast});
+  ASSERT_EQ(check.slide_ins, (std::vector<SlideIn>{SlideIn::kFromEast, SlideIn::kAlongTheWalk}));
   const LocalPlan plan = plan_local(start, r);
   ASSERT_TRUE(plan.success()) << plan.failure_reason();
-  EXPECT_EQ(plan.slide_in, SlideIn::kFromEast);
+  EXPECT_NE(plan.slide_in, SlideIn::kFromWest);
   EXPECT_TRUE(connected_in(plan.final_state, r));
   EXPECT_EQ(sim::Simulator(plan.final_state).structures().size(), 1u);
 }
@@ -88,6 +89,26 @@ TEST(LocalPlanner, ASlideInPastOtherCellsAimsWideEnoughNotToSnapOnTheWay) {
   EXPECT_EQ(plan_local(start, r, narrow).outcome, LocalOutcome::kConnectedElsewhere);
   const LocalPlan plan = plan_local(start, r);
   ASSERT_TRUE(plan.success()) << plan.failure_reason();
+  EXPECT_TRUE(connected_in(plan.final_state, r));
+  EXPECT_EQ(sim::Simulator(plan.final_state).structures().size(), 1u);
+}
+
+TEST(LocalPlanner, ComesInAlongThePairsWalkWhereSlidingInLevelSnapsOntoAnotherCell) {
+  // A row of three onto the top of an L-shaped tetromino, the row's middle on the L's top
+  // cube. Level with the join from the east, the row's west cube passes over the top cube and
+  // snaps there; along the pair's diagonal walk it comes down from the north-west.
+  const Polyomino row = shape_from_rows({"RBR"});
+  const Polyomino l = shape_from_rows({"..R", "BRB"});
+  const Configuration start = scene({{row, {14, 30}}, {l, {24, 16}}});
+  const std::vector<Structure> parts = find_structures(start);
+  ASSERT_EQ(parts.size(), 2u);
+  const LocalRequest r{parts[0].cube_at({1, 0}), Face::kSouth, parts[1].cube_at({2, 1}), Face::kNorth};
+  LocalRequest level = r;
+  level.slide_in = SlideIn::kFromEast;
+  EXPECT_EQ(plan_local(start, level).outcome, LocalOutcome::kConnectedElsewhere);
+  const LocalPlan plan = plan_local(start, r);
+  ASSERT_TRUE(plan.success()) << plan.failure_reason();
+  EXPECT_EQ(plan.slide_in, SlideIn::kAlongTheWalk);
   EXPECT_TRUE(connected_in(plan.final_state, r));
   EXPECT_EQ(sim::Simulator(plan.final_state).structures().size(), 1u);
 }
