@@ -3,6 +3,7 @@
 add_library(mmc_planner
   alignment.cpp
   connection_options.cpp
+  exhaustive_search.cpp
   experiment_record.cpp
   experiment_runner.cpp
   experiment_suites.cpp

@@ -94,6 +94,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/experiment_suites_test.cpp
     planner/fork_join_test.cpp
     planner/global_planner_test.cpp
+    planner/exhaustive_search_test.cpp
     planner/instance_features_test.cpp
     planner/instance_generators_test.cpp
     planner/join_checks_test.cpp

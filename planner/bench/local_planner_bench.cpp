@@ -1,11 +1,13 @@
 // Local planner benchmark: a fixed, seeded suite of random local problems — two structures of
 // 1–4 cubes at random poses in a 50 × 50 r_C workspace and a random admissible face pair —
 // with the success rate, the failure reasons, median and 90th-percentile wall time, the median
-// cost and steps and their ratio to the lower bound; and the reference job, two single cubes
-// 10 r_C apart joined east–west.
+// cost (and the part of it spent rotating) and steps and their ratio to the lower bound; and the
+// reference job, two single cubes 10 r_C apart joined east–west.
 // Usage: mmc_local_planner_bench [PROBLEMS] [SEED] [--failures]   (defaults 200, 1; --failures
 // also prints every failed plan: the two shapes, the faces asked, the way in, the shape wanted
 // and what formed)
+//        mmc_local_planner_bench --optimality [PROBLEMS] [SEED]   (defaults 30, 1: the plans
+// of small problems against exhaustive search, planner/exhaustive_search.hpp)
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +19,7 @@
 #include <string>
 
 #include "core/structures.hpp"
+#include "planner/exhaustive_search.hpp"
 #include "planner/local_bound.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/thread_cpu_clock.hpp"
@@ -61,19 +64,31 @@ struct Problem {
   planner::LocalRequest request;
 };
 
+// Where the problems of a suite are drawn: the main suite's, or the small one's that
+// exhaustive search can solve.
+struct ProblemSpace {
+  double workspace = kWorkspace;  // r_C, square
+  int max_cubes = 4;              // per structure
+  double min_gap = 6.0;           // r_C, between any cube of A and any of B
+  double max_centres = 1e9;       // r_C, between the two centres of mass
+};
+
 // Two shapes at random non-overlapping places, aligned with a random field, and a random
 // face pair that passes the grid checks.
-Problem random_problem(Draw& draw) {
+Problem random_problem(Draw& draw, const ProblemSpace& space = {}) {
+  const double w = space.workspace;
   while (true) {
-    const Polyomino a = random_shape(draw, 1 + draw.below(4));
-    const Polyomino b = random_shape(draw, 1 + draw.below(4));
+    const Polyomino a = random_shape(draw, 1 + draw.below(space.max_cubes));
+    const Polyomino b = random_shape(draw, 1 + draw.below(space.max_cubes));
     const double azimuth = (draw.uniform() * 2.0 - 1.0) * kPi;
     Configuration c;
-    c.workspace = {kWorkspace * kR, kWorkspace * kR};
+    c.workspace = {w * kR, w * kR};
     c.cube_radius = kR;
     c.field = {azimuth, Elevation::kNeutral};
+    std::vector<Vec2> centres;
     const auto place = [&](const Polyomino& p) {
-      const Vec2 at{(5.0 + draw.uniform() * (kWorkspace - 10.0)) * kR, (5.0 + draw.uniform() * (kWorkspace - 10.0)) * kR};
+      const Vec2 at{(5.0 + draw.uniform() * (w - 10.0)) * kR, (5.0 + draw.uniform() * (w - 10.0)) * kR};
+      centres.push_back(at);
       for (const Cell& cell : p.cells()) {
         const Vec2 local = Polyomino::cell_center(cell.pos, kR) - p.center_of_mass(kR);
         c.cubes.push_back({cell.type, {at + rotate(local, azimuth), azimuth}, std::nullopt});
@@ -81,12 +96,12 @@ Problem random_problem(Draw& draw) {
     };
     place(a);
     place(b);
-    bool clear = true;
+    bool clear = (centres[1] - centres[0]).norm() <= space.max_centres * kR;
     for (std::size_t i = 0; i < c.cubes.size(); ++i) {
       const Vec2& p = c.cubes[i].pose.position;
-      if (p.x() < 1.5 * kR || p.y() < 1.5 * kR || p.x() > (kWorkspace - 1.5) * kR || p.y() > (kWorkspace - 1.5) * kR) clear = false;
+      if (p.x() < 1.5 * kR || p.y() < 1.5 * kR || p.x() > (w - 1.5) * kR || p.y() > (w - 1.5) * kR) clear = false;
       for (std::size_t j = i + 1; j < c.cubes.size(); ++j) {
-        if (i < a.size() && j >= a.size() && (p - c.cubes[j].pose.position).norm() < 6.0 * kR) clear = false;
+        if (i < a.size() && j >= a.size() && (p - c.cubes[j].pose.position).norm() < space.min_gap * kR) clear = false;
       }
     }
     if (!clear) continue;
@@ -200,17 +215,80 @@ struct Tally {
   std::vector<double> times, cpus;
 };
 
+// How far the planners' plans are from the cheapest one exhaustive search makes of cycles at
+// ±15° and ±40° and turns by ±45° and ±90°, on small problems: structures of 1–2 cubes whose
+// centres are at most 9 r_C apart in a 30 × 30 r_C workspace. The search looks up to 1.25 times
+// the cheaper planner's cost and expands at most 20000 states.
+void optimality(int problems, std::uint64_t seed) {
+  Draw draw(seed);
+  const ProblemSpace small{30.0, 2, 4.0, 9.0};
+  planner::ExhaustiveSearchDef def;
+  def.macros = planner::walk_and_turn_macros({radians(40)}, {radians(90)});
+  def.merge_distance = 0.1;
+  def.merge_heading = radians(2.0);
+  def.max_expanded = 20000;
+  std::vector<double> awr_ratio, search_ratio, bound_ratio, cpu;
+  int beyond = 0, gave_up = 0;
+  std::printf("optimality: %d small problems (seed %llu), structures of 1-2 cubes, centres at most 9 r_C apart, "
+              "30 x 30 r_C, one thread\n",
+              problems, static_cast<unsigned long long>(seed));
+  for (int k = 0; k < problems; ++k) {
+    const Problem problem = random_problem(draw, small);
+    planner::LocalPlan plans[2];
+    for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(problem.start, problem.request, options_for(kPlanners[p], false));
+    const planner::LocalBound bound = planner::local_lower_bound(problem.start, problem.request, radians(40));
+    if (!plans[0].success() || !plans[1].success()) {
+      std::printf("  #%d: a planner failed (awr %s, search %s); skipped\n", k, plans[0].failure_reason().c_str(),
+                  plans[1].failure_reason().c_str());
+      continue;
+    }
+    def.cap = 1.25 * std::min(plans[0].cost, plans[1].cost);
+    const double cpu_start = planner::thread_cpu_seconds();
+    const planner::ExhaustiveResult best = planner::exhaustive_search(problem.start, problem.request, def);
+    cpu.push_back(planner::thread_cpu_seconds() - cpu_start);
+    const auto structures = find_structures(problem.start);
+    std::printf("  #%d [%s] + [%s]: bound %.2f, awr %.2f, search %.2f, exhaustive ", k, one_line(structures[0].shape).c_str(),
+                one_line(structures[1].shape).c_str(), bound.cost, plans[0].cost, plans[1].cost);
+    if (best.optimum) {
+      std::printf("%.2f (%zu states, %.1f s CPU)\n", *best.optimum, best.expanded, cpu.back());
+      awr_ratio.push_back(plans[0].cost / *best.optimum);
+      search_ratio.push_back(plans[1].cost / *best.optimum);
+      if (bound.cost > 0.0) bound_ratio.push_back(*best.optimum / bound.cost);
+    } else {
+      std::printf("%s (%zu states, %.1f s CPU)\n", best.gave_up ? "gave up" : "none below the cap", best.expanded, cpu.back());
+      ++(best.gave_up ? gave_up : beyond);
+    }
+  }
+  std::printf("on the %zu problems with an exhaustive plan (%d with none up to 1.25 x the planners' cost, %d given up):\n",
+              awr_ratio.size(), beyond, gave_up);
+  std::printf("  median awr / exhaustive %.3f (max %.3f), search / exhaustive %.3f (max %.3f), exhaustive / bound %.2f\n",
+              percentile(awr_ratio, 0.5), percentile(awr_ratio, 1.0), percentile(search_ratio, 0.5),
+              percentile(search_ratio, 1.0), percentile(bound_ratio, 0.5));
+  std::printf("  exhaustive search CPU: median %.1f s, max %.1f s\n", percentile(cpu, 0.5), percentile(cpu, 1.0));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int problems = argc > 1 ? std::atoi(argv[1]) : 200;
-  const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
-  const bool list_failures = argc > 3 && std::string(argv[3]) == "--failures";
+  std::vector<std::string> numbers;
+  bool list_failures = false, optimality_only = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg == "--failures") list_failures = true;
+    else if (arg == "--optimality") optimality_only = true;
+    else numbers.push_back(arg);
+  }
+  const std::uint64_t seed = numbers.size() > 1 ? std::strtoull(numbers[1].c_str(), nullptr, 10) : 1;
+  if (optimality_only) {
+    optimality(!numbers.empty() ? std::atoi(numbers[0].c_str()) : 30, seed);
+    return 0;
+  }
+  const int problems = !numbers.empty() ? std::atoi(numbers[0].c_str()) : 200;
   reference_job();
   Draw draw(seed);
   Tally tally[2];
   // On problems both planners solve: costs, steps, ratios to the bound and planning-time ratios.
-  std::vector<double> costs[2], steps[2], cost_ratio[2], step_ratio[2], time_ratio;
+  std::vector<double> costs[2], turns[2], steps[2], cost_ratio[2], step_ratio[2], time_ratio;
   for (int k = 0; k < problems; ++k) {
     const Problem problem = random_problem(draw);
     planner::LocalPlan plans[2];
@@ -228,6 +306,11 @@ int main(int argc, char** argv) {
         problem.start, problem.request, std::max(planner::LocalPlannerOptions{}.alpha_far, planner::LocalPlannerOptions{}.alpha_near));
     for (int p = 0; p < 2; ++p) {
       const int n = count_steps(plans[p].motions).total();
+      double turned = 0.0;
+      for (const Motion& m : plans[p].motions) {
+        if (std::holds_alternative<Rotate>(m)) turned += cost(m);
+      }
+      turns[p].push_back(turned);
       costs[p].push_back(plans[p].cost);
       steps[p].push_back(n);
       if (bound.cost > 0.0) cost_ratio[p].push_back(plans[p].cost / bound.cost);
@@ -250,9 +333,9 @@ int main(int argc, char** argv) {
   std::printf("on the %zu problems both solve (median; plan / lower bound of planner/local_bound.hpp where it is above 0):\n",
               costs[0].size());
   for (int p = 0; p < 2; ++p) {
-    std::printf("  %-6s cost %.2f rad, steps %.0f, cost / bound %.2f, steps / bound %.2f\n",
-                std::string(to_string(kPlanners[p])).c_str(), percentile(costs[p], 0.5), percentile(steps[p], 0.5),
-                percentile(cost_ratio[p], 0.5), percentile(step_ratio[p], 0.5));
+    std::printf("  %-6s cost %.2f rad (of it rotations %.2f), steps %.0f, cost / bound %.2f, steps / bound %.2f\n",
+                std::string(to_string(kPlanners[p])).c_str(), percentile(costs[p], 0.5), percentile(turns[p], 0.5),
+                percentile(steps[p], 0.5), percentile(cost_ratio[p], 0.5), percentile(step_ratio[p], 0.5));
   }
   std::vector<double> cost_gain, step_gain;
   for (std::size_t i = 0; i < costs[0].size(); ++i) {

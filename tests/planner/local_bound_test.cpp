@@ -5,14 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <optional>
-#include <queue>
-#include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "core/structures.hpp"
+#include "planner/exhaustive_search.hpp"
 #include "planner/local_planner.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
@@ -56,69 +53,6 @@ TEST(LocalBound, IsZeroWithinTheMagnetsReachAndForRefusedRequests) {
   EXPECT_GT(bound.cost, bound.distance / 2.0);  // the walk to a wall comes first
 }
 
-// The least cost (or number of steps) of a sequence of `macros`, each followed by a settling
-// wait, that makes the join: uniform-cost search from `start`, states merged when every cube
-// is within 0.05 r_C and 1° of another state's; nothing when none is found below `cap`.
-enum class Measure { kCost, kSteps };
-
-std::optional<double> exhaustive_optimum(const Configuration& start, const LocalRequest& r,
-                                         const std::vector<Motion>& macros, Measure measure, double cap) {
-  using Key = std::vector<long>;
-  const auto key_of = [](const Configuration& c) {
-    Key k;
-    for (const CubeState& cube : c.cubes) {
-      k.push_back(std::lround(cube.pose.position.x() / kR / 0.05));
-      k.push_back(std::lround(cube.pose.position.y() / kR / 0.05));
-      k.push_back(std::lround(degrees(cube.pose.theta)));
-    }
-    return k;
-  };
-  const auto joined = [&](const sim::Simulator& sim) {
-    for (const Connection& c : sim.connections()) {
-      if ((c.a == r.cube_a && c.face_a == r.face_a && c.b == r.cube_b) ||
-          (c.a == r.cube_b && c.face_a == r.face_b && c.b == r.cube_a)) {
-        return true;
-      }
-    }
-    return false;
-  };
-  using Entry = std::tuple<double, long, Configuration>;  // measure so far, push order, state
-  const auto later = [](const Entry& x, const Entry& y) {
-    return std::tie(std::get<0>(x), std::get<1>(x)) > std::tie(std::get<0>(y), std::get<1>(y));
-  };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
-  std::map<Key, bool> closed;
-  long pushed = 0;
-  open.emplace(0.0, pushed++, start);
-  while (!open.empty()) {
-    auto [so_far, order, state] = open.top();
-    open.pop();
-    if (closed.contains(key_of(state))) continue;
-    closed[key_of(state)] = true;
-    for (const Motion& m : macros) {
-      const double next = so_far + (measure == Measure::kCost ? cost(m) : count_steps({m}).total());
-      if (next > cap) continue;
-      sim::Simulator sim(state);
-      sim::execute(sim, {m, Wait{0.5}});
-      if (joined(sim)) return next;  // costs are positive: no cheaper join is still open
-      open.emplace(next, pushed++, sim.snapshot());
-    }
-  }
-  return std::nullopt;
-}
-
-// Walks of 1 cycle at ±α for each α, and quarter turns.
-std::vector<Motion> macros(const std::vector<double>& alphas_deg) {
-  std::vector<Motion> m;
-  for (const double a : alphas_deg) {
-    m.push_back(PivotWalk{radians(a), 1});
-    m.push_back(PivotWalk{-radians(a), 1});
-  }
-  m.push_back(Rotate{radians(90)});
-  m.push_back(Rotate{-radians(90)});
-  return m;
-}
-
 struct SmallProblem {
   const char* name;
   Configuration start;
@@ -137,27 +71,35 @@ std::vector<SmallProblem> small_problems() {
   return problems;
 }
 
-// Checks the bound of one measure on every small problem and prints how tight it is.
-void expect_below_exhaustive_optimum(Measure measure, double alpha_max, const std::vector<double>& alphas_deg,
+// Checks the bound of one measure on every small problem against uniform-cost search over walks
+// of one cycle at ±each α and quarter turns, and prints how tight it is.
+void expect_below_exhaustive_optimum(LocalObjective measure, double alpha_max, const std::vector<double>& alphas_deg,
                                      double cap) {
+  ExhaustiveSearchDef def;
+  std::vector<double> alphas;
+  for (const double a : alphas_deg) alphas.push_back(radians(a));
+  def.macros = walk_and_turn_macros(alphas, {radians(90)});
+  def.measure = measure;
+  def.cap = cap;
   for (const SmallProblem& p : small_problems()) {
     const LocalBound bound = local_lower_bound(p.start, p.request, alpha_max);
-    const double value = measure == Measure::kCost ? bound.cost : bound.steps;
-    const auto optimum = exhaustive_optimum(p.start, p.request, macros(alphas_deg), measure, cap);
-    ASSERT_TRUE(optimum) << p.name;
+    const double value = measure == LocalObjective::kCost ? bound.cost : bound.steps;
+    const ExhaustiveResult optimum = exhaustive_search(p.start, p.request, def);
+    ASSERT_TRUE(optimum.optimum) << p.name;
     EXPECT_GT(value, 0.0) << p.name;
-    EXPECT_LE(value, *optimum) << p.name;
+    EXPECT_LE(value, *optimum.optimum) << p.name;
     std::printf("%s: %s bound %.2f, exhaustive optimum %.2f (ratio %.2f)\n", p.name,
-                measure == Measure::kCost ? "cost (rad)" : "steps", value, *optimum, *optimum / value);
+                measure == LocalObjective::kCost ? "cost (rad)" : "steps", value, *optimum.optimum,
+                *optimum.optimum / value);
   }
 }
 
 TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfCost) {
-  expect_below_exhaustive_optimum(Measure::kCost, radians(40), {10, 30}, 9.0);
+  expect_below_exhaustive_optimum(LocalObjective::kCost, radians(40), {10, 30}, 9.0);
 }
 
 TEST(LocalBound, IsNeverAboveTheExhaustiveOptimumOfSteps) {
-  expect_below_exhaustive_optimum(Measure::kSteps, radians(60), {30, 60}, 12.0);
+  expect_below_exhaustive_optimum(LocalObjective::kSteps, radians(60), {30, 60}, 12.0);
 }
 
 }  // namespace

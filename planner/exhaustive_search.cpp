@@ -1,0 +1,100 @@
+#include "planner/exhaustive_search.hpp"
+
+#include <cmath>
+#include <queue>
+#include <set>
+#include <tuple>
+
+#include "core/structures.hpp"
+#include "sim/motion_executor.hpp"
+#include "sim/simulator.hpp"
+
+namespace mmc::planner {
+namespace {
+
+// Every cube's position and heading, rounded to the merge resolution.
+std::vector<long> merge_key(const Configuration& c, const ExhaustiveSearchDef& def) {
+  std::vector<long> key;
+  for (const CubeState& cube : c.cubes) {
+    key.push_back(std::lround(cube.pose.position.x() / c.cube_radius / def.merge_distance));
+    key.push_back(std::lround(cube.pose.position.y() / c.cube_radius / def.merge_distance));
+    key.push_back(std::lround(cube.pose.theta / def.merge_heading));
+  }
+  return key;
+}
+
+bool joined(const std::vector<Connection>& connections, const LocalRequest& r) {
+  const Connection want = r.cube_a < r.cube_b ? Connection{r.cube_a, r.face_a, r.cube_b}
+                                              : Connection{r.cube_b, r.face_b, r.cube_a};
+  for (const Connection& c : connections) {
+    if (c == want) return true;
+  }
+  return false;
+}
+
+// A state of the search: how it was reached, for the plan at the end.
+struct Node {
+  Configuration state;
+  long parent = -1;
+  std::size_t macro = 0;
+  bool joined = false;  // the faces asked for are joined here: a goal, not expanded
+};
+
+}  // namespace
+
+std::vector<Motion> walk_and_turn_macros(const std::vector<double>& alphas, const std::vector<double>& turns) {
+  std::vector<Motion> macros;
+  for (const double a : alphas) {
+    macros.push_back(PivotWalk{a, 1});
+    macros.push_back(PivotWalk{-a, 1});
+  }
+  for (const double t : turns) {
+    macros.push_back(Rotate{t});
+    macros.push_back(Rotate{-t});
+  }
+  return macros;
+}
+
+ExhaustiveResult exhaustive_search(const Configuration& start, const LocalRequest& request,
+                                   const ExhaustiveSearchDef& def, const sim::SimParams& sim_params) {
+  ExhaustiveResult result;
+  const auto measure_of = [&](const Motion& m) {
+    return def.measure == LocalObjective::kCost ? cost(m) : static_cast<double>(count_steps({m}).total());
+  };
+  std::vector<Node> nodes{{start, -1, 0, false}};
+  using Entry = std::tuple<double, long>;  // measure so far, node (push order breaks ties)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  open.emplace(0.0, 0);
+  std::set<std::vector<long>> closed;
+  while (!open.empty()) {
+    const auto [so_far, index] = open.top();
+    open.pop();
+    const Node& node = nodes[static_cast<std::size_t>(index)];
+    if (node.joined) {
+      // The cheapest entry left: every other way to a join costs at least as much.
+      result.optimum = so_far;
+      for (long n = index; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
+        const Motion& macro = def.macros[nodes[static_cast<std::size_t>(n)].macro];
+        result.motions.insert(result.motions.begin(), {macro, Wait{def.settle}});
+      }
+      return result;
+    }
+    if (!closed.insert(merge_key(node.state, def)).second) continue;
+    if (++result.expanded > def.max_expanded) {
+      result.gave_up = true;
+      return result;
+    }
+    const Configuration from = node.state;  // `nodes` grows below
+    for (std::size_t k = 0; k < def.macros.size(); ++k) {
+      const double next = so_far + measure_of(def.macros[k]);
+      if (next > def.cap) continue;
+      sim::Simulator sim(from, sim_params);
+      sim::execute(sim, {def.macros[k], Wait{def.settle}});
+      nodes.push_back({sim.snapshot(), index, k, joined(sim.connections(), request)});
+      open.emplace(next, static_cast<long>(nodes.size()) - 1);
+    }
+  }
+  return result;
+}
+
+}  // namespace mmc::planner
