@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <queue>
-#include <set>
+#include <algorithm>
+#include <map>
 #include <tuple>
 
 #include "core/structures.hpp"
+#include "planner/local_bound.hpp"
 #include "sim/motion_executor.hpp"
 #include "sim/simulator.hpp"
 
@@ -37,6 +39,7 @@ struct Node {
   Configuration state;
   long parent = -1;
   std::size_t macro = 0;
+  double spent = 0.0;
   bool joined = false;  // the faces asked for are joined here: a goal, not expanded
 };
 
@@ -61,39 +64,56 @@ ExhaustiveResult exhaustive_search(const Configuration& start, const LocalReques
   const auto measure_of = [&](const Motion& m) {
     return def.measure == LocalObjective::kCost ? cost(m) : static_cast<double>(count_steps({m}).total());
   };
-  std::vector<Node> nodes{{start, -1, 0, false}};
-  using Entry = std::tuple<double, long>;  // measure so far, node (push order breaks ties)
+  double alpha_max = 0.0;
+  for (const Motion& m : def.macros) {
+    if (const auto* walk = std::get_if<PivotWalk>(&m)) alpha_max = std::max(alpha_max, std::abs(walk->alpha));
+  }
+  // What the order adds to the measure spent: nothing, or the bound still to come.
+  const auto to_come = [&](const Node& n) {
+    if (!def.guided || n.joined) return 0.0;
+    const LocalBound b = local_lower_bound(n.state, request, alpha_max, sim_params);
+    return def.measure == LocalObjective::kCost ? b.cost : static_cast<double>(b.steps);
+  };
+  std::vector<Node> nodes{{start, -1, 0, 0.0, false}};
+  using Entry = std::tuple<double, long>;  // order, node (push order breaks ties)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  open.emplace(0.0, 0);
-  std::set<std::vector<long>> closed;
+  open.emplace(to_come(nodes[0]), 0);
+  std::map<std::vector<long>, double> expanded_at;  // merged state: least measure it was expanded with
   while (!open.empty()) {
-    const auto [so_far, index] = open.top();
-    open.pop();
+    const auto [order, index] = open.top();
     const Node& node = nodes[static_cast<std::size_t>(index)];
     if (node.joined) {
-      // The cheapest entry left: every other way to a join costs at least as much.
-      result.optimum = so_far;
+      // First in the order: every other way to a join costs at least as much.
+      result.optimum = result.proven_below = node.spent;
       for (long n = index; n > 0; n = nodes[static_cast<std::size_t>(n)].parent) {
         const Motion& macro = def.macros[nodes[static_cast<std::size_t>(n)].macro];
         result.motions.insert(result.motions.begin(), {macro, Wait{def.settle}});
       }
       return result;
     }
-    if (!closed.insert(merge_key(node.state, def)).second) continue;
-    if (++result.expanded > def.max_expanded) {
+    if (result.expanded == def.max_expanded) {
       result.gave_up = true;
+      result.proven_below = order;
       return result;
     }
-    const Configuration from = node.state;  // `nodes` grows below
+    open.pop();
+    const auto [at, fresh] = expanded_at.try_emplace(merge_key(node.state, def), node.spent);
+    if (!fresh) {
+      if (node.spent >= at->second) continue;
+      at->second = node.spent;
+    }
+    ++result.expanded;
+    const Node from = node;  // `nodes` grows below
     for (std::size_t k = 0; k < def.macros.size(); ++k) {
-      const double next = so_far + measure_of(def.macros[k]);
-      if (next > def.cap) continue;
-      sim::Simulator sim(from, sim_params);
+      const double spent = from.spent + measure_of(def.macros[k]);
+      if (spent > def.cap) continue;
+      sim::Simulator sim(from.state, sim_params);
       sim::execute(sim, {def.macros[k], Wait{def.settle}});
-      nodes.push_back({sim.snapshot(), index, k, joined(sim.connections(), request)});
-      open.emplace(next, static_cast<long>(nodes.size()) - 1);
+      nodes.push_back({sim.snapshot(), index, k, spent, joined(sim.connections(), request)});
+      open.emplace(spent + to_come(nodes.back()), static_cast<long>(nodes.size()) - 1);
     }
   }
+  result.proven_below = def.cap;
   return result;
 }
 

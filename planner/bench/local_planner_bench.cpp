@@ -137,14 +137,22 @@ planner::LocalPlannerOptions options_for(planner::LocalPlannerKind kind, bool pa
 
 constexpr planner::LocalPlannerKind kPlanners[] = {planner::LocalPlannerKind::kAwr, planner::LocalPlannerKind::kSearch};
 
-void reference_job() {
+// Two single cubes 10 r_C apart east–west in the middle of the workspace: equal pivot axes, so
+// the gap closes only once a wall holds one of them, 19 r_C away.
+Configuration reference_start() {
   Configuration c;
   c.workspace = {kWorkspace * kR, kWorkspace * kR};
   c.cube_radius = kR;
   c.field = {0.0, Elevation::kNeutral};
   c.cubes = {{CubeType::kRed, {{20 * kR, 25 * kR}, 0.0}, std::nullopt},
              {CubeType::kBlue, {{30 * kR, 25 * kR}, 0.0}, std::nullopt}};
-  const planner::LocalRequest request{0, Face::kEast, 1, Face::kWest};
+  return c;
+}
+const planner::LocalRequest kReferenceRequest{0, Face::kEast, 1, Face::kWest};
+
+void reference_job() {
+  const Configuration c = reference_start();
+  const planner::LocalRequest& request = kReferenceRequest;
   const planner::LocalBound bound = planner::local_lower_bound(c, request, planner::LocalPlannerOptions{}.alpha_far);
   std::printf("reference: two single cubes 10 r_C apart, east-west; lower bound %.2f rad, %d steps\n", bound.cost,
               bound.steps);
@@ -215,18 +223,49 @@ struct Tally {
   std::vector<double> times, cpus;
 };
 
-// How far the planners' plans are from the cheapest one exhaustive search makes of cycles at
-// ±15° and ±40° and turns by ±45° and ±90°, on small problems: structures of 1–2 cubes whose
-// centres are at most 9 r_C apart in a 30 × 30 r_C workspace. The search looks up to 1.25 times
-// the cheaper planner's cost and expands at most 20000 states.
-void optimality(int problems, std::uint64_t seed) {
-  Draw draw(seed);
-  const ProblemSpace small{30.0, 2, 4.0, 9.0};
+// The exhaustive search the planners' plans are measured against: cycles at ±40° and turns by
+// ±90°, states merged at 0.1 r_C and 2°, guided by the lower bound, looking up to 1.25 times
+// the cheaper planner's cost.
+planner::ExhaustiveSearchDef exhaustive_def(double cheaper_plan, std::size_t max_expanded) {
   planner::ExhaustiveSearchDef def;
   def.macros = planner::walk_and_turn_macros({radians(40)}, {radians(90)});
   def.merge_distance = 0.1;
   def.merge_heading = radians(2.0);
-  def.max_expanded = 20000;
+  def.guided = true;
+  def.cap = 1.25 * cheaper_plan;
+  def.max_expanded = max_expanded;
+  return def;
+}
+
+// "optimum X" when found, else why not and what it proved.
+void print_exhaustive(const planner::ExhaustiveResult& best, double cpu_s) {
+  if (best.optimum) {
+    std::printf("%.2f (%zu states, %.1f s CPU)\n", *best.optimum, best.expanded, cpu_s);
+  } else {
+    std::printf("%s, none below %.2f (%zu states, %.1f s CPU)\n", best.gave_up ? "gave up" : "none below the cap",
+                best.proven_below, best.expanded, cpu_s);
+  }
+}
+
+// The reference join against the exhaustive search.
+void reference_optimality() {
+  const Configuration c = reference_start();
+  planner::LocalPlan plans[2];
+  for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(c, kReferenceRequest, options_for(kPlanners[p], false));
+  const planner::ExhaustiveSearchDef def = exhaustive_def(std::min(plans[0].cost, plans[1].cost), 400000);
+  const double cpu_start = planner::thread_cpu_seconds();
+  const planner::ExhaustiveResult best = planner::exhaustive_search(c, kReferenceRequest, def);
+  std::printf("reference: bound %.2f, awr %.2f, search %.2f, exhaustive ",
+              planner::local_lower_bound(c, kReferenceRequest, radians(40)).cost, plans[0].cost, plans[1].cost);
+  print_exhaustive(best, planner::thread_cpu_seconds() - cpu_start);
+}
+
+// How far the planners' plans are from the exhaustive search's, on small problems: structures
+// of 1–2 cubes whose centres are at most 9 r_C apart in a 30 × 30 r_C workspace. The search
+// expands at most 20000 states per problem.
+void optimality(int problems, std::uint64_t seed) {
+  Draw draw(seed);
+  const ProblemSpace small{30.0, 2, 4.0, 9.0};
   std::vector<double> awr_ratio, search_ratio, bound_ratio, cpu;
   int beyond = 0, gave_up = 0;
   std::printf("optimality: %d small problems (seed %llu), structures of 1-2 cubes, centres at most 9 r_C apart, "
@@ -242,20 +281,19 @@ void optimality(int problems, std::uint64_t seed) {
                   plans[1].failure_reason().c_str());
       continue;
     }
-    def.cap = 1.25 * std::min(plans[0].cost, plans[1].cost);
+    const planner::ExhaustiveSearchDef def = exhaustive_def(std::min(plans[0].cost, plans[1].cost), 20000);
     const double cpu_start = planner::thread_cpu_seconds();
     const planner::ExhaustiveResult best = planner::exhaustive_search(problem.start, problem.request, def);
     cpu.push_back(planner::thread_cpu_seconds() - cpu_start);
     const auto structures = find_structures(problem.start);
     std::printf("  #%d [%s] + [%s]: bound %.2f, awr %.2f, search %.2f, exhaustive ", k, one_line(structures[0].shape).c_str(),
                 one_line(structures[1].shape).c_str(), bound.cost, plans[0].cost, plans[1].cost);
+    print_exhaustive(best, cpu.back());
     if (best.optimum) {
-      std::printf("%.2f (%zu states, %.1f s CPU)\n", *best.optimum, best.expanded, cpu.back());
       awr_ratio.push_back(plans[0].cost / *best.optimum);
       search_ratio.push_back(plans[1].cost / *best.optimum);
       if (bound.cost > 0.0) bound_ratio.push_back(*best.optimum / bound.cost);
     } else {
-      std::printf("%s (%zu states, %.1f s CPU)\n", best.gave_up ? "gave up" : "none below the cap", best.expanded, cpu.back());
       ++(best.gave_up ? gave_up : beyond);
     }
   }
@@ -265,6 +303,7 @@ void optimality(int problems, std::uint64_t seed) {
               percentile(awr_ratio, 0.5), percentile(awr_ratio, 1.0), percentile(search_ratio, 0.5),
               percentile(search_ratio, 1.0), percentile(bound_ratio, 0.5));
   std::printf("  exhaustive search CPU: median %.1f s, max %.1f s\n", percentile(cpu, 0.5), percentile(cpu, 1.0));
+  reference_optimality();
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include "planner/exhaustive_search.hpp"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "core/structures.hpp"
@@ -76,7 +78,37 @@ TEST(ExhaustiveSearch, GivesUpAtItsStateLimitAndSaysSo) {
   const ExhaustiveResult found = exhaustive_search(cube_and_column(), {0, Face::kEast, 1, Face::kWest}, def);
   EXPECT_FALSE(found.optimum);
   EXPECT_TRUE(found.gave_up);
-  EXPECT_EQ(found.expanded, 6u);
+  EXPECT_EQ(found.expanded, 5u);
+  EXPECT_GT(found.proven_below, 0.0);
+}
+
+TEST(ExhaustiveSearch, GuidedByTheBoundFindsTheSameOptimumFromFewerStates) {
+  const Configuration start = cube_and_column();
+  const LocalRequest r{0, Face::kEast, 1, Face::kWest};
+  ExhaustiveSearchDef def;
+  def.macros = walk_and_turn_macros({radians(30)}, {radians(90)});
+  def.cap = 9.0;
+  const ExhaustiveResult plain = exhaustive_search(start, r, def);
+  def.guided = true;
+  const ExhaustiveResult guided = exhaustive_search(start, r, def);
+  ASSERT_TRUE(plain.optimum);
+  ASSERT_TRUE(guided.optimum);
+  EXPECT_NEAR(*guided.optimum, *plain.optimum, 1e-9);
+  EXPECT_LT(guided.expanded, plain.expanded / 2);
+  std::printf("expanded %zu states guided, %zu not\n", guided.expanded, plain.expanded);
+  sim::Simulator sim(start);
+  sim::execute(sim, guided.motions);
+  EXPECT_TRUE(joined(sim.snapshot(), r));
+}
+
+TEST(ExhaustiveSearch, ProvesNoPlanBelowItsCapWhenItRunsOutOfStates) {
+  ExhaustiveSearchDef def;
+  def.macros = walk_and_turn_macros({radians(30)}, {});
+  def.cap = 2.0;  // one cycle: not enough to close 8 r_C
+  const ExhaustiveResult found = exhaustive_search(cube_and_column(), {0, Face::kEast, 1, Face::kWest}, def);
+  EXPECT_FALSE(found.optimum);
+  EXPECT_FALSE(found.gave_up);
+  EXPECT_DOUBLE_EQ(found.proven_below, 2.0);
 }
 
 }  // namespace
