@@ -223,12 +223,13 @@ struct Tally {
   std::vector<double> times, cpus;
 };
 
-// The exhaustive search the planners' plans are measured against: cycles at ±40° and turns by
-// ±90°, states merged at 0.1 r_C and 2°, guided by the lower bound, looking up to 1.25 times
-// the cheaper planner's cost.
-planner::ExhaustiveSearchDef exhaustive_def(double cheaper_plan, std::size_t max_expanded) {
+// The exhaustive search the planners' plans are measured against: cycles at ± each of `alphas`
+// and turns by ±90°, states merged at 0.1 r_C and 2°, guided by the lower bound, looking up to
+// 1.25 times the cheaper planner's cost.
+planner::ExhaustiveSearchDef exhaustive_def(const std::vector<double>& alphas, double cheaper_plan,
+                                            std::size_t max_expanded) {
   planner::ExhaustiveSearchDef def;
-  def.macros = planner::walk_and_turn_macros({radians(40)}, {radians(90)});
+  def.macros = planner::walk_and_turn_macros(alphas, {radians(90)});
   def.merge_distance = 0.1;
   def.merge_heading = radians(2.0);
   def.guided = true;
@@ -247,12 +248,12 @@ void print_exhaustive(const planner::ExhaustiveResult& best, double cpu_s) {
   }
 }
 
-// The reference join against the exhaustive search.
+// The reference join against the exhaustive search, with the planners' two walking angles.
 void reference_optimality() {
   const Configuration c = reference_start();
   planner::LocalPlan plans[2];
   for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(c, kReferenceRequest, options_for(kPlanners[p], false));
-  const planner::ExhaustiveSearchDef def = exhaustive_def(std::min(plans[0].cost, plans[1].cost), 400000);
+  const planner::ExhaustiveSearchDef def = exhaustive_def({radians(15), radians(40)}, std::min(plans[0].cost, plans[1].cost), 400000);
   const double cpu_start = planner::thread_cpu_seconds();
   const planner::ExhaustiveResult best = planner::exhaustive_search(c, kReferenceRequest, def);
   std::printf("reference: bound %.2f, awr %.2f, search %.2f, exhaustive ",
@@ -281,7 +282,7 @@ void optimality(int problems, std::uint64_t seed) {
                   plans[1].failure_reason().c_str());
       continue;
     }
-    const planner::ExhaustiveSearchDef def = exhaustive_def(std::min(plans[0].cost, plans[1].cost), 20000);
+    const planner::ExhaustiveSearchDef def = exhaustive_def({radians(40)}, std::min(plans[0].cost, plans[1].cost), 20000);
     const double cpu_start = planner::thread_cpu_seconds();
     const planner::ExhaustiveResult best = planner::exhaustive_search(problem.start, problem.request, def);
     cpu.push_back(planner::thread_cpu_seconds() - cpu_start);
