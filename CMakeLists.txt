@@ -67,6 +67,11 @@ endif()
 set(MMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
 include(GNUInstallDirs)
 include(cmake/precompiled_headers.cmake)
+# The modules and tools compile as unity sources (eight files per compiler run): about a third
+# less build time, which is most of CI's. Their file-local names must therefore differ across
+# the files of one target. The test suites compile file by file (tests/CMakeLists.txt).
+option(MMC_UNITY_BUILD "Compile the modules' sources in batches" ON)
+set(CMAKE_UNITY_BUILD ${MMC_UNITY_BUILD})
 
 add_subdirectory(core)
 add_subdirectory(lcm_types)

@@ -27,6 +27,8 @@ Vec2 rotate(const Vec2& v, double angle);
 
 /// The vector v turned a quarter turn counter-clockwise: (−v.y, v.x).
 inline Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
+/// The z component of a × b, with a and b in the plane: |a|·|b|·sin of the angle from a to b.
+inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// Angle of v from the world +x axis, in (−π, π].
 double heading_of(const Vec2& v);

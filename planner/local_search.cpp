@@ -16,7 +16,7 @@
 namespace mmc::planner {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 // An opening: a move from the start, or none with another slide-in offset.
 struct Opening {
@@ -90,7 +90,7 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
             : 0.0;
     if (!usable(state, sim_params, accept)) return;
     const LocalBound bound = local_lower_bound(state, request, alpha_max, sim_params);
-    double limit = kInfinity;
+    double limit = kNoLimit;
     if (warm.success()) {
       const bool hopeless = options.objective == LocalObjective::kCost
                                 ? spent + bound.cost >= warm.cost

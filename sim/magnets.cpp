@@ -3,12 +3,6 @@
 #include <algorithm>
 
 namespace mmc::sim {
-namespace {
-
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-}  // namespace
-
 std::array<Magnet, 4> cube_magnets(CubeType type, const Pose2& pose, double offset) {
   return cube_magnets(type, pose.position, face_direction(Face::kNorth, pose.theta), offset);
 }

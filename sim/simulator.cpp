@@ -67,8 +67,6 @@ const double kHalfDiagonal = std::sqrt(2.0);
 // Extra room when deciding which cubes could touch something within one step.
 constexpr double kContactMargin = 0.05;
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 int find_root(std::vector<int>& parent, int i) {
   while (parent[static_cast<std::size_t>(i)] != i) {
     parent[static_cast<std::size_t>(i)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];

@@ -11,6 +11,8 @@ target_link_libraries(mmc_test_support PUBLIC mmc_process)
 function(mmc_add_test_suite name)
   cmake_parse_arguments(ARG "" "CLOSED_LOOP" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # Test files share helper names (kR, scene, ...) by design: one file, one compiler run.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(${name} PRIVATE mmc_test_support GTest::gtest_main GTest::gmock ${ARG_LIBS})
   # GCC 12 warns of out-of-bounds copies in std::string concatenations and inserts of short
   # literals once it inlines them (GCC bug 105651, and its kin), which it does with the

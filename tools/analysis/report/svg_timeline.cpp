@@ -13,12 +13,12 @@ namespace mmc::tools {
 namespace {
 
 constexpr double kWidth = 1200.0;
-constexpr double kLeft = 90.0;    // room for the y labels
-constexpr double kRight = 190.0;  // room for the legend
-constexpr double kTop = 60.0;     // the title and the marker labels
+constexpr double kMarginLeft = 90.0;    // room for the y labels
+constexpr double kMarginRight = 190.0;  // room for the legend
+constexpr double kMarginTop = 60.0;     // the title and the marker labels
 constexpr double kPanelHeight = 170.0;
 constexpr double kPanelGap = 50.0;
-constexpr double kBottom = 50.0;
+constexpr double kMarginBottom = 50.0;
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -66,31 +66,31 @@ std::string timeline_svg(const Timeline& timeline) {
   for (const TimelineMarker& m : timeline.markers) t_range.add(m.t);
   if (t_range.empty()) t_range = {0.0, 1.0};
   if (t_range.hi <= t_range.lo) t_range.hi = t_range.lo + 1.0;
-  const double plot_w = kWidth - kLeft - kRight;
-  const auto px = [&](double t) { return kLeft + (t - t_range.lo) / (t_range.hi - t_range.lo) * plot_w; };
-  const double height = kTop + static_cast<double>(timeline.panels.size()) * (kPanelHeight + kPanelGap) + kBottom;
+  const double plot_w = kWidth - kMarginLeft - kMarginRight;
+  const auto px = [&](double t) { return kMarginLeft + (t - t_range.lo) / (t_range.hi - t_range.lo) * plot_w; };
+  const double height = kMarginTop + static_cast<double>(timeline.panels.size()) * (kPanelHeight + kPanelGap) + kMarginBottom;
 
   std::ostringstream svg;
   svg << fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       kWidth, height);
-  svg << fmt::format("<text x=\"{}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n", kLeft,
+  svg << fmt::format("<text x=\"{}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">{}</text>\n", kMarginLeft,
                      xml_escaped(timeline.title));
-  const double bottom_of_panels = kTop + static_cast<double>(timeline.panels.size()) * (kPanelHeight + kPanelGap);
+  const double bottom_of_panels = kMarginTop + static_cast<double>(timeline.panels.size()) * (kPanelHeight + kPanelGap);
   for (const TimelineMarker& m : timeline.markers) {
     svg << fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"{3}\" stroke-width=\"1\" opacity=\"0.6\">"
         "<title>{4}</title></line>\n",
-        px(m.t), kTop - 8, bottom_of_panels - kPanelGap, m.colour, xml_escaped(m.label));
+        px(m.t), kMarginTop - 8, bottom_of_panels - kPanelGap, m.colour, xml_escaped(m.label));
   }
   for (std::size_t k = 0; k < timeline.panels.size(); ++k) {
     const TimelinePanel& panel = timeline.panels[k];
-    const double top = kTop + static_cast<double>(k) * (kPanelHeight + kPanelGap) + 16.0;
+    const double top = kMarginTop + static_cast<double>(k) * (kPanelHeight + kPanelGap) + 16.0;
     const double bottom = top + kPanelHeight - 16.0;
-    svg << fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\">{}</text>\n", kLeft, top - 6,
+    svg << fmt::format("<text x=\"{}\" y=\"{}\" font-weight=\"bold\">{}</text>\n", kMarginLeft, top - 6,
                        xml_escaped(panel.title));
-    svg << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", kLeft,
+    svg << fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#888\"/>\n", kMarginLeft,
                        top, plot_w, bottom - top);
     svg << fmt::format(
         "<text transform=\"translate({},{}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n", 18,
@@ -104,7 +104,7 @@ std::string timeline_svg(const Timeline& timeline) {
     for (const TimelineLevel& l : panel.levels) y_range.add(l.y);
     if (!any) {
       svg << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" fill=\"#888\">no data in this log</text>\n",
-                         kLeft + plot_w / 2, (top + bottom) / 2);
+                         kMarginLeft + plot_w / 2, (top + bottom) / 2);
       continue;
     }
     const Range r = y_range.padded();
@@ -113,13 +113,13 @@ std::string timeline_svg(const Timeline& timeline) {
       svg << fmt::format(
           "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#eee\"/>"
           "<text x=\"{3}\" y=\"{4:.1f}\" text-anchor=\"end\">{5}</text>\n",
-          kLeft, py(v), kLeft + plot_w, kLeft - 6, py(v) + 4, number(v));
+          kMarginLeft, py(v), kMarginLeft + plot_w, kMarginLeft - 6, py(v) + 4, number(v));
     }
     for (const TimelineLevel& l : panel.levels) {
       svg << fmt::format(
           "<line x1=\"{0}\" y1=\"{1:.1f}\" x2=\"{2}\" y2=\"{1:.1f}\" stroke=\"#c00\" stroke-dasharray=\"6 4\"/>"
           "<text x=\"{3}\" y=\"{4:.1f}\" fill=\"#c00\" font-size=\"10\">{5}</text>\n",
-          kLeft, py(l.y), kLeft + plot_w, kLeft + 4, py(l.y) - 3, xml_escaped(l.label));
+          kMarginLeft, py(l.y), kMarginLeft + plot_w, kMarginLeft + 4, py(l.y) - 3, xml_escaped(l.label));
     }
     double legend_y = top + 12;
     for (const TimelineSeries& s : panel.series) {
@@ -138,8 +138,8 @@ std::string timeline_svg(const Timeline& timeline) {
       svg << fmt::format(
           "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>"
           "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
-          kLeft + plot_w + 12, legend_y, kLeft + plot_w + 36, s.colour, s.dashed ? " stroke-dasharray=\"5 3\"" : "",
-          kLeft + plot_w + 42, legend_y + 4, xml_escaped(s.label));
+          kMarginLeft + plot_w + 12, legend_y, kMarginLeft + plot_w + 36, s.colour, s.dashed ? " stroke-dasharray=\"5 3\"" : "",
+          kMarginLeft + plot_w + 42, legend_y + 4, xml_escaped(s.label));
       legend_y += 16;
     }
     for (const double v : ticks(t_range)) {
@@ -147,7 +147,7 @@ std::string timeline_svg(const Timeline& timeline) {
                          bottom + 14, number(v));
     }
   }
-  svg << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", kLeft + plot_w / 2,
+  svg << fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", kMarginLeft + plot_w / 2,
                      height - 14, xml_escaped(timeline.t_label));
   svg << "</svg>\n";
   return svg.str();
