@@ -94,7 +94,7 @@ class VariantRun {
       if (const auto end = verdict()) return *end;
       const double distance = remaining_distance();
       const bool near = distance < options_.critical_distance * r_;
-      const double alpha = near ? options_.alpha_near : options_.alpha_far;
+      const double alpha = near ? options_.near_alpha() : options_.far_alpha();
       const int cycles = near ? 1 : cycles_for(distance, alpha);
       if (const auto end = walk(signed_alpha(alpha), cycles)) return *end;
       if (near && options_.wait_near > 0.0) run_motion(Wait{options_.wait_near});

@@ -25,7 +25,8 @@ std::optional<LocalObjective> local_objective_from(std::string_view text) {
 LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   LocalPlannerOptions o;
   in.expect_keys({}, {"planner", "objective", "opening_cycles", "opening_turns", "opening_offsets",
-                      "critical_distance", "offset", "passing_offset", "alpha_far", "alpha_near", "wait_near", "join_hold",
+                      "critical_distance", "offset", "passing_offset", "alpha_far", "alpha_near",
+                      "steps_alpha_far", "steps_alpha_near", "wait_near", "join_hold",
                       "walk_fraction", "max_cycles_per_walk", "min_rotation", "stuck_window", "stuck_distance", "stuck_wait",
                       "budget_factor", "max_rounds", "parallel"});
   if (const auto v = in.find("planner")) {
@@ -59,6 +60,8 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   read_optional_range(in, "passing_offset", o.passing_offset, 2.0, 10.0, "r_C");
   read_optional_positive(in, "alpha_far", o.alpha_far);
   read_optional_positive(in, "alpha_near", o.alpha_near);
+  read_optional_positive(in, "steps_alpha_far", o.steps_alpha_far);
+  read_optional_positive(in, "steps_alpha_near", o.steps_alpha_near);
   read_optional_non_negative(in, "wait_near", o.wait_near);
   read_optional_range(in, "join_hold", o.join_hold, 0.0, 60.0, "s");
   read_optional_positive(in, "walk_fraction", o.walk_fraction);
@@ -70,8 +73,9 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   read_optional_positive(in, "budget_factor", o.budget_factor);
   read_optional_int(in, "max_rounds", o.max_rounds, 1, 1000000);
   read_optional_bool(in, "parallel", o.parallel);
-  if (o.alpha_far >= kPi) in.at("alpha_far").fail("a pivot-walking angle must be below pi");
-  if (o.alpha_near >= kPi) in.at("alpha_near").fail("a pivot-walking angle must be below pi");
+  for (const char* key : {"alpha_far", "alpha_near", "steps_alpha_far", "steps_alpha_near"}) {
+    if (const auto v = in.find(key); v && v->number() >= kPi) v->fail("a pivot-walking angle must be below pi");
+  }
   return o;
 }
 
@@ -87,6 +91,7 @@ nlohmann::json to_json(const LocalPlannerOptions& o) {
           {"critical_distance", o.critical_distance}, {"offset", o.offset},
           {"passing_offset", o.passing_offset},
           {"alpha_far", o.alpha_far},                 {"alpha_near", o.alpha_near},
+          {"steps_alpha_far", o.steps_alpha_far},     {"steps_alpha_near", o.steps_alpha_near},
           {"wait_near", o.wait_near},                 {"join_hold", o.join_hold},
           {"walk_fraction", o.walk_fraction},
           {"max_cycles_per_walk", o.max_cycles_per_walk}, {"min_rotation", o.min_rotation},

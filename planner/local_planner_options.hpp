@@ -2,6 +2,7 @@
 // Every constant of the local planner, with its unit and default (docs/architecture.md, "Planning").
 // Lengths are in cube radii r_C, angles in radians, times in seconds.
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 #include <optional>
@@ -44,9 +45,14 @@ struct LocalPlannerOptions {
   /// least this far (r_C): there, north–south faces that come level on the way do not snap,
   /// and the magnets still close the gap once the faces asked for are level.
   double passing_offset = 3.2;
-  /// Pivot-walking angle far from the aim, and near it.
+  /// Pivot-walking angle far from the aim, and near it...
   double alpha_far = radians(40.0);
   double alpha_near = radians(15.0);
+  /// ...and the same when the objective is steps. Larger angles walk farther per cycle at about
+  /// the same cost per distance: a cycle costs 2α and walks 2·sin(α/2)·|a|, so 2.04/|a| rad per
+  /// r_C at 40°, 2.09/|a| at 60°.
+  double steps_alpha_far = radians(60.0);
+  double steps_alpha_near = radians(30.0);
   /// Wait after each walk near the aim (s).
   double wait_near = 0.5;
   /// Once the faces join, hold the field this long (s) before the plan ends: on a table a
@@ -71,6 +77,11 @@ struct LocalPlannerOptions {
   int max_rounds = 300;
   /// Run the variants on threads (the result does not depend on it).
   bool parallel = true;
+
+  /// The walking angles the objective uses, far from the aim and near it, and the larger.
+  double far_alpha() const { return objective == LocalObjective::kSteps ? steps_alpha_far : alpha_far; }
+  double near_alpha() const { return objective == LocalObjective::kSteps ? steps_alpha_near : alpha_near; }
+  double max_alpha() const { return std::max(far_alpha(), near_alpha()); }
 };
 
 LocalPlannerOptions local_planner_options_from_json(const JsonReader& in);

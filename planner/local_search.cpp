@@ -28,8 +28,8 @@ struct Opening {
 std::vector<Opening> openings_of(const LocalPlannerOptions& o, bool sideways) {
   std::vector<Opening> openings;
   for (const int cycles : o.opening_cycles) {
-    openings.push_back({PivotWalk{o.alpha_far, cycles}, o.offset});
-    openings.push_back({PivotWalk{-o.alpha_far, cycles}, o.offset});
+    openings.push_back({PivotWalk{o.far_alpha(), cycles}, o.offset});
+    openings.push_back({PivotWalk{-o.far_alpha(), cycles}, o.offset});
   }
   for (const double turn : o.opening_turns) {
     openings.push_back({Rotate{turn}, o.offset});
@@ -72,7 +72,7 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
   const auto began = std::chrono::steady_clock::now();
   const bool sideways = request.face_a == Face::kNorth || request.face_a == Face::kSouth;
   const std::vector<Opening> openings = openings_of(options, sideways);
-  const double alpha_max = std::max(options.alpha_far, options.alpha_near);
+  const double alpha_max = options.max_alpha();
   const int warm_steps = count_steps(warm.motions).total();
 
   // Each opening with its completion, when it was completed.

@@ -4,7 +4,7 @@
 //
 // Align–Walk–Realign follows one rule, so where that rule leads into a wrong join or a long
 // way round, every one of its variants does. The search first plays an opening move — a walk
-// of a few cycles at ±alpha_far, or a turn by ±45°, ±90°, 180° (LocalPlannerOptions) — from
+// of a few cycles at ± the far walking angle, or a turn by ±45°, ±90°, 180° (LocalPlannerOptions) — from
 // the start, each in its own simulator, and completes it with Align–Walk–Realign; for
 // north–south joins it also runs Align–Walk–Realign from the start with wider sideways offsets,
 // which pass other faces of B at a safer distance. The plan

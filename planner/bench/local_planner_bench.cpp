@@ -3,9 +3,10 @@
 // with the success rate, the failure reasons, median and 90th-percentile wall time, the median
 // cost (and the part of it spent rotating) and steps and their ratio to the lower bound; and the
 // reference job, two single cubes 10 r_C apart joined east–west.
-// Usage: mmc_local_planner_bench [PROBLEMS] [SEED] [--failures]   (defaults 200, 1; --failures
-// also prints every failed plan: the two shapes, the faces asked, the way in, the shape wanted
-// and what formed)
+// Usage: mmc_local_planner_bench [PROBLEMS] [SEED] [--failures] [--objective steps]   (defaults
+// 200, 1; --failures also prints every failed plan: the two shapes, the faces asked, the way in,
+// the shape wanted and what formed; --objective steps: the search minimises steps, against
+// Align–Walk–Realign minimising cost)
 //        mmc_local_planner_bench --optimality [PROBLEMS] [SEED]   (defaults 30, 1: the plans
 // of small problems against exhaustive search, planner/exhaustive_search.hpp)
 
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <array>
 #include <map>
 #include <random>
 #include <string>
@@ -128,14 +130,28 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
 }
 
-planner::LocalPlannerOptions options_for(planner::LocalPlannerKind kind, bool parallel) {
-  planner::LocalPlannerOptions options;
-  options.planner = kind;
-  options.parallel = parallel;
-  return options;
-}
+// A planner compared: which, and what it minimises first.
+struct Contender {
+  planner::LocalPlannerKind kind = planner::LocalPlannerKind::kAwr;
+  planner::LocalObjective objective = planner::LocalObjective::kCost;
 
-constexpr planner::LocalPlannerKind kPlanners[] = {planner::LocalPlannerKind::kAwr, planner::LocalPlannerKind::kSearch};
+  planner::LocalPlannerOptions options(bool parallel) const {
+    planner::LocalPlannerOptions o;
+    o.planner = kind;
+    o.objective = objective;
+    o.parallel = parallel;
+    return o;
+  }
+  std::string label() const {
+    const std::string name(to_string(kind));
+    return objective == planner::LocalObjective::kCost ? name : name + "/steps";
+  }
+};
+
+// Align–Walk–Realign at the default objective, and the search minimising `objective`.
+std::array<Contender, 2> contenders(planner::LocalObjective objective) {
+  return {Contender{}, Contender{planner::LocalPlannerKind::kSearch, objective}};
+}
 
 // Two single cubes 10 r_C apart east–west in the middle of the workspace: equal pivot axes, so
 // the gap closes only once a wall holds one of them, 19 r_C away.
@@ -150,15 +166,15 @@ Configuration reference_start() {
 }
 const planner::LocalRequest kReferenceRequest{0, Face::kEast, 1, Face::kWest};
 
-void reference_job() {
+void reference_job(const std::array<Contender, 2>& compared) {
   const Configuration c = reference_start();
   const planner::LocalRequest& request = kReferenceRequest;
-  const planner::LocalBound bound = planner::local_lower_bound(c, request, planner::LocalPlannerOptions{}.alpha_far);
-  std::printf("reference: two single cubes 10 r_C apart, east-west; lower bound %.2f rad, %d steps\n", bound.cost,
-              bound.steps);
-  for (const planner::LocalPlannerKind kind : kPlanners) {
+  std::printf("reference: two single cubes 10 r_C apart, east-west\n");
+  for (const Contender& contender : compared) {
+    const planner::LocalBound bound = planner::local_lower_bound(c, request, contender.options(false).max_alpha());
+    std::printf("  %-12s lower bound %.2f rad, %d steps\n", contender.label().c_str(), bound.cost, bound.steps);
     for (const bool parallel : {false, true}) {
-      const planner::LocalPlannerOptions options = options_for(kind, parallel);
+      const planner::LocalPlannerOptions options = contender.options(parallel);
       std::vector<double> times, cpus;
       planner::LocalPlan plan;
       for (int k = 0; k < 20; ++k) {
@@ -168,9 +184,9 @@ void reference_job() {
         cpus.push_back(planner::thread_cpu_seconds() - cpu + plan.stats.helper_cpu_s);
       }
       const StepCount steps = count_steps(plan.motions);
-      std::printf("  %-6s %-19s %s, cost %.2f rad, %d steps (%d rotations, %d cycles), wall median %.1f ms (min %.1f), "
+      std::printf("  %-12s %-19s %s, cost %.2f rad, %d steps (%d rotations, %d cycles), wall median %.1f ms (min %.1f), "
                   "CPU median %.1f ms over 20 runs, %lld sim steps (%lld in all)\n",
-                  std::string(to_string(kind)).c_str(), parallel ? "on threads:" : "one thread:",
+                  contender.label().c_str(), parallel ? "on threads:" : "one thread:",
                   plan.success() ? "success" : plan.failure_reason().c_str(), plan.cost, steps.total(), steps.rotations,
                   steps.cycles, 1e3 * percentile(times, 0.5), 1e3 * percentile(times, 0.0), 1e3 * percentile(cpus, 0.5),
                   static_cast<long long>(plan.stats.sim_steps), static_cast<long long>(plan.stats.sim_steps_total));
@@ -189,7 +205,7 @@ std::string one_line(const Polyomino& shape) {
 }
 
 // One line per failed plan: what was asked, how it went in, and what the workspace ended as.
-void print_failure(int index, const Problem& problem, planner::LocalPlannerKind kind, const planner::LocalPlan& plan) {
+void print_failure(int index, const Problem& problem, const Contender& contender, const planner::LocalPlan& plan) {
   const auto start = find_structures(problem.start);
   const double r = problem.start.cube_radius;
   const Vec2 gap = problem.start.cubes[static_cast<std::size_t>(problem.request.cube_b)].pose.position -
@@ -210,7 +226,7 @@ void print_failure(int index, const Problem& problem, planner::LocalPlannerKind 
       {start[b].cell_of(problem.request.cube_b), problem.request.face_b});
   std::printf("  #%d %s: %s; A [%s] face %s of cube %d, B [%s] face %s of cube %d, %.1f r_C apart; way in %s, %s; "
               "wanted [%s], formed%s; nearest wall %.1f r_C\n",
-              index, std::string(to_string(kind)).c_str(), plan.failure_reason().c_str(), one_line(start[a].shape).c_str(),
+              index, contender.label().c_str(), plan.failure_reason().c_str(), one_line(start[a].shape).c_str(),
               face_name(problem.request.face_a), problem.request.cube_a, one_line(start[b].shape).c_str(),
               face_name(problem.request.face_b), problem.request.cube_b, gap.norm() / r,
               std::string(planner::to_string(plan.slide_in)).c_str(), plan.toward ? "toward" : "away",
@@ -252,7 +268,8 @@ void print_exhaustive(const planner::ExhaustiveResult& best, double cpu_s) {
 void reference_optimality() {
   const Configuration c = reference_start();
   planner::LocalPlan plans[2];
-  for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(c, kReferenceRequest, options_for(kPlanners[p], false));
+  const std::array<Contender, 2> compared = contenders(planner::LocalObjective::kCost);
+  for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(c, kReferenceRequest, compared[p].options(false));
   const planner::ExhaustiveSearchDef def = exhaustive_def({radians(15), radians(40)}, std::min(plans[0].cost, plans[1].cost), 400000);
   const double cpu_start = planner::thread_cpu_seconds();
   const planner::ExhaustiveResult best = planner::exhaustive_search(c, kReferenceRequest, def);
@@ -267,6 +284,7 @@ void reference_optimality() {
 void optimality(int problems, std::uint64_t seed) {
   Draw draw(seed);
   const ProblemSpace small{30.0, 2, 4.0, 9.0};
+  const std::array<Contender, 2> compared = contenders(planner::LocalObjective::kCost);
   std::vector<double> awr_ratio, search_ratio, bound_ratio, cpu;
   int beyond = 0, gave_up = 0;
   std::printf("optimality: %d small problems (seed %llu), structures of 1-2 cubes, centres at most 9 r_C apart, "
@@ -275,7 +293,7 @@ void optimality(int problems, std::uint64_t seed) {
   for (int k = 0; k < problems; ++k) {
     const Problem problem = random_problem(draw, small);
     planner::LocalPlan plans[2];
-    for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(problem.start, problem.request, options_for(kPlanners[p], false));
+    for (int p = 0; p < 2; ++p) plans[p] = planner::plan_local(problem.start, problem.request, compared[p].options(false));
     const planner::LocalBound bound = planner::local_lower_bound(problem.start, problem.request, radians(40));
     if (!plans[0].success() || !plans[1].success()) {
       std::printf("  #%d: a planner failed (awr %s, search %s); skipped\n", k, plans[0].failure_reason().c_str(),
@@ -312,10 +330,19 @@ void optimality(int problems, std::uint64_t seed) {
 int main(int argc, char** argv) {
   std::vector<std::string> numbers;
   bool list_failures = false, optimality_only = false;
+  planner::LocalObjective objective = planner::LocalObjective::kCost;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--failures") list_failures = true;
     else if (arg == "--optimality") optimality_only = true;
+    else if (arg == "--objective" && k + 1 < argc) {
+      const auto named = planner::local_objective_from(argv[++k]);
+      if (!named) {
+        std::fprintf(stderr, "--objective expects cost or steps, got \"%s\"\n", argv[k]);
+        return 2;
+      }
+      objective = *named;
+    }
     else numbers.push_back(arg);
   }
   const std::uint64_t seed = numbers.size() > 1 ? std::strtoull(numbers[1].c_str(), nullptr, 10) : 1;
@@ -324,7 +351,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int problems = !numbers.empty() ? std::atoi(numbers[0].c_str()) : 200;
-  reference_job();
+  const std::array<Contender, 2> compared = contenders(objective);
+  reference_job(compared);
   Draw draw(seed);
   Tally tally[2];
   // On problems both planners solve: costs, steps, ratios to the bound and planning-time ratios.
@@ -335,16 +363,16 @@ int main(int argc, char** argv) {
     for (int p = 0; p < 2; ++p) {
       // One core per problem: the figures are single-thread.
       const double cpu = planner::thread_cpu_seconds();
-      plans[p] = planner::plan_local(problem.start, problem.request, options_for(kPlanners[p], false));
+      plans[p] = planner::plan_local(problem.start, problem.request, compared[p].options(false));
       tally[p].cpus.push_back(planner::thread_cpu_seconds() - cpu);
       tally[p].times.push_back(plans[p].stats.wall_time_s);
       ++tally[p].outcomes[plans[p].success() ? "success" : plans[p].failure_reason()];
-      if (list_failures && !plans[p].success()) print_failure(k, problem, kPlanners[p], plans[p]);
+      if (list_failures && !plans[p].success()) print_failure(k, problem, compared[p], plans[p]);
     }
     if (!plans[0].success() || !plans[1].success()) continue;
-    const planner::LocalBound bound = planner::local_lower_bound(
-        problem.start, problem.request, std::max(planner::LocalPlannerOptions{}.alpha_far, planner::LocalPlannerOptions{}.alpha_near));
     for (int p = 0; p < 2; ++p) {
+      const planner::LocalBound bound =
+          planner::local_lower_bound(problem.start, problem.request, compared[p].options(false).max_alpha());
       const int n = count_steps(plans[p].motions).total();
       double turned = 0.0;
       for (const Motion& m : plans[p].motions) {
@@ -361,7 +389,7 @@ int main(int argc, char** argv) {
   std::printf("\nsuite: %d random problems (seed %llu), structures of 1-4 cubes, %g x %g r_C, one thread\n", problems,
               static_cast<unsigned long long>(seed), kWorkspace, kWorkspace);
   for (int p = 0; p < 2; ++p) {
-    std::printf("%s:\n", std::string(to_string(kPlanners[p])).c_str());
+    std::printf("%s:\n", compared[p].label().c_str());
     for (const auto& [what, n] : tally[p].outcomes) {
       std::printf("  %-40s %4d  (%.1f %%)\n", what.c_str(), n, 100.0 * n / problems);
     }
@@ -373,8 +401,8 @@ int main(int argc, char** argv) {
   std::printf("on the %zu problems both solve (median; plan / lower bound of planner/local_bound.hpp where it is above 0):\n",
               costs[0].size());
   for (int p = 0; p < 2; ++p) {
-    std::printf("  %-6s cost %.2f rad (of it rotations %.2f), steps %.0f, cost / bound %.2f, steps / bound %.2f\n",
-                std::string(to_string(kPlanners[p])).c_str(), percentile(costs[p], 0.5), percentile(turns[p], 0.5),
+    std::printf("  %-12s cost %.2f rad (of it rotations %.2f), steps %.0f, cost / bound %.2f, steps / bound %.2f\n",
+                compared[p].label().c_str(), percentile(costs[p], 0.5), percentile(turns[p], 0.5),
                 percentile(steps[p], 0.5), percentile(cost_ratio[p], 0.5), percentile(step_ratio[p], 0.5));
   }
   std::vector<double> cost_gain, step_gain;
@@ -382,7 +410,8 @@ int main(int argc, char** argv) {
     cost_gain.push_back(costs[1][i] / costs[0][i]);
     step_gain.push_back(steps[1][i] / steps[0][i]);
   }
-  std::printf("  search / awr: cost %.3f, steps %.3f, planning wall time %.1fx (medians of per-problem ratios)\n",
-              percentile(cost_gain, 0.5), percentile(step_gain, 0.5), percentile(time_ratio, 0.5));
+  std::printf("  %s / awr: cost %.3f, steps %.3f, planning wall time %.1fx (medians of per-problem ratios)\n",
+              compared[1].label().c_str(), percentile(cost_gain, 0.5), percentile(step_gain, 0.5),
+              percentile(time_ratio, 0.5));
   return 0;
 }

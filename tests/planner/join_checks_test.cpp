@@ -178,6 +178,7 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
   o.opening_cycles = {3};
   o.opening_turns = {0.5, kPi};
   o.opening_offsets = {2.4, 3.5};
+  o.steps_alpha_far = 1.2;
   const nlohmann::json j = to_json(o);
   const LocalPlannerOptions back = local_planner_options_from_json(JsonReader(j, "local.json"));
   EXPECT_EQ(to_json(back), j);
@@ -192,7 +193,8 @@ TEST(LocalPlannerOptions, JsonRoundTripAndErrors) {
   }
   for (const nlohmann::json& wrong : {nlohmann::json{{"planner", "optimal"}}, nlohmann::json{{"objective", "time"}},
                                       nlohmann::json{{"opening_cycles", {0}}}, nlohmann::json{{"opening_turns", {4.0}}},
-                                      nlohmann::json{{"opening_offsets", {1.0}}}}) {
+                                      nlohmann::json{{"opening_offsets", {1.0}}}, nlohmann::json{{"steps_alpha_near", 3.5}},
+                                      nlohmann::json{{"steps_alpha_far", -1.0}}}) {
     EXPECT_THROW(local_planner_options_from_json(JsonReader(wrong, "local.json")), UserError) << wrong;
   }
 }

@@ -3,6 +3,8 @@
 
 #include "planner/local_search.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sim/motion_executor.hpp"
@@ -56,6 +58,25 @@ TEST(LocalSearch, IsNeverWorseThanAlignWalkRealignAndBeatsItOnTheReferenceJoin) 
       }
     }
   }
+}
+
+TEST(LocalPlanner, MinimisingStepsWalksAtTheStepsAnglesInFewerStepsForAboutTheSameCost) {
+  const Problem reference = problems()[0];
+  LocalPlannerOptions by_steps;
+  by_steps.objective = LocalObjective::kSteps;
+  const LocalPlan cheap = plan_local(reference.start, reference.request, LocalPlannerOptions{});
+  const LocalPlan short_plan = plan_local(reference.start, reference.request, by_steps);
+  ASSERT_TRUE(cheap.success());
+  ASSERT_TRUE(short_plan.success());
+  for (const Motion& m : short_plan.motions) {
+    if (const auto* walk = std::get_if<PivotWalk>(&m)) {
+      const double alpha = std::abs(walk->alpha);
+      EXPECT_TRUE(alpha == by_steps.steps_alpha_far || alpha == by_steps.steps_alpha_near) << alpha;
+    }
+  }
+  // Cycles at 60° walk half as far again as at 40°, for 2.5 % more cost per distance.
+  EXPECT_LT(count_steps(short_plan.motions).total(), 0.75 * count_steps(cheap.motions).total());
+  EXPECT_LT(short_plan.cost, 1.1 * cheap.cost);
 }
 
 TEST(LocalSearch, GivesTheSamePlanOnOneThreadAndOnMany) {

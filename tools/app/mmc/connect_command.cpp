@@ -88,7 +88,7 @@ int run_connect(const Args& args) {
               static_cast<long long>(plan.stats.sim_steps_total), plan.stats.variants, plan.stats.openings);
   const StepCount steps = count_steps(plan.motions);
   const planner::LocalBound bound = planner::local_lower_bound(
-      start, {cube_a, face_a, cube_b, face_b}, std::max(options.alpha_far, options.alpha_near), params);
+      start, {cube_a, face_a, cube_b, face_b}, options.max_alpha(), params);
   std::printf("steps %d (%d rotations, %d cycles)  lower bound: cost %.3f rad, %d steps\n", steps.total(),
               steps.rotations, steps.cycles, bound.cost, bound.steps);
   return plan.success() ? cli::kExitOk : cli::kExitFailure;
