@@ -61,9 +61,6 @@ std::vector<Motion> walk_and_turn_macros(const std::vector<double>& alphas, cons
 ExhaustiveResult exhaustive_search(const Configuration& start, const LocalRequest& request,
                                    const ExhaustiveSearchDef& def, const sim::SimParams& sim_params) {
   ExhaustiveResult result;
-  const auto measure_of = [&](const Motion& m) {
-    return def.measure == LocalObjective::kCost ? cost(m) : static_cast<double>(count_steps({m}).total());
-  };
   double alpha_max = 0.0;
   for (const Motion& m : def.macros) {
     if (const auto* walk = std::get_if<PivotWalk>(&m)) alpha_max = std::max(alpha_max, std::abs(walk->alpha));
@@ -105,7 +102,7 @@ ExhaustiveResult exhaustive_search(const Configuration& start, const LocalReques
     ++result.expanded;
     const Node from = node;  // `nodes` grows below
     for (std::size_t k = 0; k < def.macros.size(); ++k) {
-      const double spent = from.spent + measure_of(def.macros[k]);
+      const double spent = from.spent + plan_length({def.macros[k]}, def.measure);
       if (spent > def.cap) continue;
       sim::Simulator sim(from.state, sim_params);
       sim::execute(sim, {def.macros[k], Wait{def.settle}});

@@ -114,7 +114,7 @@ class VariantRun {
  private:
   // Success, or a reason to stop, from the current structures; nothing when the plan goes on.
   std::optional<LocalPlan> verdict() {
-    if (total_cost(motions_) > best_success_.load()) return finish(LocalOutcome::kOutbid);
+    if (plan_length(motions_, options_.objective) > best_success_.load()) return finish(LocalOutcome::kOutbid);
     if (limits_.stop.stop_requested()) return finish(LocalOutcome::kCancelled);
     if (limits_.deadline && std::chrono::steady_clock::now() > *limits_.deadline) return finish(LocalOutcome::kTimeout);
     const std::vector<Structure> structures = sim_.structures();
@@ -241,7 +241,7 @@ class VariantRun {
   Variant variant_;
   const LocalPlannerOptions& options_;
   const MultisetFilter& accept_;
-  const std::atomic<double>& best_success_;  // cheapest success of any variant so far
+  const std::atomic<double>& best_success_;  // shortest success of any variant so far, or the limit
   const PlanningLimits& limits_;
   sim::Simulator sim_;
   double r_;
@@ -280,6 +280,10 @@ std::string LocalPlan::failure_reason() const {
   return text;
 }
 
+double plan_length(const std::vector<Motion>& motions, LocalObjective objective) {
+  return objective == LocalObjective::kCost ? total_cost(motions) : static_cast<double>(count_steps(motions).total());
+}
+
 bool better_plan(const LocalPlan& a, const LocalPlan& b, LocalObjective objective) {
   const int steps_a = count_steps(a.motions).total();
   const int steps_b = count_steps(b.motions).total();
@@ -298,7 +302,7 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request, co
 
 LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest& request,
                                   const LocalPlannerOptions& options, const sim::SimParams& sim_params,
-                                  const MultisetFilter& accept, const PlanningLimits& limits, double cost_limit) {
+                                  const MultisetFilter& accept, const PlanningLimits& limits, double limit) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto with_time = [&](LocalPlan plan) {
     plan.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -337,13 +341,14 @@ LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest
   }
   if (variants.empty()) return with_time(failed(LocalOutcome::kImpossible, JoinFailure::kNoSlideIn, start));
   std::vector<LocalPlan> plans(variants.size());
-  std::atomic<double> best_success{cost_limit};
+  std::atomic<double> best_success{limit};
   const auto run_one = [&](std::size_t k) {
     plans[k] = VariantRun(start, request, variants[k], options, sim_params, accept, best_success, limits).run();
-    if (plans[k].success() && options.objective == LocalObjective::kCost) {
-      // Lower the bound to this cost unless another variant already beat it.
+    if (plans[k].success()) {
+      // Lower the limit to this length unless another variant already beat it.
+      const double length = plan_length(plans[k].motions, options.objective);
       double current = best_success.load();
-      while (plans[k].cost < current && !best_success.compare_exchange_weak(current, plans[k].cost)) {
+      while (length < current && !best_success.compare_exchange_weak(current, length)) {
       }
     }
   };

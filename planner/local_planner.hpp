@@ -98,10 +98,14 @@ LocalPlan plan_local(const Configuration& start, const LocalRequest& request,
                      const MultisetFilter& accept = {}, const PlanningLimits& limits = {});
 
 /// Align–Walk–Realign alone, whatever `options.planner` says. Variants stop (kOutbid) once
-/// they cost more than `cost_limit`; the result is kOutbid when every variant did.
+/// their length under `options.objective` is above `limit`; the result is kOutbid when every
+/// variant did.
 LocalPlan plan_align_walk_realign(const Configuration& start, const LocalRequest& request,
                                   const LocalPlannerOptions& options, const sim::SimParams& sim_params,
-                                  const MultisetFilter& accept, const PlanningLimits& limits, double cost_limit);
+                                  const MultisetFilter& accept, const PlanningLimits& limits, double limit);
+
+/// The length of `motions` that `objective` minimises: their cost (rad) or their steps.
+double plan_length(const std::vector<Motion>& motions, LocalObjective objective);
 
 /// Whether success `a` is a better plan than success `b` under `objective` (ties: not better).
 bool better_plan(const LocalPlan& a, const LocalPlan& b, LocalObjective objective);

@@ -73,7 +73,7 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
   const bool sideways = request.face_a == Face::kNorth || request.face_a == Face::kSouth;
   const std::vector<Opening> openings = openings_of(options, sideways);
   const double alpha_max = options.max_alpha();
-  const int warm_steps = count_steps(warm.motions).total();
+  const double warm_length = plan_length(warm.motions, options.objective);
 
   // Each opening with its completion, when it was completed.
   std::vector<std::optional<LocalPlan>> attempts(openings.size());
@@ -82,7 +82,6 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
     const Vec2 a_before = sim.cube(static_cast<std::size_t>(request.cube_a)).pose.position;
     const sim::Execution opened =
         openings[k].move ? sim::execute(sim, {*openings[k].move}) : sim::Execution{};
-    const double spent = total_cost(opened.executed);
     const Configuration state = sim.snapshot();
     const double opening_walked =
         openings[k].move && std::holds_alternative<PivotWalk>(*openings[k].move)
@@ -92,11 +91,10 @@ LocalPlan search_local(const Configuration& start, const LocalRequest& request, 
     const LocalBound bound = local_lower_bound(state, request, alpha_max, sim_params);
     double limit = kNoLimit;
     if (warm.success()) {
-      const bool hopeless = options.objective == LocalObjective::kCost
-                                ? spent + bound.cost >= warm.cost
-                                : count_steps(opened.executed).total() + bound.steps >= warm_steps;
-      if (hopeless) return;
-      if (options.objective == LocalObjective::kCost) limit = warm.cost - spent;
+      const double spent = plan_length(opened.executed, options.objective);
+      const double to_come = options.objective == LocalObjective::kCost ? bound.cost : static_cast<double>(bound.steps);
+      if (spent + to_come >= warm_length) return;  // cannot beat the warm start
+      limit = warm_length - spent;
     }
     LocalPlannerOptions completion = options;
     completion.parallel = false;

@@ -80,13 +80,16 @@ TEST(LocalPlanner, MinimisingStepsWalksAtTheStepsAnglesInFewerStepsForAboutTheSa
 }
 
 TEST(LocalSearch, GivesTheSamePlanOnOneThreadAndOnMany) {
-  for (const Problem& p : problems()) {
-    const LocalPlan one = plan_local(p.start, p.request, search_options(LocalObjective::kCost, false));
-    const LocalPlan many = plan_local(p.start, p.request, search_options(LocalObjective::kCost, true));
-    EXPECT_EQ(many.outcome, one.outcome);
-    EXPECT_EQ(many.motions, one.motions);
-    EXPECT_EQ(many.final_state, one.final_state);
-    EXPECT_EQ(many.stats.sim_steps, one.stats.sim_steps);  // the total depends on which variant finished first
+  // Under either objective variants are cut short by whichever success finished first.
+  for (const LocalObjective objective : {LocalObjective::kCost, LocalObjective::kSteps}) {
+    for (const Problem& p : problems()) {
+      const LocalPlan one = plan_local(p.start, p.request, search_options(objective, false));
+      const LocalPlan many = plan_local(p.start, p.request, search_options(objective, true));
+      EXPECT_EQ(many.outcome, one.outcome);
+      EXPECT_EQ(many.motions, one.motions);
+      EXPECT_EQ(many.final_state, one.final_state);
+      EXPECT_EQ(many.stats.sim_steps, one.stats.sim_steps);  // the total depends on which variant finished first
+    }
   }
 }
 
