@@ -1,9 +1,9 @@
 #include "planner/exhaustive_search.hpp"
 
-#include <cmath>
-#include <queue>
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <queue>
 #include <tuple>
 
 #include "core/structures.hpp"
