@@ -75,6 +75,7 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, const I
   r.planning_time_s = plan.planning_time_s;
   r.planning_cpu_s = plan.planning_cpu_s;
   r.cost = plan.cost;
+  r.steps = count_steps(plan.motions);
   r.n_local = plan.n_local;
   r.n_config = plan.n_config;
   r.n_plan_stack = static_cast<int>(plan.steps.size());
@@ -117,6 +118,8 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"planning_time_s", r.planning_time_s},
           {"planning_cpu_s", r.planning_cpu_s},
           {"cost", r.cost},
+          {"steps", r.steps ? nlohmann::ordered_json{{"rotations", r.steps->rotations}, {"cycles", r.steps->cycles}}
+                            : nlohmann::ordered_json(nullptr)},
           {"n_local", r.n_local},
           {"n_config", r.n_config},
           {"n_plan_stack", r.n_plan_stack},
@@ -135,7 +138,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"},
-                 {"format", "mmc_version", "features"});
+                 {"format", "mmc_version", "features", "steps"});
   check_format(in, {formats::kExperimentRecord});
   ExperimentRecord r;
   if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
@@ -180,6 +183,11 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   r.planning_time_s = in.at("planning_time_s").non_negative_number();
   r.planning_cpu_s = in.at("planning_cpu_s").non_negative_number();
   r.cost = in.at("cost").non_negative_number();
+  if (in.has("steps") && !in.at("steps").json().is_null()) {
+    const JsonReader steps = in.at("steps");
+    steps.expect_keys({"rotations", "cycles"});
+    r.steps = StepCount{count_from_json(steps.at("rotations")), count_from_json(steps.at("cycles"))};
+  }
   r.n_local = count_from_json(in.at("n_local"));
   r.n_config = count_from_json(in.at("n_config"));
   r.n_plan_stack = count_from_json(in.at("n_plan_stack"));

@@ -12,7 +12,7 @@
 //    "allow_contacts": false, "strategy": "min-dist", "timeout_s": 600,
 //    "start_structures": 8, "start_in_graph": true, "features": {"n": 8, "red_fraction": 0.5, ...},
 //    "success": true, "failure": null, "robust": true, "timeout": false, "planning_time_s": 1.9, "cost": 41.2,
-//    "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
+//    "steps": {"rotations": 9, "cycles": 40}, "n_local": 12, "n_config": 9, "n_plan_stack": 7, "tcsa_nodes": 310, "tcsa_edges": 1022,
 //    "local_outcomes": {"success": 7, "stuck": 5},
 //    "replay": {"exact": true, "assembled": true},
 //    "open_loop": [{"perturbation_rc": 0.05, "replays": 10, "assembled": 9}, ...],
@@ -20,6 +20,7 @@
 //
 // `features` are the instance's (planner/instance_features.hpp); lines of files written before
 // they were recorded get them computed on reading, with the default simulator parameters.
+// `steps` (core/motion.hpp count_steps) is optional on reading: older lines lack it.
 // `timeout` is true when the plan failed at the time limit (its planning time reached
 // timeout_s). `replay` (null for a failed plan) is the plan replayed from its start in one
 // world: it must end exactly where the plan says, holding the target (planner/plan_replay.hpp).
@@ -71,6 +72,7 @@ struct ExperimentRecord {
   double planning_time_s = 0.0;
   double planning_cpu_s = 0.0;  // CPU seconds: what a free core would have needed
   double cost = 0.0;
+  std::optional<StepCount> steps;  // of the plan's motions; absent in older files
   int n_local = 0;
   int n_config = 0;
   int n_plan_stack = 0;

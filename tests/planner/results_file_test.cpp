@@ -26,6 +26,7 @@ ExperimentRecord sample_record(int sample, bool success) {
   plan.success = success;
   plan.failure = success ? "" : "no connection option left to try";
   plan.planning_time_s = 0.25 + sample;
+  if (success) plan.motions = {Rotate{0.5}, PivotWalk{0.7, 6}, Wait{0.5}, PivotWalk{-0.3, 2}, Rotate{-0.2}};
   plan.cost = success ? 12.5 : 0.0;
   plan.n_local = 4;
   plan.n_config = 3;
@@ -53,7 +54,17 @@ TEST(ExperimentRecord, JsonRoundTripIsExact) {
     EXPECT_EQ(j["key"], "size/n=3/2/seed=1/grow-largest");
     EXPECT_EQ(j["n_plan_stack"], 0);
     EXPECT_EQ(j["replay"].is_null(), !success);
+    EXPECT_EQ(j["steps"]["rotations"], success ? 2 : 0);
+    EXPECT_EQ(j["steps"]["cycles"], success ? 8 : 0);
   }
+  // Lines written before records had steps read without them; a steps object must be whole.
+  nlohmann::json older = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
+  older.erase("steps");
+  ExperimentRecord without = sample_record(2, true);
+  without.steps.reset();
+  EXPECT_EQ(experiment_record_from_json(JsonReader(older, "line")), without);
+  older["steps"] = {{"rotations", 2}};
+  EXPECT_THROW(experiment_record_from_json(JsonReader(older, "line")), UserError);
   // A success without its replay, or a failure with open-loop replays, is not a record.
   nlohmann::json j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
   j["replay"] = nullptr;

@@ -171,7 +171,7 @@ std::string groups_table(const SuiteView& view) {
   std::vector<std::string> columns = {"point", "strategy", "instances", "success %", "timeout %"};
   if (off_graph) columns.push_back("start not in graph %");
   for (const char* c : {"other failures %", "time median (s)", "time mean (s)", "time p90 (s)", "CPU median (s)", "cost median",
-                        "n_local median", "n_config median", "stack median", "replayed exactly"}) {
+                        "steps median", "n_local median", "n_config median", "stack median", "replayed exactly"}) {
     columns.push_back(c);
   }
   std::string md = header(columns);
@@ -185,6 +185,7 @@ std::string groups_table(const SuiteView& view) {
     cells.push_back(value_text(quantile(g->planning_times, 0.9)));
     cells.push_back(value_text(quantile(g->planning_cpus, 0.5)));
     cells.push_back(median_text(g->costs));
+    cells.push_back(median_text(g->steps));
     cells.push_back(median_text(g->n_local));
     cells.push_back(median_text(g->n_config));
     cells.push_back(median_text(g->plan_stacks));
@@ -359,8 +360,9 @@ std::filesystem::path write_report(const LoadedResults& results, const std::file
     md << "\n";
   }
   md << "\nShares are over all instances of a row. Planning time, n_local (local plans simulated) and n_config "
-        "(configurations explored) are over all instances, a timed-out one with the time it took; cost (rad) "
-        "and stack (local plans in the final plan) are over the successful plans. \"Replayed exactly\": the "
+        "(configurations explored) are over all instances, a timed-out one with the time it took; cost (rad), "
+        "steps (rotations plus walking cycles; records from before steps were recorded are left out) and stack "
+        "(local plans in the final plan) are over the successful plans. \"Replayed exactly\": the "
         "successful plans whose motions, replayed from the start in one simulated world, end bit for bit "
         "where the plan says (and so hold the target). Quantiles interpolate "
         "linearly between order statistics. Boxes span the quartiles with the median marked; whiskers reach "

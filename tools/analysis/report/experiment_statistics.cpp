@@ -48,6 +48,7 @@ std::vector<GroupStatistics> group_statistics(const std::vector<ExperimentRecord
     if (r.success) {
       ++g.successes;
       g.costs.push_back(r.cost);
+      if (r.steps) g.steps.push_back(r.steps->total());
       g.plan_stacks.push_back(r.n_plan_stack);
       g.replayed_exact += r.replay && r.replay->exact;
       g.replayed_assembled += r.replay && r.replay->assembled;

@@ -38,6 +38,7 @@ struct GroupStatistics {
   std::vector<double> planning_times;  // s, every instance
   std::vector<double> planning_cpus;   // CPU s, every instance
   std::vector<double> costs;           // successes
+  std::vector<double> steps;           // rotations plus cycles, successes whose records have them
   std::vector<double> n_local;         // every instance
   std::vector<double> n_config;        // every instance
   std::vector<double> plan_stacks;     // successes
