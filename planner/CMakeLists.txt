@@ -12,6 +12,7 @@ add_library(mmc_planner
   instance_features.cpp
   instance_generators.cpp
   join_checks.cpp
+  join_departure.cpp
   local_bound.cpp
   local_planner.cpp
   local_planner_options.cpp
@@ -37,4 +38,7 @@ if(MMC_BUILD_BENCHMARKS)
   # A seeded suite of random local problems: success rate, failure reasons, times and costs.
   add_executable(mmc_local_planner_bench bench/local_planner_bench.cpp)
   target_link_libraries(mmc_local_planner_bench PRIVATE mmc_planner)
+  # How the joins of global plans end when played from states a little off the plan.
+  add_executable(mmc_join_robustness_bench bench/join_robustness_bench.cpp)
+  target_link_libraries(mmc_join_robustness_bench PRIVATE mmc_planner)
 endif()

@@ -100,6 +100,7 @@ mmc_add_test_suite(mmc_planner_tests
     planner/instance_features_test.cpp
     planner/instance_generators_test.cpp
     planner/join_checks_test.cpp
+    planner/join_departure_test.cpp
     planner/local_bound_test.cpp
     planner/local_search_test.cpp
     planner/local_planner_test.cpp
