@@ -4,8 +4,9 @@
 // (min-dist) are planned; every join of every plan is then replayed from K copies of its own
 // start with every structure moved by up to RC (perturb_state, planner/start_perturbation.hpp).
 // Usage: mmc_join_robustness_bench [SAMPLES] [SEED] [--perturbation RC] [--copies K]
-//                                  [--local-options LOCAL.json]
-// (defaults 20 samples per size, seed 1, 0.4 r_C, 6 copies, the default local options).
+//                                  [--local-options LOCAL.json] [--robust-perturbation RC]
+// (defaults 20 samples per size, seed 1, 0.4 r_C, 6 copies, the default local options and the
+// global planner's robustness check at its default 0.1 r_C).
 
 #include <array>
 #include <chrono>
@@ -37,6 +38,7 @@ struct Settings {
   double perturbation_rc = 0.4;
   int copies = 6;
   planner::LocalPlannerOptions local;
+  planner::RobustnessOptions robustness;
 };
 
 // Counts of departures, by way in ("all" for the sum).
@@ -78,7 +80,7 @@ void print(const Tally& tally) {
 
 int usage(const char* why) {
   std::fprintf(stderr, "%s\nusage: mmc_join_robustness_bench [SAMPLES] [SEED] [--perturbation RC] [--copies K] "
-                       "[--local-options LOCAL.json]\n", why);
+                       "[--local-options LOCAL.json] [--robust-perturbation RC]\n", why);
   return 2;
 }
 
@@ -93,12 +95,14 @@ int main(int argc, char** argv) try {
     if (arg == "--perturbation" && has_value) s.perturbation_rc = std::atof(argv[++k]);
     else if (arg == "--copies" && has_value) s.copies = std::atoi(argv[++k]);
     else if (arg == "--local-options" && has_value) s.local = planner::read_local_planner_options_file(argv[++k]);
+    else if (arg == "--robust-perturbation" && has_value) s.robustness.perturbation_rc = std::atof(argv[++k]);
     else if (positional == 0) s.samples = std::atoi(argv[k]), ++positional;
     else if (positional == 1) s.seed = std::strtoull(argv[k], nullptr, 10), ++positional;
     else return usage(("unexpected argument \"" + arg + "\"").c_str());
   }
-  if (s.samples < 1 || s.copies < 1 || !(s.perturbation_rc >= 0.0 && s.perturbation_rc <= 5.0)) {
-    return usage("SAMPLES and K must be positive, RC within [0, 5]");
+  if (s.samples < 1 || s.copies < 1 || !(s.perturbation_rc >= 0.0 && s.perturbation_rc <= 5.0) ||
+      !(s.robustness.perturbation_rc > 0.0 && s.robustness.perturbation_rc <= 5.0)) {
+    return usage("SAMPLES and K must be positive, --perturbation within [0, 5], --robust-perturbation within (0, 5]");
   }
   planner::SuiteOptions suite;
   suite.samples = s.samples;
@@ -110,6 +114,7 @@ int main(int argc, char** argv) try {
               s.samples, static_cast<unsigned long long>(s.seed), s.copies, s.perturbation_rc);
   planner::GlobalPlannerOptions options;
   options.local = s.local;
+  options.robustness = s.robustness;
   options.timeout_s = 60.0;
   options.jobs = 1;
   const auto began = std::chrono::steady_clock::now();
