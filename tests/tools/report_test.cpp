@@ -35,6 +35,8 @@ planner::GlobalPlan succeeded(double time, double cost, int n_local, int n_confi
   plan.planning_time_s = time;
   plan.planning_cpu_s = 0.5 * time;  // as if the machine had been busy
   plan.cost = cost;
+  // Cycles of 2α = 1 rad: as many steps as the cost in rad.
+  if (cost > 0.0) plan.motions = {PivotWalk{0.5, static_cast<int>(cost)}};
   plan.n_local = n_local;
   plan.n_config = n_config;
   plan.steps.resize(static_cast<std::size_t>(stack));
@@ -285,12 +287,13 @@ TEST_F(MmcReport, TablesHoldTheNumbersOfTheResults) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = testing::file_text(out_ / "report.md");
   EXPECT_THAT(md, HasSubstr("11 results from"));
-  // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30.
-  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 1.25 | 20 | 5 | 2.5 | 4 | 3/3 |"));
-  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 0.5 | 7 | 4 | 2 | 4 | 1/1 |"));
+  // n=5 min-dist: times 1, 2, 3, 4 (median 2.5, mean 2.5, p90 3.7), one timeout, costs 10, 20, 30
+  // and as many steps.
+  EXPECT_THAT(md, HasSubstr("| n=5 | min-dist | 4 | 75.0 | 25.0 | 0.0 | 0.0 | 2.5 | 2.5 | 3.7 | 1.25 | 20 | 20 | 5 | 2.5 | 4 | 3/3 |"));
+  EXPECT_THAT(md, HasSubstr("| n=5 | grow-largest | 2 | 50.0 | 0.0 | 0.0 | 50.0 | 1 | 1 | 1.4 | 0.5 | 7 | 7 | 4 | 2 | 4 | 1/1 |"));
   // A start outside the graph is counted in its own column; nothing succeeded, so no cost.
   EXPECT_THAT(md, HasSubstr("start not in graph %"));
-  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | 0.0005 | – | 0 | 0 | – | 0/0 |"));
+  EXPECT_THAT(md, HasSubstr("| n=6 | min-dist | 1 | 0.0 | 0.0 | 100.0 | 0.0 | 0.001 | 0.001 | 0.001 | 0.0005 | – | – | 0 | 0 | – | 0/0 |"));
   // Summary: 5 min-dist instances of the size suite, 3 successes, 1 timeout, median time 2 s.
   EXPECT_THAT(md, HasSubstr("| size | min-dist | 5 | 60.0 | 20.0 | 2 | n=6 (0.0) |"));
   EXPECT_THAT(md, HasSubstr("| time limit | 1 | 0 |"));
