@@ -40,6 +40,9 @@ if(MMC_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(MMC_SANITIZED=1)
+  # The test suites' own code at -O0: still instrumented, at 40 % less of their compile time,
+  # which is most of the sanitized build's; the code under test keeps -O1.
+  set(MMC_TEST_COMPILE_OPTIONS -O0)
 endif()
 
 # Third-party dependencies, all from Debian packages (see tools/bootstrap.sh).

@@ -43,6 +43,7 @@ function(mmc_precompile_common_headers)
   if(MMC_BUILD_TESTS)
     mmc_add_pch_owner(mmc_pch_tests Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json GTest::gtest GTest::gmock)
     target_precompile_headers(mmc_pch_tests PRIVATE ${MMC_PCH_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
+    target_compile_options(mmc_pch_tests PRIVATE ${MMC_TEST_COMPILE_OPTIONS})  # the suites' flags
   endif()
   foreach(target IN LISTS targets)
     get_target_property(type ${target} TYPE)

@@ -4,12 +4,14 @@ add_library(mmc_test_support support/hostile_datagrams.cpp support/private_netwo
 target_include_directories(mmc_test_support PUBLIC ${MMC_SOURCE_ROOT})
 target_link_libraries(mmc_test_support PUBLIC mmc_process)
 
-# mmc_add_test_suite(name SOURCES... LIBS ... [CLOSED_LOOP filter]): an executable `name` run
-# by CTest. The tests the GoogleTest filter names are labelled `closed_loop`: whole lab runs that
-# assemble a goal, seconds each in a normal build and minutes under the sanitizers, which is why
-# the sanitized run leaves them out (`ctest -LE closed_loop`) and keeps one of them by name.
+# mmc_add_test_suite(name SOURCES... LIBS ... [CLOSED_LOOP filter] [LONG filter]): an executable
+# `name` run by CTest. The tests a GoogleTest filter names get its label, and the sanitized run
+# leaves both labels out (tools/bootstrap.sh), having run them in the normal build:
+# * closed_loop: whole lab runs that assemble a goal, seconds each normally and minutes under the
+#   sanitizers (the sanitized run keeps one of them by name);
+# * long: searches and replays over many instances, whose code shorter tests also cover.
 function(mmc_add_test_suite name)
-  cmake_parse_arguments(ARG "" "CLOSED_LOOP" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "CLOSED_LOOP;LONG" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   # Test files share helper names (kR, scene, ...) by design: one file, one compiler run.
   set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
@@ -17,15 +19,24 @@ function(mmc_add_test_suite name)
   # GCC 12 warns of out-of-bounds copies in std::string concatenations and inserts of short
   # literals once it inlines them (GCC bug 105651, and its kin), which it does with the
   # precompiled test header.
-  target_compile_options(${name} PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds;-Wno-stringop-overflow;-Wno-stringop-overread>")
+  target_compile_options(${name} PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds;-Wno-stringop-overflow;-Wno-stringop-overread>"
+                         ${MMC_TEST_COMPILE_OPTIONS})
   target_compile_definitions(${name} PRIVATE
     MMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MMC_BINARY="$<TARGET_FILE:mmc>")
   add_dependencies(${name} mmc)
-  if(ARG_CLOSED_LOOP)
-    gtest_discover_tests(${name} TEST_FILTER "-${ARG_CLOSED_LOOP}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
-    gtest_discover_tests(${name} TEST_FILTER "${ARG_CLOSED_LOOP}" DISCOVERY_TIMEOUT 60
-                         PROPERTIES TIMEOUT 600 LABELS closed_loop)
+  set(labelled)
+  foreach(label IN ITEMS closed_loop long)
+    string(TOUPPER ${label} key)
+    if(ARG_${key})
+      gtest_discover_tests(${name} TEST_FILTER "${ARG_${key}}" DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 600 LABELS ${label})
+      list(APPEND labelled ${ARG_${key}})
+    endif()
+  endforeach()
+  if(labelled)
+    list(JOIN labelled ":" others)
+    gtest_discover_tests(${name} TEST_FILTER "-${others}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
@@ -113,7 +124,8 @@ mmc_add_test_suite(mmc_planner_tests
     planner/tcsa_graph_test.cpp
     planner/thread_cpu_clock_test.cpp
     planner/two_cuts_test.cpp
-  LIBS mmc_planner nlohmann_json::nlohmann_json)
+  LIBS mmc_planner nlohmann_json::nlohmann_json
+  LONG "LocalBound.IsNeverAboveTheExhaustiveOptimumOfCost:GlobalPlanner.APlanIsWhatItsMotionsDoFromItsStartInOneWorld:LocalSearch.GivesTheSamePlanOnOneThreadAndOnMany")
 
 mmc_add_test_suite(mmc_tools_tests
   SOURCES

@@ -4,7 +4,7 @@
 #   tools/bootstrap.sh main   install what is missing, build mmc and mmcd, run the main job
 #   tools/bootstrap.sh test   install what is missing, build, run the whole suite normally
 #                             (build/), then again with ASan+UBSan (build-asan/) but for the
-#                             closed-loop lab runs
+#                             closed-loop lab runs and the long searches
 #   tools/bootstrap.sh build  install what is missing and build build/ only
 # test and build also make .venv/, the Python packages the tools and tests use.
 set -euo pipefail
@@ -101,9 +101,9 @@ case "${1:-}" in
     build build -DMMC_DEBUG_INFO=OFF
     run_tests build
     build build-asan -DMMC_SANITIZE=ON -DMMC_BUILD_BENCHMARKS=OFF
-    # The closed-loop lab runs take minutes each under the sanitizers; one stays in
-    # (Mmcd.AssemblesADominoFromASeededStart), the rest ran in the normal build.
-    run_tests build-asan -LE 'closed_loop|slurm'
+    # The closed-loop lab runs and the long searches take minutes each under the sanitizers and
+    # ran in the normal build; one lab run stays in (Mmcd.AssemblesADominoFromASeededStart).
+    run_tests build-asan -LE 'closed_loop|long|slurm'
     ;;
   build)
     install_missing
