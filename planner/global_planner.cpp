@@ -240,6 +240,41 @@ class GlobalSearch {
   double other_threads_cpu_ = 0.0;  // look-ahead threads, and variants on threads of their own
 };
 
+// `plan`, with the work of an `earlier` run that came before it in the same call added.
+GlobalPlan after(GlobalPlan plan, const GlobalPlan& earlier) {
+  plan.planning_time_s += earlier.planning_time_s;
+  plan.planning_cpu_s += earlier.planning_cpu_s;
+  plan.n_local += earlier.n_local;
+  plan.n_local_ahead += earlier.n_local_ahead;
+  plan.n_config += earlier.n_config;
+  for (const auto& [reason, count] : earlier.local_outcomes) plan.local_outcomes[reason] += count;
+  return plan;
+}
+
+// The search, preferring plans whose local plans all survive perturbation.
+GlobalPlan plan_preferring_robust(const Configuration& start, const Polyomino& target,
+                                  const GlobalPlannerOptions& options, const sim::SimParams& sim_params) {
+  GlobalPlan robust = GlobalSearch(target, options, sim_params).run(start);
+  if (robust.success || options.robustness.replays <= 0 || robust.failure != kNothingLeft) return robust;
+  // Robustness is a preference: with no robust plan at all, the best the model allows, in
+  // the time that is left.
+  GlobalPlannerOptions trusting = options;
+  trusting.robustness.replays = 0;
+  trusting.timeout_s = std::max(0.0, options.timeout_s - robust.planning_time_s);
+  GlobalPlan plan = GlobalSearch(target, trusting, sim_params).run(start);
+  plan.robust = false;
+  return after(std::move(plan), robust);
+}
+
+// Whether `challenger` is a better plan than `incumbent`: a success, then a robust one, then
+// shorter under `objective`; ties stay with the incumbent.
+bool better(const GlobalPlan& challenger, const GlobalPlan& incumbent, LocalObjective objective) {
+  if (challenger.success != incumbent.success) return challenger.success;
+  if (!challenger.success) return false;
+  if (challenger.robust != incumbent.robust) return challenger.robust;
+  return plan_length(challenger.motions, objective) < plan_length(incumbent.motions, objective);
+}
+
 }  // namespace
 
 GlobalPlan plan_global(const Configuration& start, const Polyomino& target, const GlobalPlannerOptions& options,
@@ -254,22 +289,19 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
                       count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue));
     return refused;
   }
-  GlobalPlan robust = GlobalSearch(target, options, sim_params).run(start);
-  if (robust.success || options.robustness.replays <= 0 || robust.failure != kNothingLeft) return robust;
-  // Robustness is a preference: with no robust plan at all, the best the model allows, in
-  // the time that is left.
-  GlobalPlannerOptions trusting = options;
-  trusting.robustness.replays = 0;
-  trusting.timeout_s = std::max(0.0, options.timeout_s - robust.planning_time_s);
-  GlobalPlan plan = GlobalSearch(target, trusting, sim_params).run(start);
-  plan.robust = false;
-  plan.planning_time_s += robust.planning_time_s;
-  plan.planning_cpu_s += robust.planning_cpu_s;
-  plan.n_local += robust.n_local;
-  plan.n_local_ahead += robust.n_local_ahead;
-  plan.n_config += robust.n_config;
-  for (const auto& [reason, count] : robust.local_outcomes) plan.local_outcomes[reason] += count;
-  return plan;
+  if (options.local.planner != LocalPlannerKind::kSearch) return plan_preferring_robust(start, target, options, sim_params);
+  // The search's global plan starts from Align–Walk–Realign's, as each local search starts from
+  // its local plan: a better local join can lead the later joins a costlier way, so the search
+  // keeps Align–Walk–Realign's whole plan unless its own is better, in the time that is left.
+  GlobalPlannerOptions awr = options;
+  awr.local.planner = LocalPlannerKind::kAwr;
+  GlobalPlan warm = plan_preferring_robust(start, target, awr, sim_params);
+  if (warm.failure == kCancelled || warm.timed_out || warm.planning_time_s >= options.timeout_s) return warm;
+  GlobalPlannerOptions search = options;
+  search.timeout_s = options.timeout_s - warm.planning_time_s;
+  GlobalPlan plan = plan_preferring_robust(start, target, search, sim_params);
+  if (plan.failure == kCancelled) return after(std::move(plan), warm);
+  return better(plan, warm, options.local.objective) ? after(std::move(plan), warm) : after(std::move(warm), plan);
 }
 
 }  // namespace mmc::planner

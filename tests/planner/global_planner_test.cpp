@@ -238,6 +238,32 @@ TEST(GlobalPlanner, SameInputSamePlan) {
   }
 }
 
+// With the search as local planner, the global plan is Align-Walk-Realign's unless the search's
+// own is better: never a failure where Align-Walk-Realign succeeds, never costlier, and still
+// what its motions do. The work of both runs is counted.
+TEST(GlobalPlanner, WithTheSearchIsNeverWorseThanWithAlignWalkRealign) {
+  int cheaper = 0;
+  for (const auto& [cubes, seed] : std::vector<std::pair<int, std::uint64_t>>{{3, 2}, {3, 4}}) {
+    const Polyomino target = random_target(cubes, cubes / 2, seed);
+    const Configuration start = scattered(target, seed);
+    const GlobalPlan awr = plan_global(start, target);
+    GlobalPlannerOptions o;
+    o.local.planner = LocalPlannerKind::kSearch;
+    const GlobalPlan search = plan_global(start, target, o);
+    ASSERT_TRUE(awr.success) << target.to_ascii() << awr.failure;
+    ASSERT_TRUE(search.success) << target.to_ascii() << search.failure;
+    EXPECT_LE(search.cost, awr.cost + 1e-9) << target.to_ascii();
+    cheaper += search.cost < awr.cost - 1e-9;
+    EXPECT_GT(search.n_local, awr.n_local);
+    EXPECT_GT(search.planning_cpu_s, 0.0);
+    sim::Simulator replayed(start);
+    sim::replay(replayed, search.motions);
+    EXPECT_EQ(replayed.snapshot(), search.final_state);
+    EXPECT_TRUE(sim::Simulator(search.final_state).shapes().contains(target)) << target.to_ascii();
+  }
+  EXPECT_GE(cheaper, 1);
+}
+
 TEST(ConnectionOptions, OrderedByEachStrategy) {
   // Target: an L of three cubes plus a fourth. Workspace: a domino (cubes 0, 1) and two single
   // cubes at different distances.
