@@ -292,11 +292,13 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   if (options.local.planner != LocalPlannerKind::kSearch) return plan_preferring_robust(start, target, options, sim_params);
   // The search's global plan starts from Align–Walk–Realign's, as each local search starts from
   // its local plan: a better local join can lead the later joins a costlier way, so the search
-  // keeps Align–Walk–Realign's whole plan unless its own is better, in the time that is left.
+  // keeps Align–Walk–Realign's whole plan unless its own is better. Align–Walk–Realign gets half
+  // the time, so that where it runs long the search still has the rest.
   GlobalPlannerOptions awr = options;
   awr.local.planner = LocalPlannerKind::kAwr;
+  awr.timeout_s = 0.5 * options.timeout_s;
   GlobalPlan warm = plan_preferring_robust(start, target, awr, sim_params);
-  if (warm.failure == kCancelled || warm.timed_out || warm.planning_time_s >= options.timeout_s) return warm;
+  if (warm.failure == kCancelled || warm.planning_time_s >= options.timeout_s) return warm;
   GlobalPlannerOptions search = options;
   search.timeout_s = options.timeout_s - warm.planning_time_s;
   GlobalPlan plan = plan_preferring_robust(start, target, search, sim_params);
