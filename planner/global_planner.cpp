@@ -292,10 +292,12 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   if (options.local.planner != LocalPlannerKind::kSearch) return plan_preferring_robust(start, target, options, sim_params);
   // The search's global plan starts from Align–Walk–Realign's, as each local search starts from
   // its local plan: a better local join can lead the later joins a costlier way, so the search
-  // keeps Align–Walk–Realign's whole plan unless its own is better. Align–Walk–Realign gets half
-  // the time, so that where it runs long the search still has the rest.
+  // keeps Align–Walk–Realign's whole plan unless its own is better. That plan is Align–Walk–
+  // Realign's at its own objective, cost: at the steps angles it is slower and less often a success.
+  // It gets half the time, so that where it runs long the search still has the rest.
   GlobalPlannerOptions awr = options;
   awr.local.planner = LocalPlannerKind::kAwr;
+  awr.local.objective = LocalObjective::kCost;
   awr.timeout_s = 0.5 * options.timeout_s;
   GlobalPlan warm = plan_preferring_robust(start, target, awr, sim_params);
   if (warm.failure == kCancelled || warm.planning_time_s >= options.timeout_s) return warm;

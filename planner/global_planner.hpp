@@ -12,9 +12,9 @@
 //
 // With the search as local planner (LocalPlannerKind::kSearch), the search starts from
 // Align–Walk–Realign's whole plan, as each local search starts from its local plan: it plans
-// with Align–Walk–Realign first, in at most half the time, then with the search in the time
-// left, and keeps the search's plan only when it is better (a success, robust, shorter under the
-// local objective). A cheaper join can leave the later joins a costlier way, so only the whole
+// with Align–Walk–Realign first (at the cost objective, its fastest and surest), in at most half
+// the time, then with the search in the time left, and keeps the search's plan only when it is
+// better (a success, robust, shorter under the local objective). A cheaper join can leave the later joins a costlier way, so only the whole
 // plans compare; and where the search runs out of time, Align–Walk–Realign's plan stands. The
 // times and counts are of both.
 //
