@@ -290,11 +290,9 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
     return refused;
   }
   if (options.local.planner != LocalPlannerKind::kSearch) return plan_preferring_robust(start, target, options, sim_params);
-  // The search's global plan starts from Align–Walk–Realign's, as each local search starts from
-  // its local plan: a better local join can lead the later joins a costlier way, so the search
-  // keeps Align–Walk–Realign's whole plan unless its own is better. That plan is Align–Walk–
-  // Realign's at its own objective, cost: at the steps angles it is slower and less often a success.
-  // It gets half the time, so that where it runs long the search still has the rest.
+  // Align–Walk–Realign's whole plan first (see the header): at the cost objective, since at the
+  // steps angles it is slower and fails more often, and in half the time, so that where it runs
+  // long the search still has the rest.
   GlobalPlannerOptions awr = options;
   awr.local.planner = LocalPlannerKind::kAwr;
   awr.local.objective = LocalObjective::kCost;

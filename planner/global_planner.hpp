@@ -14,9 +14,9 @@
 // Align–Walk–Realign's whole plan, as each local search starts from its local plan: it plans
 // with Align–Walk–Realign first (at the cost objective, its fastest and surest), in at most half
 // the time, then with the search in the time left, and keeps the search's plan only when it is
-// better (a success, robust, shorter under the local objective). A cheaper join can leave the later joins a costlier way, so only the whole
-// plans compare; and where the search runs out of time, Align–Walk–Realign's plan stands. The
-// times and counts are of both.
+// better (a success, robust, shorter under the local objective). A cheaper join can leave the
+// later joins a costlier way, so only whole plans compare; where the search runs out of time,
+// Align–Walk–Realign's plan stands. The times and counts are of both.
 //
 // The contract of a plan: its `motions`, played from `start` in one simulated world exactly as
 // the coils play them (sim::replay, nothing added), end bit for bit in `final_state`, and every
