@@ -79,6 +79,7 @@ ExperimentRecord make_record(const Instance& instance, double timeout_s, const I
   r.n_local = plan.n_local;
   r.n_config = plan.n_config;
   r.n_plan_stack = static_cast<int>(plan.steps.size());
+  r.n_plans = plan.n_plans;
   r.tcsa_nodes = plan.tcsa_nodes;
   r.tcsa_edges = plan.tcsa_edges;
   r.local_outcomes = plan.local_outcomes;
@@ -123,6 +124,7 @@ nlohmann::ordered_json to_json(const ExperimentRecord& r) {
           {"n_local", r.n_local},
           {"n_config", r.n_config},
           {"n_plan_stack", r.n_plan_stack},
+          {"n_plans", r.n_plans},
           {"tcsa_nodes", r.tcsa_nodes},
           {"tcsa_edges", r.tcsa_edges},
           {"local_outcomes", outcomes},
@@ -138,7 +140,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
                   "perturbation_seed", "allow_contacts", "strategy", "timeout_s", "start_structures", "start_in_graph",
                   "success", "failure", "robust", "timeout", "planning_time_s", "planning_cpu_s", "cost", "n_local", "n_config", "n_plan_stack",
                   "tcsa_nodes", "tcsa_edges", "local_outcomes", "replay", "open_loop", "target", "start"},
-                 {"format", "mmc_version", "features", "steps"});
+                 {"format", "mmc_version", "features", "steps", "n_plans"});
   check_format(in, {formats::kExperimentRecord});
   ExperimentRecord r;
   if (in.has("mmc_version")) r.mmc_version = in.at("mmc_version").string();
@@ -191,6 +193,7 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   r.n_local = count_from_json(in.at("n_local"));
   r.n_config = count_from_json(in.at("n_config"));
   r.n_plan_stack = count_from_json(in.at("n_plan_stack"));
+  if (in.has("n_plans")) r.n_plans = count_from_json(in.at("n_plans"));
   r.tcsa_nodes = size_from_json(in.at("tcsa_nodes"));
   r.tcsa_edges = size_from_json(in.at("tcsa_edges"));
   const JsonReader outcomes = in.at("local_outcomes");

@@ -76,6 +76,7 @@ struct ExperimentRecord {
   int n_local = 0;
   int n_config = 0;
   int n_plan_stack = 0;
+  int n_plans = 1;  // whole plans the search found (GlobalPlan::n_plans); 1 in older files
   std::size_t tcsa_nodes = 0;
   std::size_t tcsa_edges = 0;
   std::map<std::string, int> local_outcomes;

@@ -56,6 +56,7 @@ std::vector<Instance> shard_instances(const std::vector<Instance>& instances, Sh
 struct PlanningSettings {
   double timeout_s = 600.0;  // per instance, wall clock
   int lookahead_jobs = 2;    // GlobalPlannerOptions::jobs of each instance
+  int improve_local_plans = 0;  // GlobalPlannerOptions::improve_local_plans
   LocalPlannerOptions local;
   RobustnessOptions robustness;
   sim::SimParams sim;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "core/structures.hpp"
 #include "sim/motion_executor.hpp"
@@ -18,6 +19,7 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kNothingLeft = "no connection option left to try";
 constexpr const char* kCancelled = "cancelled";
 constexpr const char* kTimeLimit = "time limit";
+constexpr const char* kNoneCheaper = "no plan cheaper than the one to beat";
 
 // A local plan of an option, with what the search needs to decide on it.
 struct Candidate {
@@ -30,6 +32,7 @@ struct Candidate {
 struct Frame {
   int id = 0;  // configurations pushed before it: names the frame whatever the threads
   Configuration config;
+  double length = 0.0;  // of the plan from the start to here, under the local objective
   TcsaNodeId node;
   std::vector<ConnectionOption> options;
   std::size_t next = 0;
@@ -71,7 +74,8 @@ std::optional<TcsaGraph> build_graph(const Polyomino& target, const TcsaBuildLim
 // The depth-first search of one plan_global call.
 class GlobalSearch {
  public:
-  GlobalSearch(const Polyomino& target, const GlobalPlannerOptions& options, const sim::SimParams& sim_params)
+  GlobalSearch(const Polyomino& target, const GlobalPlannerOptions& options, const sim::SimParams& sim_params,
+               double to_beat)
       : options_(options),
         sim_params_(sim_params),
         began_(Clock::now()),
@@ -80,7 +84,8 @@ class GlobalSearch {
         graph_(build_graph(target, {kDefaultMaxTcsaEdges, deadline_, options.stop}, graph_stopped_)),
         in_graph_([this](const PolyominoMultiset& m) { return graph_->contains(m); }),
         jobs_(static_cast<std::size_t>(std::max(1, options.jobs))),
-        local_(options.local) {
+        local_(options.local),
+        bound_(to_beat) {
     if (jobs_ > 1) local_.parallel = false;  // the cores are busy with options already
     result_.tcsa_nodes = graph_ ? graph_->node_count() : graph_stopped_->nodes();
     result_.tcsa_edges = graph_ ? graph_->edge_count() : graph_stopped_->edges();
@@ -108,12 +113,18 @@ class GlobalSearch {
     if (!start_node) {
       return off_graph(settled, "cubes within magnet reach join into structures outside the assembly graph before any motion");
     }
-    push(settled, *start_node, std::nullopt);
+    push(settled, *start_node, 0.0, std::nullopt);
     while (!stack_.empty()) {
       Frame& top = stack_.back();
-      if (top.node == graph_->target_node()) return finish_plan();
+      if (top.node == graph_->target_node()) {
+        keep_best();
+        if (options_.improve_local_plans <= 0) return finish_plan();
+        stack_.pop_back();
+        continue;
+      }
       if (options_.stop.stop_requested()) return done(kCancelled);
-      if (Clock::now() > deadline_) return done(kTimeLimit);
+      if (Clock::now() > deadline_) return finish_or(kTimeLimit);
+      if (best_ && result_.n_local >= improve_until_) return finish_plan();
       const bool dead_end = options_.dead_end_rejections > 0 && stack_.size() > 1 &&
                             top.rejections_in_a_row >= options_.dead_end_rejections;
       if (top.next >= top.options.size() || dead_end) {
@@ -126,7 +137,7 @@ class GlobalSearch {
       top.ready.erase(top.next++);
       if (c.plan.stats.sim_steps_total > 0) ++result_.n_local;
       ++result_.local_outcomes[c.fragile ? "fragile" : c.plan.success() ? "success" : c.plan.failure_reason()];
-      if (c.plan.outcome == LocalOutcome::kTimeout) return done(kTimeLimit);
+      if (c.plan.outcome == LocalOutcome::kTimeout) return finish_or(kTimeLimit);
       if (c.plan.outcome == LocalOutcome::kCancelled) return done(kCancelled);
       const bool left_graph =
           c.plan.outcome == LocalOutcome::kRejected || c.plan.outcome == LocalOutcome::kInvalidPolyomino;
@@ -135,10 +146,17 @@ class GlobalSearch {
         options_.on_local_plan({stack_.size() - 1, top.next - 1, top.options.size(), &option, &c.plan, c.keep});
       }
       if (!c.keep) continue;
+      // Branch and bound: every join left costs more than nothing, so a branch already as long
+      // as the plan to beat cannot end shorter.
+      const double length = top.length + plan_length(c.plan.motions, options_.local.objective);
+      if (length >= bound_) {
+        ++result_.n_pruned;
+        continue;
+      }
       Configuration next = c.plan.final_state;
-      push(std::move(next), *c.reached, PlanStep{option, std::move(c.plan)});
+      push(std::move(next), *c.reached, length, PlanStep{option, std::move(c.plan)});
     }
-    return done(kNothingLeft);
+    return finish_or(result_.n_pruned > 0 ? kNoneCheaper : kNothingLeft);
   }
 
  private:
@@ -146,10 +164,11 @@ class GlobalSearch {
     return graph_->find(shapes_of(find_structures(c, sim_params_.connection)));
   }
 
-  void push(Configuration config, TcsaNodeId node, std::optional<PlanStep> arrival) {
+  void push(Configuration config, TcsaNodeId node, double length, std::optional<PlanStep> arrival) {
     const auto structures = find_structures(config, sim_params_.connection);
     std::vector<ConnectionOption> choices = connection_options(*graph_, node, config, structures, options_.strategy);
-    stack_.push_back({result_.n_config, std::move(config), node, std::move(choices), 0, 0, std::move(arrival), {}});
+    stack_.push_back(
+        {result_.n_config, std::move(config), length, node, std::move(choices), 0, 0, std::move(arrival), {}});
     ++result_.n_config;
   }
 
@@ -187,17 +206,30 @@ class GlobalSearch {
     return c;
   }
 
-  GlobalPlan finish_plan() {
-    result_.motions = result_.settle;
+  // The stack, which holds the target, as the best plan when it is shorter than the one kept.
+  void keep_best() {
+    const Frame& top = stack_.back();
+    ++result_.n_plans;
+    if (top.length >= bound_) return;
+    bound_ = top.length;
+    if (!best_) improve_until_ = result_.n_local + options_.improve_local_plans;
+    best_.emplace();
     for (const Frame& f : stack_) {
-      if (!f.arrival) continue;
-      result_.steps.push_back(*f.arrival);
-      result_.motions.insert(result_.motions.end(), f.arrival->plan.motions.begin(), f.arrival->plan.motions.end());
+      if (f.arrival) best_->push_back(*f.arrival);
     }
+    result_.final_state = top.config;
+  }
+
+  GlobalPlan finish_plan() {
+    result_.steps = std::move(*best_);
+    result_.motions = result_.settle;
+    for (const PlanStep& s : result_.steps) result_.motions.insert(result_.motions.end(), s.plan.motions.begin(), s.plan.motions.end());
     result_.cost = total_cost(result_.motions);
-    result_.final_state = stack_.back().config;
     return done("");
   }
+
+  // The best plan found, if any, or the failure.
+  GlobalPlan finish_or(std::string failure) { return best_ ? finish_plan() : done(std::move(failure)); }
 
   // Fails a plan whose start `c` is no node, saying which cubes must be pulled apart.
   GlobalPlan off_graph(const Configuration& c, std::string failure) {
@@ -234,8 +266,11 @@ class GlobalSearch {
   const MultisetFilter in_graph_;
   const std::size_t jobs_;
   LocalPlannerOptions local_;
+  double bound_;  // the length a plan must be shorter than: the one to beat, then the best found
   GlobalPlan result_;
   std::vector<Frame> stack_;
+  std::optional<std::vector<PlanStep>> best_;  // the steps of the best plan found
+  int improve_until_ = 0;                      // local plans after which the search stops improving it
   int simulated_ = 0;              // local plans run, including those planned ahead and never used
   double other_threads_cpu_ = 0.0;  // look-ahead threads, and variants on threads of their own
 };
@@ -247,21 +282,25 @@ GlobalPlan after(GlobalPlan plan, const GlobalPlan& earlier) {
   plan.n_local += earlier.n_local;
   plan.n_local_ahead += earlier.n_local_ahead;
   plan.n_config += earlier.n_config;
+  plan.n_plans += earlier.n_plans;
+  plan.n_pruned += earlier.n_pruned;
   for (const auto& [reason, count] : earlier.local_outcomes) plan.local_outcomes[reason] += count;
   return plan;
 }
 
 // The search, preferring plans whose local plans all survive perturbation.
+// A plan must be shorter than `to_beat` under the local objective.
 GlobalPlan plan_preferring_robust(const Configuration& start, const Polyomino& target,
-                                  const GlobalPlannerOptions& options, const sim::SimParams& sim_params) {
-  GlobalPlan robust = GlobalSearch(target, options, sim_params).run(start);
+                                  const GlobalPlannerOptions& options, const sim::SimParams& sim_params,
+                                  double to_beat = std::numeric_limits<double>::infinity()) {
+  GlobalPlan robust = GlobalSearch(target, options, sim_params, to_beat).run(start);
   if (robust.success || options.robustness.replays <= 0 || robust.failure != kNothingLeft) return robust;
   // Robustness is a preference: with no robust plan at all, the best the model allows, in
   // the time that is left.
   GlobalPlannerOptions trusting = options;
   trusting.robustness.replays = 0;
   trusting.timeout_s = std::max(0.0, options.timeout_s - robust.planning_time_s);
-  GlobalPlan plan = GlobalSearch(target, trusting, sim_params).run(start);
+  GlobalPlan plan = GlobalSearch(target, trusting, sim_params, to_beat).run(start);
   plan.robust = false;
   return after(std::move(plan), robust);
 }
@@ -301,7 +340,10 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   if (warm.failure == kCancelled || warm.planning_time_s >= options.timeout_s) return warm;
   GlobalPlannerOptions search = options;
   search.timeout_s = options.timeout_s - warm.planning_time_s;
-  GlobalPlan plan = plan_preferring_robust(start, target, search, sim_params);
+  // A robust warm plan bounds the search: branches as long as it are cut.
+  const double to_beat = warm.success && warm.robust ? plan_length(warm.motions, options.local.objective)
+                                                     : std::numeric_limits<double>::infinity();
+  GlobalPlan plan = plan_preferring_robust(start, target, search, sim_params, to_beat);
   if (plan.failure == kCancelled) return after(std::move(plan), warm);
   return better(plan, warm, options.local.objective) ? after(std::move(plan), warm) : after(std::move(warm), plan);
 }

@@ -10,11 +10,18 @@
 // options are all used is popped. Success when the target is in the workspace; failure when
 // nothing is left to try, or at the time limit.
 //
+// Branch and bound: the first plan need not be the shortest (on the size suite, the plans
+// different branches give differ up to twofold in cost). With `improve_local_plans`, the
+// search goes on past the first plan for that many more local plans, keeping the shortest
+// under the local objective, and cuts every branch already as long as the best: each join left
+// costs more than nothing. At the time limit or with nothing left, the best plan found stands.
+//
 // With the search as local planner (LocalPlannerKind::kSearch), the search starts from
 // Align–Walk–Realign's whole plan, as each local search starts from its local plan: it plans
 // with Align–Walk–Realign first (at the cost objective, its fastest and surest), in at most half
 // the time, then with the search in the time left, and keeps the search's plan only when it is
-// better (a success, robust, shorter under the local objective). A cheaper join can leave the
+// better (a success, robust, shorter under the local objective); a robust warm plan is also the
+// bound of the search's branch and bound from the start. A cheaper join can leave the
 // later joins a costlier way, so only whole plans compare; where the search runs out of time,
 // Align–Walk–Realign's plan stands. The times and counts are of both.
 //
@@ -68,6 +75,10 @@ struct GlobalPlannerOptions {
   /// costs less than trying them all. A heuristic beyond the reference planner: on 20 random
   /// 12-cube instances it cut the mean planning CPU from 5.2 s to 4.6 s, all still solved.
   int dead_end_rejections = 8;
+  /// Local plans more, after the first plan, spent looking for shorter ones (0: the first plan
+  /// stands). Counted as a one-thread search counts them, so the plan does not depend on the
+  /// threads; it does where the time limit falls first.
+  int improve_local_plans = 0;
   LocalPlannerOptions local;
   /// A local plan is kept only when it survives perturbation (planner/plan_robustness.hpp);
   /// otherwise it counts as "fragile" and the next option is tried. Robustness is a
@@ -103,6 +114,8 @@ struct GlobalPlan {
   int n_local = 0;              // local plans simulated, as a one-thread search would
   int n_local_ahead = 0;        // more planned ahead on other threads and never needed
   int n_config = 0;             // configurations explored
+  int n_plans = 0;              // whole plans found (the shortest is kept)
+  int n_pruned = 0;             // kept local plans cut by the bound: as long as the plan to beat
   std::vector<Motion> settle;   // the wait before the first join (empty when not needed)
   Configuration settled_state;  // where the first join starts: the start after `settle`
   std::vector<PlanStep> steps;  // the plan stack, first join first

@@ -238,6 +238,39 @@ TEST(GlobalPlanner, SameInputSamePlan) {
   }
 }
 
+// Going on past the first plan: the plan kept is never longer than the first, is what its
+// motions do, and does not depend on the threads; branches as long as the best are cut.
+TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
+  int shorter = 0;
+  int pruned = 0;
+  for (const auto& [cubes, seed] : std::vector<std::pair<int, std::uint64_t>>{{4, 2}, {5, 4}, {5, 6}}) {
+    const Polyomino target = random_target(cubes, cubes / 2, seed);
+    const Configuration start = scattered(target, seed);
+    const GlobalPlan first = plan_global(start, target);
+    GlobalPlannerOptions improving;
+    improving.improve_local_plans = 40;
+    const GlobalPlan best = plan_global(start, target, improving);
+    ASSERT_TRUE(first.success) << target.to_ascii() << first.failure;
+    ASSERT_TRUE(best.success) << target.to_ascii() << best.failure;
+    EXPECT_EQ(first.n_plans, 1);
+    EXPECT_GE(best.n_plans, 1);
+    EXPECT_LE(best.cost, first.cost) << target.to_ascii();
+    EXPECT_LE(best.n_local, first.n_local + improving.improve_local_plans) << target.to_ascii();
+    shorter += best.cost < first.cost;
+    pruned += best.n_pruned;
+    EXPECT_NEAR(best.cost, total_cost(best.motions), 1e-9);
+    const PlanReplay replay = replay_segments(start, plan_segments(best));
+    for (const auto& segment : replay.segments) EXPECT_TRUE(segment.exact) << target.to_ascii();
+    EXPECT_EQ(replay.final_state, best.final_state);
+    EXPECT_TRUE(sim::Simulator(best.final_state).shapes().contains(target)) << target.to_ascii();
+    improving.jobs = 1;
+    improving.local.parallel = false;
+    EXPECT_EQ(plan_global(start, target, improving).motions, best.motions) << target.to_ascii();
+  }
+  EXPECT_GE(shorter, 1);
+  EXPECT_GE(pruned, 1);
+}
+
 // With the search as local planner, the global plan is Align-Walk-Realign's unless the search's
 // own is better: never a failure where Align-Walk-Realign succeeds, never costlier, and still
 // what its motions do. The work of both runs is counted.

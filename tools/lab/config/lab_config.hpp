@@ -146,6 +146,7 @@ struct PlannerSettings {
   planner::Strategy strategy = planner::Strategy::kMinDist;
   double timeout_s = 60.0;  // wall clock, per plan
   int jobs = 2;
+  int improve = 0;  // GlobalPlannerOptions::improve_local_plans
   planner::LocalPlannerOptions local;
 };
 
