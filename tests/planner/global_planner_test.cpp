@@ -240,35 +240,32 @@ TEST(GlobalPlanner, SameInputSamePlan) {
 
 // Going on past the first plan: the plan kept is never longer than the first, is what its
 // motions do, and does not depend on the threads; branches as long as the best are cut.
+// Unchecked robustness keeps the local plans cheap; both instances have a shorter plan.
 TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
-  int shorter = 0;
-  int pruned = 0;
-  for (const auto& [cubes, seed] : std::vector<std::pair<int, std::uint64_t>>{{4, 2}, {5, 4}, {5, 6}}) {
-    const Polyomino target = random_target(cubes, cubes / 2, seed);
+  for (const std::uint64_t seed : {1, 8}) {
+    const Polyomino target = random_target(4, 2, seed);
     const Configuration start = scattered(target, seed);
-    const GlobalPlan first = plan_global(start, target);
-    GlobalPlannerOptions improving;
-    improving.improve_local_plans = 40;
-    const GlobalPlan best = plan_global(start, target, improving);
+    GlobalPlannerOptions options;
+    options.robustness.replays = 0;
+    const GlobalPlan first = plan_global(start, target, options);
+    options.improve_local_plans = 12;
+    const GlobalPlan best = plan_global(start, target, options);
     ASSERT_TRUE(first.success) << target.to_ascii() << first.failure;
     ASSERT_TRUE(best.success) << target.to_ascii() << best.failure;
     EXPECT_EQ(first.n_plans, 1);
-    EXPECT_GE(best.n_plans, 1);
-    EXPECT_LE(best.cost, first.cost) << target.to_ascii();
-    EXPECT_LE(best.n_local, first.n_local + improving.improve_local_plans) << target.to_ascii();
-    shorter += best.cost < first.cost;
-    pruned += best.n_pruned;
+    EXPECT_GT(best.n_plans, 1);
+    EXPECT_GT(best.n_pruned, 0);
+    EXPECT_LT(best.cost, first.cost) << target.to_ascii();
+    EXPECT_LE(best.n_local, first.n_local + options.improve_local_plans) << target.to_ascii();
     EXPECT_NEAR(best.cost, total_cost(best.motions), 1e-9);
     const PlanReplay replay = replay_segments(start, plan_segments(best));
     for (const auto& segment : replay.segments) EXPECT_TRUE(segment.exact) << target.to_ascii();
     EXPECT_EQ(replay.final_state, best.final_state);
     EXPECT_TRUE(sim::Simulator(best.final_state).shapes().contains(target)) << target.to_ascii();
-    improving.jobs = 1;
-    improving.local.parallel = false;
-    EXPECT_EQ(plan_global(start, target, improving).motions, best.motions) << target.to_ascii();
+    options.jobs = 1;
+    options.local.parallel = false;
+    EXPECT_EQ(plan_global(start, target, options).motions, best.motions) << target.to_ascii();
   }
-  EXPECT_GE(shorter, 1);
-  EXPECT_GE(pruned, 1);
 }
 
 // With the search as local planner, the global plan is Align-Walk-Realign's unless the search's
