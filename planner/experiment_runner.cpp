@@ -114,7 +114,7 @@ ExperimentRecord plan_instance(const Instance& instance, const PlanningSettings&
   options.local = settings.local;
   options.robustness = settings.robustness;
   options.jobs = settings.lookahead_jobs;
-  options.improve_local_plans = settings.improve_local_plans;
+  options.effort = settings.effort;
   const GlobalPlan plan = plan_global(instance.start, instance.target.shape, options, settings.sim);
   // Whether the start is a node comes from the planner's graph, built within the time limit.
   ExperimentRecord record = make_record(instance, settings.timeout_s, features, plan.start_in_graph, plan);

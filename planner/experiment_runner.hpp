@@ -28,6 +28,7 @@
 #include "planner/experiment_record.hpp"
 #include "planner/experiment_suites.hpp"
 #include "planner/local_planner_options.hpp"
+#include "planner/search_effort.hpp"
 #include "sim/sim_params.hpp"
 
 namespace mmc::planner {
@@ -56,7 +57,7 @@ std::vector<Instance> shard_instances(const std::vector<Instance>& instances, Sh
 struct PlanningSettings {
   double timeout_s = 600.0;  // per instance, wall clock
   int lookahead_jobs = 2;    // GlobalPlannerOptions::jobs of each instance
-  int improve_local_plans = 0;  // GlobalPlannerOptions::improve_local_plans
+  SearchEffort effort;
   LocalPlannerOptions local;
   RobustnessOptions robustness;
   sim::SimParams sim;

@@ -48,6 +48,7 @@
 #include "planner/connection_options.hpp"
 #include "planner/local_planner.hpp"
 #include "planner/plan_robustness.hpp"
+#include "planner/search_effort.hpp"
 #include "sim/sim_params.hpp"
 
 namespace mmc::planner {
@@ -75,10 +76,7 @@ struct GlobalPlannerOptions {
   /// costs less than trying them all. A heuristic beyond the reference planner: on 20 random
   /// 12-cube instances it cut the mean planning CPU from 5.2 s to 4.6 s, all still solved.
   int dead_end_rejections = 8;
-  /// Local plans more, after the first plan, spent looking for shorter ones (0: the first plan
-  /// stands). Counted as a one-thread search counts them, so the plan does not depend on the
-  /// threads; it does where the time limit falls first.
-  int improve_local_plans = 0;
+  SearchEffort effort;
   LocalPlannerOptions local;
   /// A local plan is kept only when it survives perturbation (planner/plan_robustness.hpp);
   /// otherwise it counts as "fragile" and the next option is tried. Robustness is a

@@ -248,7 +248,7 @@ TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
     GlobalPlannerOptions options;
     options.robustness.replays = 0;
     const GlobalPlan first = plan_global(start, target, options);
-    options.improve_local_plans = 12;
+    options.effort.improve_local_plans = 12;
     const GlobalPlan best = plan_global(start, target, options);
     ASSERT_TRUE(first.success) << target.to_ascii() << first.failure;
     ASSERT_TRUE(best.success) << target.to_ascii() << best.failure;
@@ -256,7 +256,7 @@ TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
     EXPECT_GT(best.n_plans, 1);
     EXPECT_GT(best.n_pruned, 0);
     EXPECT_LT(best.cost, first.cost) << target.to_ascii();
-    EXPECT_LE(best.n_local, first.n_local + options.improve_local_plans) << target.to_ascii();
+    EXPECT_LE(best.n_local, first.n_local + options.effort.improve_local_plans) << target.to_ascii();
     EXPECT_NEAR(best.cost, total_cost(best.motions), 1e-9);
     const PlanReplay replay = replay_segments(start, plan_segments(best));
     for (const auto& segment : replay.segments) EXPECT_TRUE(segment.exact) << target.to_ascii();
@@ -266,6 +266,35 @@ TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
     options.local.parallel = false;
     EXPECT_EQ(plan_global(start, target, options).motions, best.motions) << target.to_ascii();
   }
+}
+
+// Weighing the next options before each join: the first join is never costlier than the first
+// kept one in strategy order (it is among those weighed, or nothing before it was kept), the plan
+// is what its motions do, and it does not depend on the threads.
+TEST(GlobalPlanner, WeighingOptionsTakesTheCheapestJoinFirst) {
+  int cheaper = 0;
+  for (const std::uint64_t seed : {1, 8}) {
+    const Polyomino target = random_target(4, 2, seed);
+    const Configuration start = scattered(target, seed);
+    GlobalPlannerOptions options;
+    options.robustness.replays = 0;
+    const GlobalPlan in_order = plan_global(start, target, options);
+    options.effort.cheapest_of = 3;
+    const GlobalPlan weighed = plan_global(start, target, options);
+    ASSERT_TRUE(in_order.success) << target.to_ascii() << in_order.failure;
+    ASSERT_TRUE(weighed.success) << target.to_ascii() << weighed.failure;
+    const double first = total_cost(in_order.steps.front().plan.motions);
+    const double chosen = total_cost(weighed.steps.front().plan.motions);
+    EXPECT_LE(chosen, first) << target.to_ascii();
+    cheaper += chosen < first;
+    const PlanReplay replay = replay_segments(start, plan_segments(weighed));
+    for (const auto& segment : replay.segments) EXPECT_TRUE(segment.exact) << target.to_ascii();
+    EXPECT_TRUE(sim::Simulator(weighed.final_state).shapes().contains(target)) << target.to_ascii();
+    options.jobs = 1;
+    options.local.parallel = false;
+    EXPECT_EQ(plan_global(start, target, options).motions, weighed.motions) << target.to_ascii();
+  }
+  EXPECT_GE(cheaper, 1);
 }
 
 // With the search as local planner, the global plan is Align-Walk-Realign's unless the search's

@@ -168,7 +168,7 @@ int run_experiment(const Args& args) {
   p.add_option("--out", "FILE.jsonl", "results file, appended to; {shard} becomes .shard-I-of-N on a shard and "
                                        "nothing otherwise (default: SUITE{shard}.jsonl, e.g. size.jsonl)");
   p.add_option("--local-options", "LOCAL.json", "local planner options (planner/local_planner_options.hpp)");
-  p.add_option("--improve", "N", "after the first plan, go on for N more local plans looking for a shorter one (branch and bound)", "0", cli::Range::between(0, 1000000));
+  add_search_effort_options(p);
   p.add_option("--params", "SIM.json", "simulator parameters (sim/sim_params.hpp)");
   add_robustness_options(p);
   add_open_loop_options(p, "default: 10 replays at 0.01,0.05,0.2,0.5 in the reliability suite, none otherwise; with "
@@ -201,7 +201,7 @@ int run_experiment(const Args& args) {
 
   planner::RunOptions run;
   run.planning.timeout_s = p.get_double("--timeout");
-  run.planning.improve_local_plans = static_cast<int>(p.get_int("--improve"));
+  run.planning.effort = search_effort(p);
   const long long jobs = p.get_int("--jobs");
   run.jobs = static_cast<int>(jobs);
   run.planning.robustness = robustness_options(p);

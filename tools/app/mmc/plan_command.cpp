@@ -35,7 +35,7 @@ int run_plan(const Args& args) {
   p.add_option("--timeout", "S", "planning time limit, wall-clock seconds", "600", cli::Range::positive());
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--local-options", "LOCAL.json", "local planner options");
-  p.add_option("--improve", "N", "after the first plan, go on for N more local plans looking for a shorter one (branch and bound)", "0", cli::Range::between(0, 1000000));
+  add_search_effort_options(p);
   add_robustness_options(p);
   add_open_loop_options(p, "default: 10 replays at 0.05,0.2");
   p.add_option("--out", "PLAN.json", "write the plan result (docs/formats.md)");
@@ -67,7 +67,7 @@ int run_plan(const Args& args) {
   if (!strategy) throw cli::UsageError("mmc plan: unknown --strategy \"" + p.get("--strategy") + "\"");
   options.strategy = *strategy;
   options.timeout_s = p.get_double("--timeout");
-  options.improve_local_plans = static_cast<int>(p.get_int("--improve"));
+  options.effort = search_effort(p);
   if (p.has("--local-options")) options.local = planner::read_local_planner_options_file(p.get("--local-options"));
   options.robustness = robustness_options(p);
   const OpenLoopRequest open_loop = open_loop_request(p, 10, "0.05,0.2");

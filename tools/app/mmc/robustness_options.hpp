@@ -1,7 +1,8 @@
 #pragma once
-// The options of mmc plan and mmc experiment about plans on a table that is not the model:
-// the planner's robustness check (--robust-replays, --robust-perturbation) and the open-loop
-// replays that measure a finished plan (--replays, --open-loop).
+// The options mmc plan and mmc experiment share: the effort spent on shorter plans
+// (--improve, --cheapest-of), and about plans on a table that is not the model, the planner's
+// robustness check (--robust-replays, --robust-perturbation) and the open-loop replays that
+// measure a finished plan (--replays, --open-loop).
 
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "tools/app/cli/arg_parser.hpp"
 
 namespace mmc::tools {
+
+/// Declares --improve and --cheapest-of (planner::SearchEffort).
+void add_search_effort_options(cli::ArgParser& p);
+planner::SearchEffort search_effort(const cli::ArgParser& p);
 
 void add_robustness_options(cli::ArgParser& p);
 planner::RobustnessOptions robustness_options(const cli::ArgParser& p);

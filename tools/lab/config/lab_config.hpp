@@ -80,6 +80,7 @@
 #include "core/configuration.hpp"
 #include "planner/connection_options.hpp"
 #include "planner/local_planner_options.hpp"
+#include "planner/search_effort.hpp"
 #include "sim/render/camera_frame.hpp"
 #include "sim/render/camera_model.hpp"
 #include "sim/sim_params.hpp"
@@ -146,7 +147,7 @@ struct PlannerSettings {
   planner::Strategy strategy = planner::Strategy::kMinDist;
   double timeout_s = 60.0;  // wall clock, per plan
   int jobs = 2;
-  int improve = 0;  // GlobalPlannerOptions::improve_local_plans
+  planner::SearchEffort effort;
   planner::LocalPlannerOptions local;
 };
 

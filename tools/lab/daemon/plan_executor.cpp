@@ -249,7 +249,7 @@ void PlanExecutor::start_planning(const TrackedState& state, int attempt) {
   planning_attempt_ = attempt;
   options.timeout_s = goal_->planner.timeout_s;
   options.jobs = goal_->planner.jobs;
-  options.improve_local_plans = goal_->planner.improve;
+  options.effort = goal_->planner.effort;
   options.local = goal_->planner.local;
   planning_stop_ = std::stop_source();
   options.stop = planning_stop_.get_token();
