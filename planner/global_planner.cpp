@@ -131,8 +131,7 @@ class GlobalSearch {
         stack_.pop_back();
         continue;
       }
-      plan_ahead(top);
-      bring_cheapest_forward(top);
+      if (!top.ready.contains(top.next)) plan_ahead(top);
       const ConnectionOption option = top.options[top.next];
       Candidate c = std::move(top.ready.at(top.next));
       top.ready.erase(top.next++);
@@ -173,19 +172,10 @@ class GlobalSearch {
     ++result_.n_config;
   }
 
-  // The options of `f` from `next` that are weighed before one is taken: `cheapest_of` of them.
-  std::size_t window_end(const Frame& f) const {
-    return std::min(f.options.size(), f.next + static_cast<std::size_t>(std::max(1, options_.effort.cheapest_of)));
-  }
-
-  // When an option of the window is not planned yet, plans the options from `next` that are
-  // not, the window or `jobs` of them whichever is more, at once, one per thread. Their results
-  // are used as one after another would give them, so threads change the speed, never the plan.
+  // Plans the next `jobs` options of a frame at once, one per thread. Their results are used in
+  // option order, exactly as one after another, so threads change the speed, never the plan.
   void plan_ahead(Frame& f) {
-    bool missing = false;
-    for (std::size_t k = f.next; k < window_end(f); ++k) missing = missing || !f.ready.contains(k);
-    if (!missing) return;
-    const std::size_t end = std::max(window_end(f), std::min(f.options.size(), f.next + jobs_));
+    const std::size_t end = std::min(f.options.size(), f.next + jobs_);
     std::vector<std::size_t> todo;
     for (std::size_t k = f.next; k < end; ++k) {
       if (!f.ready.contains(k)) todo.push_back(k);
@@ -199,27 +189,6 @@ class GlobalSearch {
       other_threads_cpu_ += candidates[i].plan.stats.helper_cpu_s;
       f.ready.emplace(todo[i], std::move(candidates[i]));
     }
-  }
-
-  // Moves the shortest kept local plan of the window to `next`, the options before it one on,
-  // so that the cheapest join is tried first (the first of equals; none kept: order unchanged).
-  void bring_cheapest_forward(Frame& f) const {
-    std::size_t cheapest = f.next;
-    double shortest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = f.next; k < window_end(f); ++k) {
-      const Candidate& c = f.ready.at(k);
-      const double length = plan_length(c.plan.motions, options_.local.objective);
-      if (c.keep && length < shortest) {
-        cheapest = k;
-        shortest = length;
-      }
-    }
-    if (cheapest == f.next) return;
-    const auto first = f.options.begin() + static_cast<std::ptrdiff_t>(f.next);
-    std::rotate(first, f.options.begin() + static_cast<std::ptrdiff_t>(cheapest), f.options.begin() + static_cast<std::ptrdiff_t>(cheapest) + 1);
-    Candidate taken = std::move(f.ready.at(cheapest));
-    for (std::size_t k = cheapest; k > f.next; --k) f.ready.at(k) = std::move(f.ready.at(k - 1));
-    f.ready.at(f.next) = std::move(taken);
   }
 
   // Plans option k of `f` and decides whether the search may build on it. Runs on any thread:

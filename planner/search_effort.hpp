@@ -1,7 +1,7 @@
 #pragma once
-// How much the global search spends on a plan shorter than the first it finds: the options it
-// weighs before each join, and the local plans it goes on for after the first plan (branch and
-// bound; docs/architecture.md, "Branch and bound").
+// How much the global search spends on a plan shorter than the first it finds: the local plans
+// it goes on for after the first plan (branch and bound; docs/architecture.md, "Branch and
+// bound"). Its own type, so that the CLI, the lab configuration and the experiments pass it whole.
 
 namespace mmc::planner {
 
@@ -11,10 +11,6 @@ struct SearchEffort {
   /// stands). Counted as a one-thread search counts them, so the plan does not depend on the
   /// threads; it does where the time limit falls first.
   int improve_local_plans = 0;
-  /// Options weighed before each join is taken: the shortest kept local plan of the next this
-  /// many options is tried first (1: the strategy's order). Every join costs up to this many
-  /// local plans; the first plan found is then the greedy cheapest.
-  int cheapest_of = 1;
 };
 
 }  // namespace mmc::planner

@@ -268,35 +268,6 @@ TEST(GlobalPlanner, GoingOnPastTheFirstPlanKeepsTheShortest) {
   }
 }
 
-// Weighing the next options before each join: the first join is never costlier than the first
-// kept one in strategy order (it is among those weighed, or nothing before it was kept), the plan
-// is what its motions do, and it does not depend on the threads.
-TEST(GlobalPlanner, WeighingOptionsTakesTheCheapestJoinFirst) {
-  int cheaper = 0;
-  for (const std::uint64_t seed : {1, 8}) {
-    const Polyomino target = random_target(4, 2, seed);
-    const Configuration start = scattered(target, seed);
-    GlobalPlannerOptions options;
-    options.robustness.replays = 0;
-    const GlobalPlan in_order = plan_global(start, target, options);
-    options.effort.cheapest_of = 3;
-    const GlobalPlan weighed = plan_global(start, target, options);
-    ASSERT_TRUE(in_order.success) << target.to_ascii() << in_order.failure;
-    ASSERT_TRUE(weighed.success) << target.to_ascii() << weighed.failure;
-    const double first = total_cost(in_order.steps.front().plan.motions);
-    const double chosen = total_cost(weighed.steps.front().plan.motions);
-    EXPECT_LE(chosen, first) << target.to_ascii();
-    cheaper += chosen < first;
-    const PlanReplay replay = replay_segments(start, plan_segments(weighed));
-    for (const auto& segment : replay.segments) EXPECT_TRUE(segment.exact) << target.to_ascii();
-    EXPECT_TRUE(sim::Simulator(weighed.final_state).shapes().contains(target)) << target.to_ascii();
-    options.jobs = 1;
-    options.local.parallel = false;
-    EXPECT_EQ(plan_global(start, target, options).motions, weighed.motions) << target.to_ascii();
-  }
-  EXPECT_GE(cheaper, 1);
-}
-
 // With the search as local planner, the global plan is Align-Walk-Realign's unless the search's
 // own is better: never a failure where Align-Walk-Realign succeeds, never costlier, and still
 // what its motions do. The work of both runs is counted.

@@ -36,12 +36,10 @@ std::vector<std::string> split_list(const std::string& text) {
 void add_search_effort_options(cli::ArgParser& p) {
   p.add_option("--improve", "N", "after the first plan, go on for N more local plans looking for a shorter one "
                                  "(branch and bound)", "0", cli::Range::between(0, 1000000));
-  p.add_option("--cheapest-of", "K", "before each join, plan the next K options and try the cheapest first (1: in "
-                                     "strategy order)", "1", cli::Range::between(1, 1000));
 }
 
 planner::SearchEffort search_effort(const cli::ArgParser& p) {
-  return {static_cast<int>(p.get_int("--improve")), static_cast<int>(p.get_int("--cheapest-of"))};
+  return {static_cast<int>(p.get_int("--improve"))};
 }
 
 void add_robustness_options(cli::ArgParser& p) {

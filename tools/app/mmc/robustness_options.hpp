@@ -1,6 +1,6 @@
 #pragma once
 // The options mmc plan and mmc experiment share: the effort spent on shorter plans
-// (--improve, --cheapest-of), and about plans on a table that is not the model, the planner's
+// (--improve), and about plans on a table that is not the model, the planner's
 // robustness check (--robust-replays, --robust-perturbation) and the open-loop replays that
 // measure a finished plan (--replays, --open-loop).
 
@@ -12,7 +12,7 @@
 
 namespace mmc::tools {
 
-/// Declares --improve and --cheapest-of (planner::SearchEffort).
+/// Declares --improve (planner::SearchEffort).
 void add_search_effort_options(cli::ArgParser& p);
 planner::SearchEffort search_effort(const cli::ArgParser& p);
 

@@ -198,7 +198,7 @@ SimTable sim_table_from_json(const JsonReader& in, const LabConfig& lab) {
 }
 
 PlannerSettings planner_from_json(const JsonReader& in) {
-  in.expect_keys({}, {"strategy", "timeout", "jobs", "improve", "cheapest_of", "local"});
+  in.expect_keys({}, {"strategy", "timeout", "jobs", "improve", "local"});
   PlannerSettings p;
   if (const auto v = in.find("strategy")) {
     const auto strategy = planner::parse_strategy(v->string());
@@ -208,7 +208,6 @@ PlannerSettings planner_from_json(const JsonReader& in) {
   read_optional_range(in, "timeout", p.timeout_s, 0.1, 86400.0, "s");
   read_optional_int(in, "jobs", p.jobs, 1, 256);
   read_optional_int(in, "improve", p.effort.improve_local_plans, 0, 1000000);
-  read_optional_int(in, "cheapest_of", p.effort.cheapest_of, 1, 1000);
   if (const auto v = in.find("local")) p.local = planner::local_planner_options_from_json(*v);
   return p;
 }
