@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_io.hpp"
+#include "planner/search_effort.hpp"
 #include "tests/lab/test_lab.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -94,6 +95,22 @@ TEST(LabConfig, RandomStartsHoldTheLabsCubesInTagTableOrderAndFollowTheSeed) {
   EXPECT_EQ(lab::initial_configuration(lab), a);
   EXPECT_NE(lab::initial_configuration(lab, 2), a);
   EXPECT_EQ(lab::initial_configuration(lab, 2), lab::initial_configuration(lab, 2));
+}
+
+// The planner's effort past the first plan: none unless asked, the count asked, and a count out
+// of range named.
+TEST(LabConfig, PlannerImproveSetsTheSearchEffort) {
+  const testing::TempDir dir;
+  const std::filesystem::path path = testing::write_test_lab(dir.path(), {});
+  EXPECT_EQ(lab::read_lab_config(path).planner.effort.improve_local_plans, planner::SearchEffort{}.improve_local_plans);
+  json j = read_json_file(path);
+  j["planner"] = {{"improve", 100}};
+  write(path, j);
+  EXPECT_EQ(lab::read_lab_config(path).planner.effort.improve_local_plans, 100);
+  j["planner"] = {{"improve", -1}};
+  write(path, j);
+  EXPECT_NE(read_error(path).find(path.string() + ": /planner/improve: expected an integer from 0 to 1000000"),
+            std::string::npos);
 }
 
 TEST(LabConfig, ErrorsNameTheFileAndTheKey) {

@@ -22,7 +22,7 @@
 //            | {"kind": "sim", ...} the simulator stands in for table, camera and cubes (below)
 //     "sim_params": {...} | "sim.json"   the physics model (sim/sim_params.hpp), for the
 //                                   simulated table and the planner alike (optional)
-//     "planner": {"strategy": "min-dist", "timeout": 60, "jobs": 2, "local": {...}}
+//     "planner": {"strategy": "min-dist", "timeout": 60, "jobs": 2, "improve": 0, "local": {...}}
 //                                   global planner options; "local" as local_planner_options.hpp
 //                                   (all optional)
 //     "executor": {...}             how plans are run (ExecutorSettings; all optional)
