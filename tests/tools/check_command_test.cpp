@@ -1,7 +1,9 @@
-// `mmc check` (tools/app/mmc/check_command.cpp): the shipped examples are valid; a broken file, a newer one and a file of another
-// kind are named with what is wrong, exit 2.
+// `mmc check` (tools/app/mmc/check_command.cpp): the shipped examples and results are valid; a broken file, a newer one, a file of
+// another kind and a broken results line are named with what is wrong, exit 2.
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -135,6 +137,34 @@ TEST(MmcCheck, AFileWithoutAFormatIsCheckedAsTheOnlyKindItFits) {
   EXPECT_THAT(r.out, HasSubstr("fits several schemas; name its kind with --kind"));
   r = mmc({"check", "--kind", "sim-params", (dir.path() / "empty.json").string()});
   EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+TEST(MmcCheck, ResultsFilesAreCheckedLineByLine) {
+  const std::filesystem::path results = std::filesystem::path(MMC_SOURCE_DIR) / "results";
+  auto r = mmc({"check", (results / "size.jsonl").string(), (results / "hil/hil_n8.jsonl").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("size.jsonl: ok (48 experiment-record lines, reader)"));
+  EXPECT_THAT(r.out, HasSubstr("hil_n8.jsonl: ok (60 hil-record lines, reader)"));
+  // Line 2 lacks a key, line 3 repeats line 1, line 4 was cut short by a killed run.
+  std::ifstream in(results / "size.jsonl");
+  std::string first;
+  std::getline(in, first);
+  nlohmann::json broken = nlohmann::json::parse(first);
+  broken["key"] = "size/n=5/1/seed=1/min-dist";
+  broken.erase("success");
+  testing::TempDir dir;
+  std::ofstream(dir.path() / "run.jsonl") << first << "\n" << broken.dump() << "\n" << first << "\n" << first.substr(0, 40);
+  r = mmc({"check", (dir.path() / "run.jsonl").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("run.jsonl:2: "));
+  EXPECT_THAT(r.out, HasSubstr("success"));
+  EXPECT_THAT(r.out, HasSubstr("run.jsonl:3: instance size/n=5/0/seed=1/min-dist is on an earlier line too"));
+  EXPECT_THAT(r.out, HasSubstr("run.jsonl:4: cut short"));
+  EXPECT_THAT(r.out, Not(HasSubstr(": ok (")));
+  std::ofstream(dir.path() / "garbage.jsonl") << first << "\nnot json\n";
+  r = mmc({"check", (dir.path() / "garbage.jsonl").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.out, HasSubstr("garbage.jsonl:2: "));
 }
 
 // `mmc view` (tools/app/mmc/view_command.cpp) refuses what it cannot serve before it opens the

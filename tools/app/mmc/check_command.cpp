@@ -1,10 +1,11 @@
 // mmc check FILE...: whether each file is a valid mmc JSON file of its kind — by the project's
-// JSON Schema, then by the reader mmc itself uses.
+// JSON Schema, then by the reader mmc itself uses; a results file (.jsonl) line by line.
 
 #include <algorithm>
 #include <functional>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +14,9 @@
 #include "core/error.hpp"
 #include "core/file_format.hpp"
 #include "core/json_io.hpp"
+#include "core/json_lines.hpp"
 #include "core/json_reader.hpp"
+#include "planner/experiment_record.hpp"
 #include "planner/local_planner_options.hpp"
 #include "planner/plan_json.hpp"
 #include "sim/render/cube_traces.hpp"
@@ -21,6 +24,7 @@
 #include "tools/app/check/schema_validation.hpp"
 #include "tools/app/cli/arg_parser.hpp"
 #include "tools/app/mmc/commands.hpp"
+#include "tools/analysis/hil/hil_record.hpp"
 #include "tools/lab/config/lab_config.hpp"
 #include "vision/vision_config.hpp"
 #include "vision/vision_json.hpp"
@@ -104,15 +108,59 @@ bool check_file(const std::filesystem::path& path, const std::optional<std::stri
   }
 }
 
+// Checks a results file: every line with the reader of its record's kind (the schema has no
+// definitions for records), and no instance twice, as `mmc report` requires. Prints each error,
+// then "FILE: ok (...)" when there was none; true when it is valid.
+bool check_results_file(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  try {
+    const JsonLinesContents contents = read_json_lines(path, "a results file");
+    int experiments = 0;
+    int hils = 0;
+    bool valid = !contents.lines.empty();
+    if (!valid) std::cout << source << ": no records in it\n";
+    std::set<std::string> keys;
+    for (const JsonLine& line : contents.lines) {
+      const std::string where = source + ":" + std::to_string(line.line);
+      try {
+        const JsonReader in(line.value, where);
+        const bool hil = hil::is_hil_record(line.value);
+        const std::string key = hil ? hil::hil_record_from_json(in).instance.key()
+                                    : planner::experiment_record_from_json(in).instance.key();
+        ++(hil ? hils : experiments);
+        if (!keys.insert(key).second) throw UserError(where + ": instance " + key + " is on an earlier line too");
+      } catch (const UserError& e) {
+        std::cout << e.what() << "\n";
+        valid = false;
+      }
+    }
+    if (contents.incomplete_line != 0) {
+      std::cout << source << ":" << contents.incomplete_line
+                << ": cut short (a run killed while writing it): resuming the run does that instance again\n";
+    }
+    if (valid) {
+      std::string counts;
+      if (experiments > 0) counts = std::to_string(experiments) + " experiment-record";
+      if (hils > 0) counts += (counts.empty() ? "" : " and ") + std::to_string(hils) + " hil-record";
+      std::cout << source << ": ok (" << counts << " lines, reader)\n";
+    }
+    return valid;
+  } catch (const UserError& e) {
+    std::cout << e.what() << "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 int run_check(const Args& args) {
   cli::ArgParser p("mmc check", "Check mmc JSON files: each against its definition in the project's JSON "
                                 "Schema (docs/schemas/mmc.schema.json), then with the reader mmc uses. "
                                 "A file's kind comes from its \"format\" member (\"KIND/VERSION\"), from "
-                                "--kind, or from the only schema it fits. Exit 0 when every file is valid, "
+                                "--kind, or from the only schema it fits. A file ending in .jsonl is a results "
+                                "file: each line is read as the record it states. Exit 0 when every file is valid, "
                                 "2 when one is not.");
-  p.add_positional("FILE", "JSON files to check", true);
+  p.add_positional("FILE", "JSON files (and .jsonl results files) to check", true);
   p.add_option("--kind", "KIND", "the kind of every file without a \"format\" member: " + kind_list());
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   std::optional<std::string> told;
@@ -123,7 +171,10 @@ int run_check(const Args& args) {
     if (!known) throw cli::UsageError("mmc check: --kind \"" + *told + "\" is none of " + kind_list());
   }
   bool all_valid = true;
-  for (const std::string& file : p.positionals("FILE")) all_valid = check_file(file, told) && all_valid;
+  for (const std::string& file : p.positionals("FILE")) {
+    const std::filesystem::path path(file);
+    all_valid = (path.extension() == ".jsonl" ? check_results_file(path) : check_file(path, told)) && all_valid;
+  }
   return all_valid ? cli::kExitOk : cli::kExitUsage;
 }
 
