@@ -195,6 +195,7 @@ mmc_add_test_suite(mmc_lab_tests
     lab/lcm_log_test.cpp
     lab/live_view_test.cpp
     lab/mmcd_test.cpp
+    lab/plan_executor_test.cpp
     lab/planner_rerun_test.cpp
     lab/reader_fuzz_test.cpp
     lab/run_key_test.cpp

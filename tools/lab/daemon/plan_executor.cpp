@@ -121,6 +121,8 @@ void PlanExecutor::begin_goal() {
   goal_wall_ = lab::LabClock::wall_seconds();
   goal_lab_ = clock_.now();
   checking_ = false;
+  unstarted_ = false;
+  stale_in_a_row_ = 0;
   segments_.clear();
   if (phase_ == Phase::kExecuting) hold_ = FieldState{commanded_.azimuth, Elevation::kNeutral};
   if (phase_ != Phase::kWaitingForCubes) enter(Phase::kSettling);
@@ -169,9 +171,11 @@ void PlanExecutor::on_stable(const TrackedState& state) {
   }
   if (!checking_) {
     start_planning(state);
-    return;
+  } else if (unstarted_) {
+    check_plan_start(state);
+  } else {
+    check_chunk(state);
   }
-  check_chunk(state);
 }
 
 void PlanExecutor::start_run(const TrackedState& state) {
@@ -195,9 +199,7 @@ void PlanExecutor::check_chunk(const TrackedState& state) {
         start_chunk();
         return;
       }
-      std::vector<Motion> all;
-      for (const Chunk& c : next.chunks) all.insert(all.end(), c.motions.begin(), c.motions.end());
-      start_join_check(state, std::move(all), "");
+      start_join_check(state, motions_of(next), "");
     } else {
       replan("the plan is done, but the target is not tracked", &state);
     }
@@ -270,6 +272,12 @@ void PlanExecutor::start_planning(const TrackedState& state, int attempt) {
   enter(Phase::kPlanning);
 }
 
+std::vector<Motion> PlanExecutor::motions_of(const Segment& segment) {
+  std::vector<Motion> all;
+  for (const Chunk& c : segment.chunks) all.insert(all.end(), c.motions.begin(), c.motions.end());
+  return all;
+}
+
 double PlanExecutor::max_displacement(const Configuration& a, const Configuration& b) {
   if (a.cubes.size() != b.cubes.size()) return std::numeric_limits<double>::infinity();
   double worst = 0.0;
@@ -279,15 +287,32 @@ double PlanExecutor::max_displacement(const Configuration& a, const Configuratio
   return worst;
 }
 
-bool PlanExecutor::still_there(const Configuration& planned_from) {
+PlanExecutor::TableSince PlanExecutor::table_since(const Configuration& planned_from) {
   const double tolerance = 2.0 * lab_.executor.stable_distance * lab_.cube_radius();
-  const bool same = latest_ && latest_->shapes == shapes_of(find_structures(planned_from, lab_.sim_params.connection)) &&
-                    max_displacement(latest_->config, planned_from) <= tolerance;
-  if (!same) {
-    ++result_.stale_plans;
-    log_ << "mmcd: the table moved while the plan was made: planning again" << std::endl;
+  const bool same_shapes = latest_ && latest_->shapes == shapes_of(find_structures(planned_from, lab_.sim_params.connection));
+  if (same_shapes && max_displacement(latest_->config, planned_from) <= tolerance) return TableSince::kStill;
+  ++result_.stale_plans;
+  if (same_shapes && ++stale_in_a_row_ > kStaleInARow) {
+    log_ << "mmcd: the table moved while the plan was made, " << stale_in_a_row_
+         << " times in a row, its structures did not: going on from the tracked state" << std::endl;
+    return TableSince::kMovedGoOn;
   }
-  return same;
+  log_ << "mmcd: the table moved while the plan was made: planning again" << std::endl;
+  return TableSince::kMovedDrop;
+}
+
+void PlanExecutor::check_plan_start(const TrackedState& state) {
+  unstarted_ = false;
+  const Segment& s = segments_[segment_];
+  if (state.shapes != s.before) {
+    replan("before " + s.label + " the plan expected " + s.before.to_string() + ", the vision tracks " + state.shapes.to_string(),
+           &state);
+  } else if (!s.join) {
+    start_chunk();  // the settling wait; the join after it is checked as usual
+  } else {
+    unstarted_ = true;  // until a chunk of it is streamed
+    start_join_check(state, motions_of(s), "the table moved while the plan was made");
+  }
 }
 
 std::vector<PlanExecutor::Segment> PlanExecutor::segments_of(const planner::GlobalPlan& plan,
@@ -347,13 +372,20 @@ void PlanExecutor::take_plan(PlannedGoal planned) {
     finish(false, "the planner failed: " + failure, latest_shapes_);
   } else if (segments_.empty()) {
     replan("the planner sees the target assembled, the vision does not", nullptr);
-  } else if (!still_there(planned_from_)) {
-    enter(Phase::kSettling);
   } else {
     segment_ = 0;
     chunk_ = 0;
     local_replans_here_ = 0;
-    start_chunk();
+    last_local_start_.reset();
+    switch (table_since(planned_from_)) {
+      case TableSince::kStill: start_chunk(); break;
+      case TableSince::kMovedDrop: enter(Phase::kSettling); break;
+      case TableSince::kMovedGoOn:
+        checking_ = true;
+        unstarted_ = true;
+        enter(Phase::kSettling);  // the first join is checked from the next stable state
+        break;
+    }
   }
 }
 
@@ -418,7 +450,7 @@ void PlanExecutor::take_join_decision(CheckedJoin checked) {
     log_ << "mmcd: " << s.label << ": " << why << ": planned again from state " << join_check_from_ << (decision.robust ? "" : ", not robust")
          << fmt::format(", cost {:.1f} rad", total_cost(decision.motions)) << std::endl;
   }
-  if (!still_there(planned_from_)) {
+  if (table_since(planned_from_) == TableSince::kMovedDrop) {
     checking_ = true;
     enter(Phase::kSettling);  // the next stable state is checked again, and planned from
     return;
@@ -433,6 +465,8 @@ void PlanExecutor::start_chunk() {
   const Chunk& c = s.chunks[chunk_];
   trajectory_ = expand(c.motions, *hold_, {lab_.executor.max_angular_speed, 1.0 / lab_.sim_params.time_step});
   chunk_lab_ = clock_.now();
+  unstarted_ = false;
+  stale_in_a_row_ = 0;
   log_ << "mmcd: " << s.label << ", part " << chunk_ + 1 << "/" << s.chunks.size() << ": " << c.motions.size()
        << " motions" << fmt::format(", {:.1f} s lab time, cost {:.1f} rad", trajectory_.duration(), total_cost(c.motions))
        << std::endl;
@@ -559,7 +593,7 @@ std::string PlanExecutor::status() const {
     case Phase::kWaitingForCubes: return "waiting until the vision node tracks every cube: " + watch_.waiting_for();
     case Phase::kIdle: return "holding the field, no goal";
     case Phase::kSettling:
-      return (checking_ ? "checking after " + segments_[segment_].label : std::string("settling before planning")) +
+      return (checking_ ? (unstarted_ ? "checking before " : "checking after ") + segments_[segment_].label : std::string("settling before planning")) +
              ": " + watch_.waiting_for();
     case Phase::kPlanning: return "planning (plan " + std::to_string(result_.plans) + ")";
     case Phase::kCheckingJoin: return "checking " + segments_[segment_].label + " from the tracked state";

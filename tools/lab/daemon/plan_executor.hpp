@@ -41,7 +41,11 @@
 // controller. Every chunk of a join but a plan's first is streamed only after the check from
 // the tracked state. The predictions are the model's own: the motions replayed in one
 // simulated world from the state they were checked or planned for. A plan is used only for
-// the state it was made for: if the table moved while it was computed, it is made again. Every tick returns the
+// the state it was made for: if the table moved while it was computed, it is made again — at most
+// kStaleInARow times in a row (on a starved machine every plan takes longer than the table keeps
+// still): the next such plan, if the table still holds its structures, is kept, and its first join
+// checked from the tracked state like every later one (a join check that went stale too: its rest
+// is streamed). Every tick returns the
 // field to command now — also while holding and planning, because the coil driver's watchdog
 // ramps the coils down when commands stop. A goal that is a run of motions (the calibration
 // routine) skips planning and checking: the motions are streamed as one chunk from the first
@@ -84,6 +88,10 @@ struct PlanReport {
 /// goal's first, then the others in enum order — mmcd plans again with them after a plan from
 /// the same state fails by its time limit or with every option tried.
 planner::Strategy strategy_of_attempt(planner::Strategy goal, int attempt);
+
+/// Plans (and join checks) dropped in a row, since the table moved while they were made, before
+/// the next one is used anyway; see PlanExecutor.
+inline constexpr int kStaleInARow = 2;
 
 /// A hand asked for on the table (MMC_SEPARATE).
 struct HandRequest {
@@ -178,9 +186,13 @@ class PlanExecutor {
   /// `state` on a worker thread; `why` says why the rest was dropped, when it was.
   void start_join_check(const TrackedState& state, std::vector<Motion> rest, const std::string& why);
   void take_join_decision(CheckedJoin checked);
+  enum class TableSince { kStill, kMovedDrop, kMovedGoOn };
   /// Whether the table still holds `planned_from` (same structures, no cube moved further
-  /// than twice the stable distance); counts and logs a stale plan when not.
-  bool still_there(const Configuration& planned_from);
+  /// than twice the stable distance); when not, counts and logs a stale plan, and says whether
+  /// to drop it or, kStaleInARow stale plans in a row and the structures unchanged, go on.
+  TableSince table_since(const Configuration& planned_from);
+  /// Checks the first join of a plan kept although the table moved while it was made, from `state`.
+  void check_plan_start(const TrackedState& state);
   void start_chunk();
   /// Counts a departure; plans again from `stable`, or from the next stable state.
   void replan(const std::string& why, const TrackedState* stable);
@@ -193,6 +205,8 @@ class PlanExecutor {
   std::vector<Chunk> predicted_chunks(sim::Simulator& model, const std::vector<Motion>& motions) const;
   /// The segments of a successful plan made from `from`, with the model's predictions.
   std::vector<Segment> segments_of(const planner::GlobalPlan& plan, const Configuration& from) const;
+  /// Every motion of `segment`, its chunks in order.
+  static std::vector<Motion> motions_of(const Segment& segment);
   /// The largest distance (m) between a cube of `a` and the same cube of `b`.
   static double max_displacement(const Configuration& a, const Configuration& b);
   /// How far (m) the cubes of the join's two structures are from where the model has them.
@@ -223,6 +237,8 @@ class PlanExecutor {
   std::size_t segment_ = 0;  // executing, or checked after
   std::size_t chunk_ = 0;    // of the segment
   bool checking_ = false;    // settling after a chunk, not before planning
+  bool unstarted_ = false;   // checking before the first chunk of a plan kept though the table moved
+  int stale_in_a_row_ = 0;   // plans and join checks dropped since the last chunk began
   int local_replans_here_ = 0;  // of the current segment
   std::optional<Configuration> last_local_start_;  // the tracked state the join was last planned again from
   std::int64_t join_check_from_ = -1;  // the tracked state the join is checked from
