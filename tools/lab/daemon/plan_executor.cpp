@@ -302,16 +302,15 @@ PlanExecutor::TableSince PlanExecutor::table_since(const Configuration& planned_
 }
 
 void PlanExecutor::check_plan_start(const TrackedState& state) {
-  unstarted_ = false;
   const Segment& s = segments_[segment_];
   if (state.shapes != s.before) {
+    unstarted_ = false;
     replan("before " + s.label + " the plan expected " + s.before.to_string() + ", the vision tracks " + state.shapes.to_string(),
            &state);
   } else if (!s.join) {
     start_chunk();  // the settling wait; the join after it is checked as usual
   } else {
-    unstarted_ = true;  // until a chunk of it is streamed
-    start_join_check(state, motions_of(s), "the table moved while the plan was made");
+    start_join_check(state, motions_of(s), "the table moved while the plan was made");  // unstarted until a chunk streams
   }
 }
 
@@ -593,8 +592,8 @@ std::string PlanExecutor::status() const {
     case Phase::kWaitingForCubes: return "waiting until the vision node tracks every cube: " + watch_.waiting_for();
     case Phase::kIdle: return "holding the field, no goal";
     case Phase::kSettling:
-      return (checking_ ? (unstarted_ ? "checking before " : "checking after ") + segments_[segment_].label : std::string("settling before planning")) +
-             ": " + watch_.waiting_for();
+      if (!checking_) return "settling before planning: " + watch_.waiting_for();
+      return (unstarted_ ? "checking before " : "checking after ") + segments_[segment_].label + ": " + watch_.waiting_for();
     case Phase::kPlanning: return "planning (plan " + std::to_string(result_.plans) + ")";
     case Phase::kCheckingJoin: return "checking " + segments_[segment_].label + " from the tracked state";
     case Phase::kExecuting:
