@@ -14,7 +14,7 @@
 namespace mmc::coil {
 namespace {
 
-// Every setting has a physical range (docs/formats.md, "Coil driver"): a typo must not switch a
+// Every setting has a physical range (docs/formats.md, "Coil files"): a typo must not switch a
 // safety off, such as a watchdog of 1e308 s or a power limit no supply can reach.
 constexpr double kMaxCurrent = 100.0;  // A
 constexpr double kMaxWatchdog = 5.0;   // s: longer, and the coils run on unattended

@@ -1,7 +1,7 @@
 #pragma once
 // How much the global search spends on a plan shorter than the first it finds: the local plans
-// it goes on for after the first plan (branch and bound; docs/architecture.md, "Branch and
-// bound"). Its own type, so that the CLI, the lab configuration and the experiments pass it whole.
+// it goes on for after the first plan (branch and bound; docs/architecture.md, "Global
+// planner"). Its own type, so that the CLI, the lab configuration and the experiments pass it whole.
 
 namespace mmc::planner {
 
