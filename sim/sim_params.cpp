@@ -16,38 +16,38 @@ SimParams sim_params_from_json(const JsonReader& in) {
   read_optional_range(in, "max_angular_speed", p.max_angular_speed, 1e-3, 100.0, "rad/s");
   if (const auto m = in.find("magnet")) {
     m->expect_keys({}, {"strength", "offset", "critical_distance", "nearest_pairs", "min_separation"});
-    read_optional_non_negative(*m, "strength", p.magnet.strength);
+    // Upper limits keep Box2D finite: far above any real cube, below where forces overflow.
+    read_optional_range(*m, "strength", p.magnet.strength, 0.0, 1000.0, "m_cube r_C^5/s^2");
     read_optional_positive(*m, "offset", p.magnet.offset);
     // Cubes that can touch within a step must be among the interacting pairs.
     read_optional_range(*m, "critical_distance", p.magnet.critical_distance, 4.0, 50.0, "r_C");
     read_optional_int(*m, "nearest_pairs", p.magnet.nearest_pairs, 1, 16);
-    read_optional_positive(*m, "min_separation", p.magnet.min_separation);
+    read_optional_range(*m, "min_separation", p.magnet.min_separation, 0.01, 2.0, "r_C");
     if (p.magnet.offset >= 1.0) m->at("offset").fail("magnets must sit inside the cube (offset < 1)");
   }
   if (const auto a = in.find("alignment")) {
     a->expect_keys({}, {"stiffness"});
-    read_optional_non_negative(*a, "stiffness", p.alignment.stiffness);
+    read_optional_range(*a, "stiffness", p.alignment.stiffness, 0.0, 1e6, "m_cube r_C^2/s^2");
   }
   if (const auto f = in.find("friction")) {
     f->expect_keys({}, {"rate", "nominal_fraction", "angular_rate", "cube_cube", "cube_wall"});
-    read_optional_non_negative(*f, "rate", p.friction.rate);
-    read_optional_non_negative(*f, "nominal_fraction", p.friction.nominal_fraction);
-    read_optional_non_negative(*f, "angular_rate", p.friction.angular_rate);
-    read_optional_non_negative(*f, "cube_cube", p.friction.cube_cube);
-    read_optional_non_negative(*f, "cube_wall", p.friction.cube_wall);
-    if (p.friction.nominal_fraction > 1.0) f->at("nominal_fraction").fail("expected a fraction in [0, 1]");
+    read_optional_range(*f, "rate", p.friction.rate, 0.0, 1000.0, "1/s");
+    read_optional_range(*f, "nominal_fraction", p.friction.nominal_fraction, 0.0, 1.0, "");
+    read_optional_range(*f, "angular_rate", p.friction.angular_rate, 0.0, 1000.0, "1/s");
+    read_optional_range(*f, "cube_cube", p.friction.cube_cube, 0.0, 10.0, "");
+    read_optional_range(*f, "cube_wall", p.friction.cube_wall, 0.0, 10.0, "");
   }
   if (const auto b = in.find("bonds")) {
     b->expect_keys({}, {"break_force", "break_torque", "rebond_delay"});
     read_optional_positive(*b, "break_force", p.bonds.break_force);
     read_optional_positive(*b, "break_torque", p.bonds.break_torque);
-    read_optional_non_negative(*b, "rebond_delay", p.bonds.rebond_delay);
+    read_optional_range(*b, "rebond_delay", p.bonds.rebond_delay, 0.0, 3600.0, "s");
   }
   if (const auto s = in.find("settle")) {
     s->expect_keys({}, {"angle_tolerance", "angular_speed_tolerance", "max_time"});
     read_optional_positive(*s, "angle_tolerance", p.settle.angle_tolerance);
     read_optional_positive(*s, "angular_speed_tolerance", p.settle.angular_speed_tolerance);
-    read_optional_non_negative(*s, "max_time", p.settle.max_time);
+    read_optional_range(*s, "max_time", p.settle.max_time, 0.0, 3600.0, "s");
   }
   if (const auto c = in.find("connection")) {
     c->expect_keys({}, {"position", "heading"});

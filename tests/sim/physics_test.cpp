@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
 #include "sim/motion_executor.hpp"
+#include "sim/sim_params.hpp"
 #include "sim/simulator.hpp"
 #include "tests/support/shapes.hpp"
 
@@ -212,6 +214,41 @@ TEST(Bonds, OverloadedBondsBreakAndPartingIsObservable) {
   const auto events = sim.take_connection_events();
   ASSERT_FALSE(events.empty());
   EXPECT_FALSE(events.front().made);
+}
+
+// Whatever a parameter file may say, the simulation stays finite: each set pushes the
+// parameters that drive the dynamics to an end of their ranges, on a crowded table. (Without
+// any friction the magnets at 500 times their strength squeeze cubes into a wall, so the
+// bound is the walls' outer edge, 4 r_C out, not the workspace.)
+TEST(Limits, ParametersAtTheEndsOfTheirRangesKeepTheTableFinite) {
+  const std::vector<nlohmann::json> extremes = {
+      {{"magnet", {{"strength", 1000.0}, {"min_separation", 0.01}}}},
+      {{"magnet", {{"strength", 1000.0}, {"min_separation", 0.01}}},
+       {"alignment", {{"stiffness", 1e6}}},
+       {"friction", {{"rate", 1000.0}, {"angular_rate", 1000.0}, {"cube_cube", 10.0}, {"cube_wall", 10.0}}}},
+      {{"magnet", {{"strength", 1000.0}}},
+       {"alignment", {{"stiffness", 1e6}}},
+       {"friction", {{"rate", 0.0}, {"angular_rate", 0.0}, {"nominal_fraction", 0.0}, {"cube_cube", 0.0}}}},
+  };
+  for (const nlohmann::json& j : extremes) {
+    Configuration c = empty_workspace(12, 12, kR, 0.0);
+    for (int k = 0; k < 9; ++k) {  // a 3 × 3 block of cubes 2.5 r_C apart, colours alternating
+      const Vec2 at = Vec2{3.5 + 2.5 * (k % 3), 3.5 + 2.5 * (k / 3)} * kR;
+      c.cubes.push_back({k % 2 ? CubeType::kBlue : CubeType::kRed, {at, 0.1 * k}, {}});
+    }
+    Simulator sim(c, sim_params_from_json(JsonReader(j, "limits.json")));
+    execute(sim, {Rotate{1.0}, PivotWalk{40 * kDeg, 4}, Rotate{-2.5}, PivotWalk{-60 * kDeg, 3}, Wait{2.0}});
+    for (std::size_t i = 0; i < sim.cube_count(); ++i) {
+      const Pose2 pose = sim.cube(i).pose;
+      EXPECT_TRUE(std::isfinite(pose.position.x()) && std::isfinite(pose.position.y()) && std::isfinite(pose.theta))
+          << j.dump() << " cube " << i;
+      const double wall = 4 * kR;
+      EXPECT_GT(pose.position.x(), -wall) << j.dump();
+      EXPECT_LT(pose.position.x(), c.workspace.width + wall) << j.dump();
+      EXPECT_GT(pose.position.y(), -wall) << j.dump();
+      EXPECT_LT(pose.position.y(), c.workspace.height + wall) << j.dump();
+    }
+  }
 }
 
 }  // namespace

@@ -175,6 +175,9 @@ TEST(SimParams, JsonRoundTripAndStrictKeys) {
   }
   const nlohmann::json out_of_range = {{"magnet", {{"nearest_pairs", 17}}}};
   EXPECT_THROW(sim_params_from_json(JsonReader(out_of_range, "sim.json")), UserError);
+  // Box2D's velocities overflow long before this (physics_test.cpp, "Limits").
+  const nlohmann::json overflowing = {{"magnet", {{"strength", 1e200}}}};
+  EXPECT_THROW(sim_params_from_json(JsonReader(overflowing, "sim.json")), UserError);
 }
 
 }  // namespace
