@@ -51,6 +51,12 @@ struct BondCooldown {
   bool operator==(const BondCooldown&) const = default;
 };
 
+// What a configuration may hold (files refuse more; docs/formats.md, "Configuration").
+inline constexpr std::size_t kMaxCubes = 1000;
+inline constexpr double kMinCubeRadius = 1e-5;  // m
+inline constexpr double kMaxCubeRadius = 0.1;   // m
+inline constexpr double kMaxWorkspace = 1e4;    // cube radii, each side
+
 struct Configuration {
   Workspace workspace;
   double cube_radius = 0.0;  // half the cube edge, metres

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <tuple>
 
@@ -15,13 +16,9 @@ namespace mmc {
 // Physical ranges of what files may say (docs/formats.md): beyond them the simulator's Box2D world
 // asserts or a single motion runs for hours.
 namespace {
-constexpr double kMinCubeRadius = 1e-5;  // m
-constexpr double kMaxCubeRadius = 0.1;   // m
-constexpr double kMaxWorkspace = 1e4;    // cube radii
 constexpr double kMaxAngle = 1e4;        // rad (headings, azimuths, one rotation)
 constexpr double kMaxSpeed = 1e3;        // cube radii per second
 constexpr double kMaxTurnRate = 1e3;     // rad/s
-constexpr std::size_t kMaxCubes = 1000;
 constexpr double kMaxWait = 3600.0;      // s
 constexpr int kMaxCycles = 1000;
 
@@ -118,7 +115,12 @@ Polyomino polyomino_from_json(const JsonReader& in) {
   std::set<GridPos> seen;
   for (const JsonReader& cube : cubes.elements()) {
     cube.expect_keys({"x", "y", "type"});
-    const Cell cell{{cube.at("x").int32(), cube.at("y").int32()}, read_cube_type(cube.at("type"))};
+    const auto coordinate = [](const JsonReader& v) {
+      const int k = v.int32();
+      if (std::abs(k) > Polyomino::kMaxSpan / 2) v.fail("a cell coordinate must be within ±" + std::to_string(Polyomino::kMaxSpan / 2));
+      return k;
+    };
+    const Cell cell{{coordinate(cube.at("x")), coordinate(cube.at("y"))}, read_cube_type(cube.at("type"))};
     if (!seen.insert(cell.pos).second) {
       cube.fail("overlapping cells: another cube is already at (" + std::to_string(cell.pos.x) +
                 ", " + std::to_string(cell.pos.y) + ")");

@@ -223,6 +223,9 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
 }
 
 void write_text_file(const std::filesystem::path& path, std::string_view text) {
+  if (path.empty()) throw UserError("an output file needs a name, not \"\"");
+  std::error_code kind;
+  if (std::filesystem::is_directory(path, kind)) throw UserError(path.string() + ": is a directory, not a file to write");
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   {

@@ -44,9 +44,16 @@ Polyomino::Polyomino(std::vector<Cell> cells) : cells_(std::move(cells)) {
   if (cells_.empty()) return;
   int min_x = INT_MAX;
   int min_y = INT_MAX;
+  int max_x = INT_MIN;
+  int max_y = INT_MIN;
   for (const Cell& c : cells_) {
     min_x = std::min(min_x, c.pos.x);
     min_y = std::min(min_y, c.pos.y);
+    max_x = std::max(max_x, c.pos.x);
+    max_y = std::max(max_y, c.pos.y);
+  }
+  if (std::int64_t{max_x} - min_x > kMaxSpan || std::int64_t{max_y} - min_y > kMaxSpan) {
+    throw std::invalid_argument("Polyomino: cells spread over more than " + std::to_string(kMaxSpan) + " positions");
   }
   for (Cell& c : cells_) c.pos = {c.pos.x - min_x, c.pos.y - min_y};
   std::sort(cells_.begin(), cells_.end());

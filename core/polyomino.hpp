@@ -65,8 +65,11 @@ class Polyomino {
   /// The empty polyomino.
   Polyomino() = default;
   /// Builds the canonical form of `cells`. Throws std::invalid_argument when two cells share a
-  /// position (user input is checked before it gets here; see core/json_io.hpp).
+  /// position or the cells span more than kMaxSpan positions in x or y (user input is checked
+  /// before it gets here; see core/json_io.hpp).
   explicit Polyomino(std::vector<Cell> cells);
+  /// Far beyond any shape of at most 1000 cubes, and far from int overflow in neighbour arithmetic.
+  static constexpr int kMaxSpan = 1 << 20;
   /// A single cube.
   static Polyomino single(CubeType type) { return Polyomino({Cell{{0, 0}, type}}); }
 

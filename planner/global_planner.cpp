@@ -321,13 +321,18 @@ GlobalPlan plan_global(const Configuration& start, const Polyomino& target, cons
   std::size_t red = 0;
   for (const CubeState& c : start.cubes) red += c.type == CubeType::kRed;
   const std::size_t blue = start.cubes.size() - red;
-  if (red != target.count(CubeType::kRed) || blue != target.count(CubeType::kBlue)) {
+  const auto refuse = [&](std::string why) {
     GlobalPlan refused;
     refused.final_state = start;
-    refused.failure = "the workspace holds " + count_text(red, blue) + " cubes, the target needs " +
-                      count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue));
+    refused.failure = std::move(why);
     return refused;
+  };
+  if (red != target.count(CubeType::kRed) || blue != target.count(CubeType::kBlue)) {
+    return refuse("the workspace holds " + count_text(red, blue) + " cubes, the target needs " +
+                  count_text(target.count(CubeType::kRed), target.count(CubeType::kBlue)));
   }
+  // No joins make such a shape: its magnets push it apart.
+  if (!target.is_valid()) return refuse("the target is not a valid polyomino (same-colour east-west neighbours repel)");
   if (options.local.planner != LocalPlannerKind::kSearch) return plan_preferring_robust(start, target, options, sim_params);
   // Align–Walk–Realign's whole plan first (see the header): at the cost objective, since at the
   // steps angles it is slower and fails more often, and in half the time, so that where it runs

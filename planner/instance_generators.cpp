@@ -47,8 +47,8 @@ std::string metres(double value) {
 }  // namespace
 
 Polyomino random_target(int cubes, int red, std::uint64_t seed) {
-  if (cubes < 1) {
-    throw UserError("random target: a target needs at least 1 cube, not " + std::to_string(cubes));
+  if (cubes < 1 || static_cast<std::size_t>(cubes) > kMaxCubes) {
+    throw UserError("random target: a target has 1 to " + std::to_string(kMaxCubes) + " cubes, not " + std::to_string(cubes));
   }
   if (red < 0 || red > cubes) {
     throw UserError("random target: the number of red cubes must be between 0 and the number of "

@@ -62,7 +62,7 @@ LocalPlannerOptions local_planner_options_from_json(const JsonReader& in) {
   read_optional_positive(in, "alpha_near", o.alpha_near);
   read_optional_positive(in, "steps_alpha_far", o.steps_alpha_far);
   read_optional_positive(in, "steps_alpha_near", o.steps_alpha_near);
-  read_optional_non_negative(in, "wait_near", o.wait_near);
+  read_optional_range(in, "wait_near", o.wait_near, 0.0, 3600.0, "s");  // a plan's longest wait
   read_optional_range(in, "join_hold", o.join_hold, 0.0, 60.0, "s");
   read_optional_positive(in, "walk_fraction", o.walk_fraction);
   read_optional_int(in, "max_cycles_per_walk", o.max_cycles_per_walk, 1, 1000000);

@@ -61,11 +61,12 @@ TcsaGraph::ShapeId TcsaGraph::intern(const Polyomino& shape) {
   return it->second;
 }
 
-std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id, const std::function<void()>& look) {
+std::pair<std::uint32_t, std::uint32_t> TcsaGraph::joins_making(ShapeId id, const std::function<void()>& look,
+                                                                 const std::function<void()>& look_now) {
   if (shape_joins_[id].first != kNotComputed) return shape_joins_[id];
   const Polyomino shape = shapes_[id];  // interning the pieces may move shapes_
   const auto begin = static_cast<std::uint32_t>(joins_.size());
-  for (const TwoCut& cut : monotone_two_cuts(shape)) {
+  for (const TwoCut& cut : monotone_two_cuts(shape, look_now)) {
     const auto& [p, q] = cut.pieces;
     TcsaJoin join{p.shape, q.shape, shape, {}};
     join.face_pairs.reserve(cut.face_pairs.size());
@@ -131,15 +132,19 @@ void TcsaGraph::build(const TcsaBuildLimits& limits) {
   std::vector<ShapeId> child;
   // The work done so far is the joins made (one per cut of a shape) and the edges made; the
   // limits are looked at after every kTcsaCheckWork of it.
+  // The two-cuts of one wide shape can take long by themselves, so they look at the time too.
   std::size_t next_look = kTcsaCheckWork;
-  const std::function<void()> look_at_limits = [&] {
-    const std::size_t work = joins_.size() + edges_.size();
-    if (work < next_look) return;
-    next_look = work + kTcsaCheckWork;
+  const std::function<void()> look_now = [&] {
     if (limits.stop.stop_requested()) throw TcsaBuildStopped(true, node_count(), edges_.size());
     if (limits.deadline && std::chrono::steady_clock::now() > *limits.deadline) {
       throw TcsaBuildStopped(false, node_count(), edges_.size());
     }
+  };
+  const std::function<void()> look_at_limits = [&] {
+    const std::size_t work = joins_.size() + edges_.size();
+    if (work < next_look) return;
+    next_look = work + kTcsaCheckWork;
+    look_now();
   };
   for (TcsaNodeId node = 0; node < node_count(); ++node) {
     const auto node_parts = parts(node);
@@ -147,7 +152,7 @@ void TcsaGraph::build(const TcsaBuildLimits& limits) {
     const auto first_edge = static_cast<std::ptrdiff_t>(edges_.size());
     for (std::size_t k = 0; k < current.size(); ++k) {
       if (k > 0 && current[k] == current[k - 1]) continue;  // each distinct shape once
-      const auto [begin, end] = joins_making(current[k], look_at_limits);
+      const auto [begin, end] = joins_making(current[k], look_at_limits, look_now);
       for (std::uint32_t j = begin; j < end; ++j) {
         child.assign(current.begin(), current.end());
         child.erase(child.begin() + static_cast<std::ptrdiff_t>(k));

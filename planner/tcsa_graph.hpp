@@ -151,8 +151,9 @@ class TcsaGraph {
 
   ShapeId intern(const Polyomino& shape);
   // The joins that make shape `id`, one per monotone two-cut, computed on first use; `look`
-  // is called after each join made (cutting a large shape takes long).
-  std::pair<std::uint32_t, std::uint32_t> joins_making(ShapeId id, const std::function<void()>& look);
+  // is called after each join made, `look_now` while the cuts are enumerated (both can throw).
+  std::pair<std::uint32_t, std::uint32_t> joins_making(ShapeId id, const std::function<void()>& look,
+                                                       const std::function<void()>& look_now);
   std::span<const ShapeId> parts(TcsaNodeId id) const;
   std::optional<TcsaNodeId> find_parts(std::span<const ShapeId> parts) const;
   TcsaNodeId find_or_add(const std::vector<ShapeId>& parts);

@@ -6,7 +6,10 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <string>
 #include <utility>
+
+#include "core/error.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -70,8 +73,8 @@ class StaircaseWalk {
  public:
   StaircaseWalk(const std::vector<Cell>& cells,
                 std::vector<std::pair<std::size_t, std::size_t>> columns,
-                std::function<void(const Sides&)> visit)
-      : cells_(cells), columns_(std::move(columns)), visit_(std::move(visit)),
+                std::function<void(const Sides&)> visit, const std::function<void()>& look, std::int64_t& tried)
+      : cells_(cells), columns_(std::move(columns)), visit_(std::move(visit)), look_(look), tried_(tried),
         sides_(cells.size(), 0) {}
 
   void run() { descend(0, INT_MIN); }
@@ -79,6 +82,13 @@ class StaircaseWalk {
  private:
   void descend(std::size_t column, int floor) {
     if (column == columns_.size()) {
+      if (++tried_ % kStaircasesPerLook == 0) {
+        if (tried_ > kMaxStaircases) {
+          throw UserError("the two-cuts of a " + std::to_string(cells_.size()) + "-cube shape need more than " +
+                          std::to_string(kMaxStaircases) + " staircases tried: too wide a target");
+        }
+        if (look_) look_();
+      }
       visit_(sides_);
       return;
     }
@@ -97,6 +107,8 @@ class StaircaseWalk {
   const std::vector<Cell>& cells_;
   std::vector<std::pair<std::size_t, std::size_t>> columns_;
   std::function<void(const Sides&)> visit_;
+  const std::function<void()>& look_;
+  std::int64_t& tried_;  // staircases, over both walks
   Sides sides_;
 };
 
@@ -120,7 +132,7 @@ struct Slopes {
 
 }  // namespace
 
-std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape) {
+std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape, const std::function<void()>& look) {
   assert(shape.is_connected());
   const std::vector<Cell>& cells = shape.cells();
   if (cells.size() < 2) return {};
@@ -145,9 +157,10 @@ std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape) {
     };
   };
   auto columns = columns_of(cells);
-  StaircaseWalk(cells, columns, record(true)).run();
+  std::int64_t tried = 0;
+  StaircaseWalk(cells, columns, record(true), look, tried).run();
   std::reverse(columns.begin(), columns.end());
-  StaircaseWalk(cells, columns, record(false)).run();
+  StaircaseWalk(cells, columns, record(false), look, tried).run();
 
   std::vector<TwoCut> cuts;
   cuts.reserve(found.size());

@@ -41,6 +41,8 @@
 // north-east side when no b has b.x ≥ a.x and b.y ≥ a.y.
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/polyomino.hpp"
@@ -74,8 +76,17 @@ struct TwoCut {
   bool falling = false;  // some falling staircase makes this cut
 };
 
+/// Staircases tried between two calls of monotone_two_cuts' `look`.
+inline constexpr std::int64_t kStaircasesPerLook = 1 << 16;
+/// Staircases tried before monotone_two_cuts gives up: some seconds. A random 130-cube target
+/// needs about 2 s of them, but their number grows exponentially with a target's width (a
+/// 160-cube one, 100 s; a 200-cube one, hours).
+inline constexpr std::int64_t kMaxStaircases = std::int64_t{1} << 22;
+
 /// Every monotone two-cut of `shape`, each once, in a fixed order (the same for equal shapes).
-/// `shape` must be connected; a single cube has none. Colours play no part here.
-std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape);
+/// `shape` must be connected; a single cube has none. Colours play no part here. `look` is
+/// called every kStaircasesPerLook staircases, so that a caller with a deadline can stop the
+/// enumeration by throwing; past kMaxStaircases it throws UserError.
+std::vector<TwoCut> monotone_two_cuts(const Polyomino& shape, const std::function<void()>& look = {});
 
 }  // namespace mmc::planner

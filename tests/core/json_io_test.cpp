@@ -1,7 +1,9 @@
 #include "core/json_io.hpp"
 
+#include <climits>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -63,6 +65,10 @@ TEST_F(JsonIo, TargetErrorsNameFilePathAndProblem) {
               AllOf(HasSubstr("/cubes/1: "), HasSubstr("overlapping cells")));
   EXPECT_THAT(target_error(R"({"cubes": [{"x": 0, "y": 0, "type": "red"}, {"x": 2, "y": 0, "type": "blue"}]})"),
               AllOf(HasSubstr("/cubes: "), HasSubstr("not connected")));
+  // The two ends of int's range are not neighbours, however x + 1 wraps.
+  EXPECT_THAT(target_error(R"({"cubes": [{"x": 2147483647, "y": 0, "type": "red"}, {"x": -2147483648, "y": 0, "type": "blue"}]})"),
+              AllOf(HasSubstr("/cubes/0/x: "), HasSubstr("must be within")));
+  EXPECT_THROW(Polyomino({{{INT_MAX, 0}, CubeType::kRed}, {{INT_MIN, 0}, CubeType::kBlue}}), std::invalid_argument);
   EXPECT_THAT(target_error(R"({"cubes": []})"), HasSubstr("at least one cube"));
   EXPECT_THAT(target_error(R"({"cubes": {}})"), HasSubstr("/cubes: expected an array, found an object"));
   EXPECT_THAT(target_error(R"({"cubes": [)"), AllOf(HasSubstr("t.json: invalid JSON"), HasSubstr("line")));
@@ -146,6 +152,11 @@ TEST_F(JsonIo, FailedWriteLeavesNoFileBehind) {
   const auto path = dir_.path() / "no_such_dir" / "x.json";
   EXPECT_THROW(write_json_file(path, to_json(Polyomino::single(CubeType::kRed))), UserError);
   EXPECT_FALSE(std::filesystem::exists(path));
+  // A folder or no name at all is said to be so, and the folder is left as it was.
+  EXPECT_THAT(error_of([&] { write_json_file(dir_.path(), to_json(Polyomino::single(CubeType::kRed))); }),
+              HasSubstr(": is a directory, not a file to write"));
+  EXPECT_THAT(error_of([&] { write_json_file("", to_json(Polyomino::single(CubeType::kRed))); }), HasSubstr("needs a name"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir_.path()));
 }
 
 }  // namespace

@@ -3,15 +3,21 @@
 // the text cut short; as a JSON document: a value made extreme, ill-typed or removed), goes
 // through its reader. Every input must be read or refused with a UserError —
 // what the command line reports as bad input, exit 2 — never crash the test or throw anything
-// else (exit 70). The same for LCM logs through the log reader. The inputs run are printed.
+// else (exit 70). The same for LCM logs through the log reader, and for logs whose messages
+// are damaged through what reads their contents. The inputs run are printed.
 
 #include <gtest/gtest.h>
+#include <mmc/field_cmd_t.hpp>
+#include <mmc/heartbeat_t.hpp>
+#include <mmc/plan_t.hpp>
+#include <mmc/sim_truth_t.hpp>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,11 +26,16 @@
 #include "coil_driver/coil_config.hpp"
 #include "core/error.hpp"
 #include "core/json_io.hpp"
+#include "core/structures.hpp"
 #include <nlohmann/json.hpp>
 #include "planner/portable_random.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tools/lab/config/lab_config.hpp"
+#include "tools/analysis/calibration/log_fit_problem.hpp"
+#include "tools/lab/lcm_bridge/convert.hpp"
 #include "tools/lab/lcm_log/event_log.hpp"
+#include "tools/lab/lcm_log/log_export.hpp"
+#include "tools/lab/lcm_log/log_summary.hpp"
 #include "vision/vision_config.hpp"
 #include "vision/vision_json.hpp"
 
@@ -206,6 +217,76 @@ TEST(ReaderFuzz, EveryMutatedLogIsReadOrRefusedAsBadInput) {
   std::printf("%d mutated logs: %lld events read, %d refused as not a log, 0 crashes\n", inputs,
               static_cast<long long>(events), refused);
   EXPECT_GT(events, 0);
+}
+
+// A run's messages, each of its events then hit by a few random bytes with probability 0.3:
+// the summary (and its text), the export and the calibration's reading of the log pass over
+// what does not decode or convert and never throw anything but UserError, nor hang on a
+// damaged structure.
+TEST(ReaderFuzz, LogsOfDamagedMessagesAreSummarisedExportedAndReadForAFit) {
+  const testing::TempDir dir;
+  Configuration c;
+  c.workspace = {0.02, 0.02};
+  c.cube_radius = 0.001;
+  c.cubes = {{CubeType::kRed, {{0.005, 0.005}, 0.0}, std::nullopt},
+             {CubeType::kBlue, {{0.005, 0.007}, 0.0}, std::nullopt},
+             {CubeType::kRed, {{0.015, 0.015}, 0.0}, std::nullopt}};
+  std::vector<lcm_log::LogEvent> run;
+  const auto add = [&](const std::string& channel, const auto& message) {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
+    message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    run.push_back({1000 * static_cast<std::int64_t>(run.size()), channel, bytes});
+  };
+  for (int k = 0; k < 8; ++k) {
+    field_cmd_t field{};
+    field.seq = k;
+    field.azimuth = 0.1 * k;
+    field.elevation = static_cast<std::int8_t>(k % 3);
+    add("MMC_FIELD_CMD", field);
+    add("MMC_STATE", lcm_bridge::to_lcm(c, find_structures(c), {1000 * k, k}));
+    heartbeat_t beat{};
+    beat.node = "mmcd";
+    beat.message = "executing step " + std::to_string(k);
+    add("MMC_HEARTBEAT", beat);
+  }
+  plan_t plan{};
+  plan.success = true;
+  plan.failure = "none";
+  plan.motions = {lcm_bridge::to_lcm(Rotate{0.5}), lcm_bridge::to_lcm(PivotWalk{0.3, 2})};
+  plan.num_motions = 2;
+  add("MMC_PLAN", plan);
+  sim_truth_t truth{};
+  truth.state = lcm_bridge::to_lcm(c, find_structures(c), {9000, 9});
+  add("MMC_SIM_TRUTH", truth);
+
+  std::mt19937_64 rng(3);
+  const auto pick = [&](std::size_t n) { return static_cast<std::size_t>(planner::uniform_index(rng, n)); };
+  const fs::path log = dir.path() / "run.lcm";
+  int refused = 0;
+  for (int k = 0; k < 300; ++k) {
+    {
+      lcm_log::EventLogWriter writer(log);
+      for (lcm_log::LogEvent e : run) {
+        if (pick(10) < 3) {
+          for (int b = 0; b < 3; ++b) e.data[pick(e.data.size())] = static_cast<std::uint8_t>(pick(256));
+        }
+        writer.write(e.timestamp, e.channel, e.data.data(), e.data.size());
+      }
+    }
+    const lcm_log::LogSummary summary = lcm_log::summarize_log(log);
+    std::ostringstream text;
+    lcm_log::print_summary(text, summary);
+    lcm_log::ExportOptions options;
+    options.format = lcm_log::ExportFormat::kJsonLines;
+    options.out_dir = dir.path() / "export";
+    lcm_log::export_log(log, options);
+    try {
+      calibration::fit_problem_from_log(log);
+    } catch (const UserError&) {
+      ++refused;  // e.g. no complete state before the motions began
+    }
+  }
+  std::printf("300 logs of damaged messages summarised and exported; %d refused for a fit\n", refused);
 }
 
 }  // namespace

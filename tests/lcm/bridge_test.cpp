@@ -59,5 +59,18 @@ TEST(LcmBridge, CodesThatNameNothingAreErrorsNotDefaults) {
   EXPECT_THROW(lcm_bridge::target_from_lcm(goal), std::invalid_argument);
 }
 
+// A damaged state's structure can spread its cells far apart; it is refused, not drawn.
+TEST(LcmBridge, AStructureWhoseCellsAreNotFaceToFaceIsRefused) {
+  Configuration c;
+  c.workspace = {0.05, 0.04};
+  c.cube_radius = 0.001;
+  c.cubes = {{CubeType::kRed, {{0.01, 0.01}, 0.0}, std::nullopt}, {CubeType::kBlue, {{0.01, 0.012}, 0.0}, std::nullopt}};
+  workspace_state_t m = lcm_bridge::to_lcm(c, find_structures(c), {1, 1});
+  ASSERT_EQ(m.structures.size(), 1u);
+  EXPECT_EQ(lcm_bridge::shapes_from_lcm(m).total(), 1);
+  m.structures[0].cells[1].x = 1 << 19;
+  EXPECT_THROW(lcm_bridge::shapes_from_lcm(m), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace mmc

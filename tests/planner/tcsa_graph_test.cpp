@@ -258,6 +258,19 @@ TEST(TcsaGraph, ABuildStopsAtItsDeadlineOrWhenAskedSoonAfterItsStart) {
   EXPECT_EQ(square.node_count(), 12u);
 }
 
+// The two-cuts of one wide shape alone took hours (a 200-cube random target): their enumeration
+// looks at the deadline too, before the graph has a single edge.
+TEST(TcsaGraph, AWideTargetsFirstCutsStopAtTheDeadline) {
+  const Polyomino wide = random_target(200, 100, 1);
+  try {
+    TcsaGraph(wide, TcsaBuildLimits{kDefaultMaxTcsaEdges, std::chrono::steady_clock::now(), {}});
+    ADD_FAILURE() << "the deadline was not applied";
+  } catch (const TcsaBuildStopped& e) {
+    EXPECT_FALSE(e.cancelled());
+    EXPECT_EQ(e.edges(), 0u);
+  }
+}
+
 TEST(TcsaGraph, RandomTargetsReachTheSingleCubesInNMinusOneJoins) {
   for (int n = 1; n <= 10; ++n) {
     for (std::uint64_t seed = 0; seed < 12; ++seed) {

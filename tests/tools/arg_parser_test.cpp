@@ -119,10 +119,11 @@ TEST(ArgParser, HelpShowsWhatIsRequiredAndTheRanges) {
 }
 
 TEST(ArgParser, SizesAreWidthByHeight) {
-  EXPECT_EQ(parse_size("50x40", "--workspace"), (std::pair<double, double>{50.0, 40.0}));
-  EXPECT_THROW(parse_size("50", "--workspace"), UsageError);
-  EXPECT_THROW(parse_size("0x10", "--workspace"), UsageError);
-  EXPECT_THROW(parse_size("axb", "--workspace"), UsageError);
+  EXPECT_EQ(parse_size("50x40", "--workspace", 1e4), (std::pair<double, double>{50.0, 40.0}));
+  EXPECT_THROW(parse_size("50", "--workspace", 1e4), UsageError);
+  EXPECT_THROW(parse_size("0x10", "--workspace", 1e4), UsageError);
+  EXPECT_THROW(parse_size("axb", "--workspace", 1e4), UsageError);
+  EXPECT_THROW(parse_size("20000x20000", "--workspace", 1e4), UsageError);  // past what a configuration holds
 }
 
 }  // namespace

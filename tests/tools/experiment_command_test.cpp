@@ -103,6 +103,7 @@ TEST(MmcExperiment, BadArgumentsExitTwoWithAMessage) {
   expect_usage({"--dry-run"}, "--suite");
   expect_usage({"--suite", "size", "--shard", "2/2", "--dry-run"}, "--shard must be I/N");
   expect_usage({"--suite", "size", "--strategies", "min-dist,fastest", "--dry-run"}, "\"fastest\"");
+  expect_usage({"--suite", "size", "--strategies", "min-dist,min-dist", "--dry-run"}, "\"min-dist\" is in the list twice");
   expect_usage({"--suite", "size", "--points", "n=4", "--dry-run"}, "n=5, n=6");
   expect_usage({"--suite", "size", "--samples", "0", "--dry-run"}, "--samples");
   expect_usage({"--suite", "size", "--timeout", "-1", "--dry-run"}, "--timeout");

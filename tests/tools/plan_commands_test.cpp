@@ -1,6 +1,9 @@
 // `mmc connect` and `mmc plan` end to end: plan files, pictures and videos.
 
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -58,6 +61,9 @@ TEST(MmcConnect, ImpossibleJoinsAndBadFacesAreReported) {
   const auto range = run_mmc({"connect", "--config", config, "--a", "5:E", "--b", "1:W"});
   EXPECT_EQ(range.exit_code, 2);
   EXPECT_THAT(range.err, HasSubstr("names cube 5, but the configuration has 2 cubes"));
+  const auto same = run_mmc({"connect", "--config", config, "--a", "0:E", "--b", "0:W"});
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_THAT(same.err, HasSubstr("name the same cube, 0"));
 }
 
 TEST(MmcPlan, AssemblesTheReadmeExampleEndToEnd) {
@@ -107,6 +113,29 @@ TEST(MmcPlan, UsageErrors) {
   EXPECT_THAT(run_mmc({"plan", "--target", target, "--random-config", "1", "--strategy", "fastest"}).err,
               HasSubstr("unknown --strategy \"fastest\""));
   EXPECT_EQ(run_mmc({"plan", "--target", target, "--random-config", "1", "--workspace", "50"}).exit_code, 2);
+  // Values a configuration file could not hold, a limit past what the clock can count, a list
+  // that is not numbers: refused before planning, naming the option.
+  const auto err = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"plan", "--target", target, "--random-config", "1", "--replays", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_mmc(args);
+    EXPECT_EQ(r.exit_code, 2) << r.out;
+    return r.err;
+  };
+  EXPECT_THAT(err({"--workspace", "20000x20000"}), HasSubstr("--workspace: expected WIDTHxHEIGHT with positive numbers up to 10000"));
+  EXPECT_THAT(err({"--cube-radius", "1"}), HasSubstr("--cube-radius must be within"));
+  EXPECT_THAT(err({"--timeout", "1e10"}), HasSubstr("--timeout must be within"));
+  EXPECT_THAT(err({"--open-loop", "abc"}), HasSubstr("--open-loop"));
+  EXPECT_THAT(err({"--speedup", "1e-300"}), HasSubstr("--speedup must be within"));
+}
+
+TEST(MmcPlan, AnInvalidTargetIsNamedAsSuch) {
+  const testing::TempDir dir;
+  const auto target = dir.path() / "rr.json";
+  std::ofstream(target) << R"({"cubes": [{"x": 0, "y": 0, "type": "red"}, {"x": 1, "y": 0, "type": "red"}]})";
+  const auto r = run_mmc({"plan", "--target", target.string(), "--random-config", "1", "--replays", "0"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.out, HasSubstr("the target is not a valid polyomino"));
 }
 
 }  // namespace

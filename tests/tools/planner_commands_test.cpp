@@ -143,7 +143,7 @@ TEST(MmcGenerate, BadRequestsExitTwoAndSayWhy) {
       {{"generate", "config", "--target", (kExamples / "plus.json").string(), "--seed", "1", "--workspace", "3x3"},
        "no room for cube"},
       {{"generate", "config", "--target", (kExamples / "plus.json").string(), "--seed", "1", "--cube-radius", "0"},
-       "--cube-radius must be positive"},
+       "--cube-radius must be within [1e-05, 0.1]"},
   };
   for (const auto& [args, message] : cases) {
     const auto r = run_mmc(args);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include <mmc/field_cmd_t.hpp>
 #include <mmc/lab_clock_t.hpp>
@@ -37,16 +38,22 @@ FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_sc
   std::vector<std::pair<std::int64_t, mmcd::TrackedState>> tracked;
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (e->channel == "MMC_FIELD_CMD") {
-      if (const auto m = lcm_log::decode_event<field_cmd_t>(*e)) {
-        if (m->elevation == field_cmd_t::ELEVATION_EXPLICIT) continue;  // not a pivoting command
-        sent.push_back({{m->utime, m->lab_time}, {m->azimuth, lcm_bridge::elevation_from_lcm(m->elevation)}});
-      }
+      const auto m = lcm_log::decode_event<field_cmd_t>(*e);
+      if (!m || m->elevation == field_cmd_t::ELEVATION_EXPLICIT) continue;  // not a pivoting command
+      const auto field = lcm_log::convert_event<field_cmd_t>(*e, [](const field_cmd_t& c) {
+        return FieldState{c.azimuth, lcm_bridge::elevation_from_lcm(c.elevation)};
+      });
+      if (field) sent.push_back({{m->utime, m->lab_time}, *field});
     } else if (e->channel == "MMC_STATE") {
-      if (const auto m = lcm_log::decode_event<workspace_state_t>(*e)) {
+      const auto state = lcm_log::convert_event<workspace_state_t>(*e, [](const workspace_state_t& m) {
         std::size_t cubes = 0;
-        for (const cube_state_t& c : m->cubes) cubes = std::max(cubes, static_cast<std::size_t>(std::max(0, c.id + 1)));
-        tracked.emplace_back(m->utime, mmcd::tracked_state(*m, cubes));
-      }
+        for (const cube_state_t& c : m.cubes) {
+          if (c.id >= static_cast<int>(kMaxCubes)) throw std::invalid_argument("cube id out of range");
+          cubes = std::max(cubes, static_cast<std::size_t>(std::max(0, c.id + 1)));
+        }
+        return std::pair{m.utime, mmcd::tracked_state(m, cubes)};
+      });
+      if (state) tracked.push_back(*state);
     } else if (e->channel == "MMC_LAB_CLOCK" && !first_tick) {
       if (const auto m = lcm_log::decode_event<lab_clock_t>(*e); m && std::isfinite(m->lab_time) && m->time_scale > 0.0) first_tick = *m;
     }

@@ -37,7 +37,9 @@ RecordedPlans recorded_plans(const std::filesystem::path& log, const lab::LabCon
   RecordedPlans out;
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (e->channel == "MMC_STATE") {
-      if (const auto m = lcm_log::decode_event<workspace_state_t>(*e)) states[m->seq] = mmcd::tracked_state(*m, lab_cubes);
+      const auto state = lcm_log::convert_event<workspace_state_t>(
+          *e, [&](const workspace_state_t& m) { return std::pair{m.seq, mmcd::tracked_state(m, lab_cubes)}; });
+      if (state) states.insert_or_assign(state->first, state->second);
     } else if (e->channel == "MMC_GOAL") {
       if (const auto m = lcm_log::decode_event<goal_t>(*e)) goals[m->seq] = *m;
     } else if (e->channel == "MMC_FIELD_CMD") {

@@ -32,7 +32,12 @@ std::map<std::int64_t, Published> published_by_frame(const std::filesystem::path
     if (e->channel == "MMC_TAGS") {
       if (const auto m = lcm_log::decode_event<tag_detections_t>(*e)) out[m->frame_utime].tags = m->num_detections;
     } else if (e->channel == "MMC_STATE") {
-      if (const auto m = lcm_log::decode_event<workspace_state_t>(*e)) out[m->utime].state = *m;
+      const auto m = lcm_log::convert_event<workspace_state_t>(*e, [](const workspace_state_t& s) {
+        lcm_bridge::configuration_from_lcm(s);  // what the comparison reads of it, checked here
+        lcm_bridge::shapes_from_lcm(s);
+        return s;
+      });
+      if (m) out[m->utime].state = *m;
     }
   }
   return out;
@@ -58,7 +63,9 @@ VisionComparison rerun_vision(const std::filesystem::path& log, const vision::Pi
   lcm_log::EventLogReader reader(log);
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (e->channel == "MMC_FIELD_CMD") {
-      if (const auto m = lcm_log::decode_event<field_cmd_t>(*e)) elevation = lcm_bridge::elevation_from_lcm(m->elevation);
+      const auto m = lcm_log::convert_event<field_cmd_t>(
+          *e, [](const field_cmd_t& c) { return lcm_bridge::elevation_from_lcm(c.elevation); });
+      if (m) elevation = *m;
       continue;
     }
     if (e->channel != channel) continue;

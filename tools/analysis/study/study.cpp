@@ -214,7 +214,9 @@ Study analyse_study(const std::vector<ExperimentRecord>& records, const StudyOpt
 }
 
 std::filesystem::path write_study(const Study& study, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw UserError(dir.string() + ": cannot create the study folder: " + error.message());
   const std::filesystem::path md = dir / "study.md";
   std::ofstream out(md);
   if (!out) throw UserError("cannot write " + md.string());

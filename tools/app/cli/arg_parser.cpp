@@ -184,13 +184,14 @@ std::string ArgParser::help() const {
   return s.str();
 }
 
-std::pair<double, double> parse_size(const std::string& text, const std::string& what) {
+std::pair<double, double> parse_size(const std::string& text, const std::string& what, double max) {
   const auto x = text.find('x');
   double w = 0.0;
   double h = 0.0;
   if (x == std::string::npos || !parse_double(text.substr(0, x), w) ||
-      !parse_double(text.substr(x + 1), h) || w <= 0.0 || h <= 0.0) {
-    throw UsageError(what + ": expected WIDTHxHEIGHT with positive numbers, got \"" + text + "\"");
+      !parse_double(text.substr(x + 1), h) || !(w > 0.0 && w <= max) || !(h > 0.0 && h <= max)) {
+    throw UsageError(what + fmt::format(": expected WIDTHxHEIGHT with positive numbers up to {}, got \"", max) +
+                     text + "\"");
   }
   return {w, h};
 }

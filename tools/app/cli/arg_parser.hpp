@@ -105,7 +105,7 @@ class ArgParser {
   std::map<std::string, std::vector<std::string>> positional_values_;
 };
 
-/// Parses "50x40" into two positive numbers; `what` names the argument in errors.
-std::pair<double, double> parse_size(const std::string& text, const std::string& what);
+/// Parses "50x40" into two positive numbers of at most `max`; `what` names the argument in errors.
+std::pair<double, double> parse_size(const std::string& text, const std::string& what, double max);
 
 }  // namespace mmc::cli

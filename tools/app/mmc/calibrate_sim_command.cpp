@@ -39,7 +39,7 @@ int run_calibrate_sim(const Args& args) {
 
   calibration::FitOptions options;
   options.parameters.clear();
-  for (const std::string& name : split_list(p.get("--fit"))) {
+  for (const std::string& name : split_list(p.get("--fit"), "--fit")) {
     const auto parameter = calibration::parse_fit_parameter(name);
     if (!parameter) throw cli::UsageError("--fit: unknown parameter \"" + name + "\"");
     options.parameters.push_back(*parameter);

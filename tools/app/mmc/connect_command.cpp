@@ -57,6 +57,9 @@ int run_connect(const Args& args) {
   const Configuration start = read_configuration_file(p.get("--config"));
   const auto [cube_a, face_a] = parse_cube_face(p.get("--a"), "--a", start.cubes.size());
   const auto [cube_b, face_b] = parse_cube_face(p.get("--b"), "--b", start.cubes.size());
+  if (cube_a == cube_b) {
+    throw cli::UsageError("mmc connect: --a and --b name the same cube, " + std::to_string(cube_a) + "; a join needs two");
+  }
   planner::LocalPlannerOptions options =
       p.has("--options") ? planner::read_local_planner_options_file(p.get("--options")) : planner::LocalPlannerOptions{};
   if (p.flag("--serial")) options.parallel = false;

@@ -30,7 +30,7 @@ int run_describe(const Args& args) {
   p.add_positional("TARGET.json", "target polyomino file ({\"cubes\": [{\"x\", \"y\", \"type\"}]})");
   p.add_option("--alpha", "DEG", "pivot-walking angle for the displacement", "40");
   p.add_option("--cube-radius", "M", "cube radius in metres (lengths printed in metres)", std::nullopt,
-               cli::Range::positive());
+               cli::Range::between(kMinCubeRadius, kMaxCubeRadius));
   p.add_flag("--json", "print one JSON object instead of text");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
 

@@ -28,7 +28,7 @@ constexpr std::string_view kShardPlaceholder = "{shard}";
 
 std::vector<planner::Strategy> strategies_of(const std::string& text) {
   std::vector<planner::Strategy> strategies;
-  for (const std::string& name : split_list(text)) {
+  for (const std::string& name : split_list(text, "--strategies")) {
     const auto s = planner::parse_strategy(name);
     if (!s) {
       throw cli::UsageError("--strategies: unknown strategy \"" + name + "\" (expected min-dist, grow-largest or grow-smallest)");
@@ -90,14 +90,14 @@ int run_hil_suite(const Args& args) {
 
   std::vector<std::filesystem::path> profiles;
   if (p.has("--profiles")) {
-    for (const std::string& name : split_list(p.get("--profiles"))) profiles.emplace_back(name);
+    for (const std::string& name : split_list(p.get("--profiles"), "--profiles")) profiles.emplace_back(name);
   } else {
     for (const char* name : {"sim_lab.json", "sim_lab_reference_friction.json", "sim_lab_lab_like.json"}) {
       profiles.push_back(std::filesystem::weakly_canonical(examples / name));
     }
   }
   std::vector<int> sizes;
-  for (const std::string& item : split_list(p.get("--sizes"))) {
+  for (const std::string& item : split_list(p.get("--sizes"), "--sizes")) {
     try {
       sizes.push_back(std::stoi(item));
     } catch (const std::exception&) {
@@ -157,7 +157,7 @@ int run_experiment(const Args& args) {
   p.add_option("--suite", planner::suite_names(), "the suite to run (required)");
   p.add_option("--samples", "K", "instances per parameter point and strategy", "10");
   p.add_option("--strategies", "LIST", "comma-separated strategies", "min-dist,grow-largest,grow-smallest");
-  p.add_option("--timeout", "S", "planning time limit per instance, seconds", "600", cli::Range::positive());
+  p.add_option("--timeout", "S", "planning time limit per instance, seconds", "600", cli::Range::above_up_to(0, 1e6));
   p.add_option("--jobs", "J", "instances planned at once, each on one thread", "1", cli::Range::between(1, 1024));
   p.add_option("--shard", "I/N", "plan only the instances whose index is I modulo N (default: the SLURM "
                                  "job-array task when SLURM_ARRAY_TASK_ID is set, else all)");
@@ -197,7 +197,7 @@ int run_experiment(const Args& args) {
   if (seed < 0) throw cli::UsageError("--seed must not be negative");
   suite_options.seed = static_cast<std::uint64_t>(seed);
   suite_options.allow_contacts = p.flag("--contacts");
-  if (p.has("--points")) suite_options.points = split_list(p.get("--points"));
+  if (p.has("--points")) suite_options.points = split_list(p.get("--points"), "--points");
 
   planner::RunOptions run;
   run.planning.timeout_s = p.get_double("--timeout");

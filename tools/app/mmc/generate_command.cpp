@@ -72,13 +72,13 @@ int generate_config(const Args& args) {
   p.add_option("--workspace", "WxH", "workspace inside the walls, in multiples of r_C", "50x50");
   p.add_required_option("--seed", "S", "random seed", cli::Range::at_least(0));
   p.add_option("--cube-radius", "M", "cube radius r_C in metres",
-               nlohmann::json(planner::kDefaultCubeRadius).dump(), cli::Range::positive());
+               nlohmann::json(planner::kDefaultCubeRadius).dump(), cli::Range::between(kMinCubeRadius, kMaxCubeRadius));
   p.add_flag("--no-contacts", "keep every cube apart (no sub-assemblies at the start)");
   add_out_option(p);
   p.set_epilog("The file is in metres: a 50x50 workspace with r_C = 0.0005 m is 0.025 m square.");
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   const Target target = read_target_file(p.get("--target"));
-  const auto [width, height] = cli::parse_size(p.get("--workspace"), "--workspace");
+  const auto [width, height] = cli::parse_size(p.get("--workspace"), "--workspace", kMaxWorkspace);
   planner::RandomConfigurationOptions options;
   options.cube_radius = p.get_double("--cube-radius");
   options.workspace = {width * options.cube_radius, height * options.cube_radius};

@@ -18,7 +18,7 @@ int run_log_summary(const Args& args) {
   if (!p.parse(args, std::cout)) return cli::kExitOk;
   const lcm_log::LogSummary summary = lcm_log::summarize_log(p.positional("log"));
   if (p.flag("--json")) {
-    std::cout << lcm_log::to_json(summary).dump(2) << "\n";
+    std::cout << lcm_log::to_json(summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     lcm_log::print_summary(std::cout, summary, static_cast<std::size_t>(p.get_int("--changes")));
   }

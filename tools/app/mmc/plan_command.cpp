@@ -29,10 +29,11 @@ int run_plan(const Args& args) {
   p.add_option("--config", "C.json", "the initial configuration (metres, radians)");
   p.add_option("--random-config", "SEED", "instead of --config: a random initial configuration with this seed");
   p.add_option("--workspace", "WxH", "workspace of --random-config, in cube radii", "50x50");
-  p.add_option("--cube-radius", "M", "cube radius of --random-config, m", "0.0005", cli::Range::positive());
+  p.add_option("--cube-radius", "M", "cube radius of --random-config, m", "0.0005",
+               cli::Range::between(kMinCubeRadius, kMaxCubeRadius));
   p.add_flag("--contacts", "let --random-config place cubes touching (sub-assemblies at the start)");
   p.add_option("--strategy", "NAME", "option order: min-dist, grow-largest or grow-smallest", "min-dist");
-  p.add_option("--timeout", "S", "planning time limit, wall-clock seconds", "600", cli::Range::positive());
+  p.add_option("--timeout", "S", "planning time limit, wall-clock seconds", "600", cli::Range::above_up_to(0, 1e6));
   p.add_option("--params", "SIM.json", "simulator parameters");
   p.add_option("--local-options", "LOCAL.json", "local planner options");
   add_search_effort_options(p);
@@ -52,7 +53,7 @@ int run_plan(const Args& args) {
   if (p.has("--config")) {
     start = read_configuration_file(p.get("--config"));
   } else {
-    const auto [w, h] = cli::parse_size(p.get("--workspace"), "--workspace");
+    const auto [w, h] = cli::parse_size(p.get("--workspace"), "--workspace", kMaxWorkspace);
     const double r = p.get_double("--cube-radius");
     planner::RandomConfigurationOptions o;
     o.workspace = {w * r, h * r};

@@ -10,7 +10,8 @@ namespace mmc::tools {
 void add_media_options(cli::ArgParser& p, const std::string& video_help, const std::string& default_speedup) {
   p.add_option("--png", "FINAL.png", "picture of the final configuration");
   p.add_option("--video", "FILE", video_help + " (.mp4 or .avi)");
-  p.add_option("--speedup", "X", "simulated seconds per video second", default_speedup, cli::Range::positive());
+  // Below 0.01 a second of motion makes minutes of video; above 1000 frames skip whole motions.
+  p.add_option("--speedup", "X", "simulated seconds per video second", default_speedup, cli::Range::between(0.01, 1000));
 }
 
 MediaRequest media_request(const cli::ArgParser& p) {

@@ -60,6 +60,7 @@ int run_render(const Args& args) {
 
   sim::PictureOverlay overlay;
   overlay.text.title = p.has("--title") ? p.get("--title") : config_path.filename().string();
+  if (overlay.text.title.size() > 200) throw cli::UsageError("mmc render: --title is longer than 200 characters (one line in the panel)");
   if (p.has("--traces")) {
     const std::string traces_path = p.get("--traces");
     overlay.traces = sim::read_cube_traces_file(traces_path);

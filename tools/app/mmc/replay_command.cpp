@@ -98,7 +98,7 @@ int rerun_planner(const cli::ArgParser& p) {
                 outcome(c.recorded_success, c.recorded_failure, c.recorded_cost, c.recorded_motions, c.recorded_planning_s).c_str(),
                 outcome(c.rerun_success, c.rerun_failure, c.rerun_cost, c.rerun_motions, c.rerun_planning_s).c_str(),
                 c.first_difference >= 0 ? fmt::format(", first different motion {}", c.first_difference).c_str() : "");
-    if (out) *out << rerun::to_json(c).dump() << std::endl;
+    if (out) *out << rerun::to_json(c).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   }
   std::printf("%zu plans planned again: %zu the same, %d different; %zu skipped\n", recorded.plans.size(),
               recorded.plans.size() - static_cast<std::size_t>(differ), differ, recorded.skipped.size());

@@ -1,5 +1,6 @@
 #include "tools/app/mmc/robustness_options.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace mmc::tools {
@@ -22,12 +23,17 @@ int count(long long v, const std::string& flag, long long max) {
 
 }  // namespace
 
-std::vector<std::string> split_list(const std::string& text) {
+std::vector<std::string> split_list(const std::string& text, const std::string& what) {
   std::vector<std::string> items;
   std::size_t begin = 0;
   while (begin <= text.size()) {
     const std::size_t comma = std::min(text.find(',', begin), text.size());
-    items.push_back(text.substr(begin, comma - begin));
+    std::string item = text.substr(begin, comma - begin);
+    // A repeat would run, fit or record the same thing twice.
+    if (std::find(items.begin(), items.end(), item) != items.end()) {
+      throw cli::UsageError(what + ": \"" + item + "\" is in the list twice");
+    }
+    items.push_back(std::move(item));
     begin = comma + 1;
   }
   return items;
@@ -65,10 +71,11 @@ void add_open_loop_options(cli::ArgParser& p, const std::string& defaults) {
 OpenLoopRequest open_loop_request(const cli::ArgParser& p, int default_replays, const std::string& default_list) {
   OpenLoopRequest r;
   r.replays = count(p.has("--replays") ? p.get_int("--replays") : default_replays, "--replays", 10000);
-  if (r.replays == 0) return r;
-  for (const std::string& item : split_list(p.has("--open-loop") ? p.get("--open-loop") : default_list)) {
-    r.perturbations_rc.push_back(displacement(item, "--open-loop"));
+  std::vector<double> perturbations;  // checked even when unused, as a typo is still one
+  for (const std::string& item : split_list(p.has("--open-loop") ? p.get("--open-loop") : default_list, "--open-loop")) {
+    perturbations.push_back(displacement(item, "--open-loop"));
   }
+  if (r.replays > 0) r.perturbations_rc = std::move(perturbations);
   return r;
 }
 

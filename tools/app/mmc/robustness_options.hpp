@@ -29,7 +29,7 @@ void add_open_loop_options(cli::ArgParser& p, const std::string& defaults);
 /// Reads them, with these defaults when absent.
 OpenLoopRequest open_loop_request(const cli::ArgParser& p, int default_replays, const std::string& default_list);
 
-/// Splits "a,b,c" at the commas.
-std::vector<std::string> split_list(const std::string& text);
+/// Splits "a,b,c" at the commas; an item given twice is a UsageError naming `what`.
+std::vector<std::string> split_list(const std::string& text, const std::string& what);
 
 }  // namespace mmc::tools

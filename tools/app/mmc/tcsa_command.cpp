@@ -83,7 +83,7 @@ int run_tcsa(const Args& args) {
     try {
       return planner::TcsaGraph(target.shape, static_cast<std::size_t>(max_edges));
     } catch (const UserError& e) {
-      throw UserError(path + ": " + e.what() + " (--max-edges raises the limit)");
+      throw UserError(path + ": " + e.what() + " (--max-edges raises the edge limit)");
     }
   }();
   nlohmann::ordered_json out = {{"nodes", graph.node_count()}, {"edges", graph.edge_count()}};

@@ -106,7 +106,10 @@ PolyominoMultiset shapes_from_lcm(const workspace_state_t& state) {
   for (const structure_t& s : state.structures) {
     std::vector<Cell> cells;
     for (const grid_cell_t& c : s.cells) cells.push_back({{c.x, c.y}, cube_type_from_lcm(c.type)});
-    shapes.add(Polyomino(std::move(cells)));
+    Polyomino shape(std::move(cells));
+    // A structure is cubes joined face to face; anything else is a damaged message.
+    if (!shape.is_connected()) throw std::invalid_argument("structure_t: its cells are not connected");
+    shapes.add(std::move(shape));
   }
   return shapes;
 }

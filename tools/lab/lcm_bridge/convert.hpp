@@ -38,7 +38,7 @@ workspace_state_t to_lcm(const Configuration& config, const std::vector<Structur
 /// The configuration of a state message; velocities are kept.
 Configuration configuration_from_lcm(const workspace_state_t& state);
 /// The shapes of a state message's structures (as its sender inferred them). Throws
-/// std::invalid_argument for a structure with two cubes in one cell.
+/// std::invalid_argument for a structure with two cubes in one cell or cells not face to face.
 PolyominoMultiset shapes_from_lcm(const workspace_state_t& state);
 
 goal_t to_lcm(const Target& target, Stamp stamp);

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <optional>
 #include <regex>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <lcm/eventlog.h>
@@ -27,12 +29,33 @@ struct LogEvent {
   bool operator==(const LogEvent&) const = default;
 };
 
-/// The event's message as an LCM type, or nullopt when it does not decode as one.
+/// The event's message as an LCM type, or nullopt when it does not decode as one. LCM's
+/// decoders size arrays from the message's own counts before they read them, so a damaged
+/// count throws (std::bad_alloc, std::length_error): that too is a message that does not decode.
 template <class Message>
 std::optional<Message> decode_event(const LogEvent& event) {
   Message m{};
-  if (m.decode(event.data.data(), 0, static_cast<int>(event.data.size())) < 0) return std::nullopt;
+  try {
+    if (m.decode(event.data.data(), 0, static_cast<int>(event.data.size())) < 0) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
   return m;
+}
+
+/// What `convert` makes of the event's message, or nullopt when the message does not decode or
+/// `convert` refuses it (std::invalid_argument, as a node rejects it): a damaged message in a
+/// log is passed over, never the end of reading it.
+template <class Message, class Convert>
+auto convert_event(const LogEvent& event, Convert&& convert)
+    -> std::optional<std::decay_t<std::invoke_result_t<Convert, const Message&>>> {
+  const std::optional<Message> m = decode_event<Message>(event);
+  if (!m) return std::nullopt;
+  try {
+    return convert(*m);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
 }
 
 class EventLogWriter {

@@ -290,7 +290,7 @@ class TableFile {
     } else {
       nlohmann::ordered_json line = {{"log_utime_us", log_utime}};
       for (std::size_t k = 0; k < row.size(); ++k) line[columns_[k]] = json_value(row[k]);
-      out_ << line.dump() << "\n";
+      out_ << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";  // strings off the bus need not be UTF-8
     }
     if (!out_) throw UserError(path_.string() + ": cannot write the table (disk full?)");
   }
