@@ -165,6 +165,15 @@ ExperimentRecord experiment_record_from_json(const JsonReader& in) {
   }
   i.strategy = *parsed_strategy;
   i.target = target_from_json(in.at("target"));
+  // The parameters describe the target; a report groups and models by them.
+  const InstanceParameters& p = i.point.parameters;
+  if (static_cast<std::size_t>(std::max(0, p.cubes)) != i.target.shape.size()) {
+    in.at("parameters").at("n").fail("the target has " + std::to_string(i.target.shape.size()) + " cubes");
+  }
+  if (static_cast<std::size_t>(std::max(0, p.red)) != i.target.shape.count(CubeType::kRed) || p.red < 0) {
+    in.at("parameters").at("n_red").fail("the target has " + std::to_string(i.target.shape.count(CubeType::kRed)) +
+                                         " red cubes");
+  }
   i.start = configuration_from_json(in.at("start"));
   const std::string key = in.at("key").string();
   if (key != i.key()) in.at("key").fail("\"" + key + "\" is not the key of the instance the line describes (\"" + i.key() + "\")");

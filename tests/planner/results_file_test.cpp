@@ -3,6 +3,7 @@
 #include "planner/results_file.hpp"
 
 #include <fstream>
+#include <tuple>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -72,6 +73,14 @@ TEST(ExperimentRecord, JsonRoundTripIsExact) {
   j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
   j["open_loop"][0]["assembled"] = 11;
   EXPECT_THROW(experiment_record_from_json(JsonReader(j, "line")), UserError);
+  // The parameters a report groups by must be the target's.
+  for (const auto& [key, value, says] : {std::tuple{"n", -5, "/parameters/n: the target has 3 cubes"},
+                                         std::tuple{"n_red", 2, "/parameters/n_red: the target has 1 red cubes"}}) {
+    j = nlohmann::json::parse(to_json(sample_record(2, true)).dump());
+    j["parameters"][key] = value;
+    EXPECT_THAT(testing::user_error_of([&] { experiment_record_from_json(JsonReader(j, "line")); }),
+                ::testing::HasSubstr(says));
+  }
 }
 
 TEST(ExperimentRecord, ARecordStatesItsFormatFirstAndANewerOneIsRefused) {

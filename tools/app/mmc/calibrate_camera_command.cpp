@@ -39,8 +39,9 @@ int run_calibrate_camera(const Args& args) {
   p.add_required_option("--frame", "IMAGE", "a frame of the camera showing the reference tags");
   p.add_required_option("--out", "calibration.json", "where to write the calibration");
   p.add_option("--overlay", "PNG", "write the frame with the fitted reference corners drawn on it");
-  p.add_option("--max-error", "PX", "fail (exit 1, nothing written) above this RMS error", "1.0");
+  p.add_option("--max-error", "PX", "fail (exit 1, nothing written) above this RMS error", "1.0", cli::Range::positive());
   if (!p.parse(args, std::cout)) return cli::kExitOk;
+  const double max_error = p.get_double("--max-error");  // read first: a typo fails before the fit
   const vision::CalibrationSetup setup = vision::read_calibration_setup(p.get("--setup"));
   const std::string frame_path = p.get("--frame");
   const cv::Mat frame = vision::read_image_file(frame_path, cv::IMREAD_GRAYSCALE);
@@ -72,7 +73,6 @@ int run_calibrate_camera(const Args& args) {
   } else {
     std::cout << "camera centre: unknown (give a lens model or camera_center to correct the tag height)\n";
   }
-  const double max_error = p.get_double("--max-error");
   if (fit.rms_px > max_error) {
     std::cerr << "mmc calibrate-camera: RMS error " << fit.rms_px << " px is above --max-error " << max_error
               << " px; nothing written (check the reference positions and the lens model)\n";

@@ -237,7 +237,8 @@ int run_experiment(const Args& args) {
   }
   if (summary.dropped_line != 0) {
     std::cerr << "note: " << out << ":" << summary.dropped_line
-              << " was an incomplete line left by an interrupted run; it was removed and its instance planned again\n";
+              << " was an incomplete line left by an interrupted run; it was removed, and a run that includes\n"
+              << "its instance plans it again\n";
   }
   const planner::RunProgress& done = summary.progress;
   std::cout << suite_name << " shard " << shard_text << ": " << done.total << " instances, " << done.already_done
