@@ -30,8 +30,8 @@ struct LogEvent {
 };
 
 /// The event's message as an LCM type, or nullopt when it does not decode as one. LCM's
-/// decoders size arrays from the message's own counts before they read them, so a damaged
-/// count throws (std::bad_alloc, std::length_error): that too is a message that does not decode.
+/// decoders bound each array count by the bytes left; should one throw all the same, that too
+/// is a message that does not decode.
 template <class Message>
 std::optional<Message> decode_event(const LogEvent& event) {
   Message m{};
