@@ -38,12 +38,11 @@ FitProblem fit_problem_from_log(const std::filesystem::path& log, double time_sc
   std::vector<std::pair<std::int64_t, mmcd::TrackedState>> tracked;
   while (const std::optional<lcm_log::LogEvent> e = reader.next()) {
     if (e->channel == "MMC_FIELD_CMD") {
-      const auto m = lcm_log::decode_event<field_cmd_t>(*e);
-      if (!m || m->elevation == field_cmd_t::ELEVATION_EXPLICIT) continue;  // not a pivoting command
-      const auto field = lcm_log::convert_event<field_cmd_t>(*e, [](const field_cmd_t& c) {
-        return FieldState{c.azimuth, lcm_bridge::elevation_from_lcm(c.elevation)};
+      // Pivoting commands only: elevation_from_lcm refuses an explicit elevation as it does a damaged code.
+      const auto command = lcm_log::convert_event<field_cmd_t>(*e, [](const field_cmd_t& c) {
+        return std::pair{Stamped{c.utime, c.lab_time}, FieldState{c.azimuth, lcm_bridge::elevation_from_lcm(c.elevation)}};
       });
-      if (field) sent.push_back({{m->utime, m->lab_time}, *field});
+      if (command) sent.push_back(*command);
     } else if (e->channel == "MMC_STATE") {
       const auto state = lcm_log::convert_event<workspace_state_t>(*e, [](const workspace_state_t& m) {
         std::size_t cubes = 0;
