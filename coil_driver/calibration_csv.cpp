@@ -8,13 +8,20 @@
 #include <string>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "coil_driver/calibration_fit.hpp"
+#include "coil_driver/channels.hpp"
 #include "core/error.hpp"
 
 namespace mmc::coil {
 namespace {
 
 constexpr std::array<std::string_view, 6> kColumns = {"ix", "iy", "iz", "bx", "by", "bz"};
+// A sample beyond what any coil may carry, or a field ten times the largest a configuration may
+// command, is a typo or a unit slip (mT for T), not a measurement.
+constexpr std::array<double, 6> kMaxMagnitude = {kMaxCoilCurrent,         kMaxCoilCurrent,         kMaxCoilCurrent,
+                                                 10 * kMaxCommandedField, 10 * kMaxCommandedField, 10 * kMaxCommandedField};
 
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -76,6 +83,10 @@ std::vector<CalibrationSample> read_calibration_csv(const std::filesystem::path&
       const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v[j]);
       if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v[j])) {
         throw fail(line, "column " + std::string(kColumns[j]) + ": \"" + std::string(cell) + "\" is not a finite number");
+      }
+      if (std::abs(v[j]) > kMaxMagnitude[j]) {
+        throw fail(line, fmt::format("column {}: {} is beyond ±{} {}", kColumns[j], cell, kMaxMagnitude[j],
+                                     j < 3 ? "A (the most a coil may carry)" : "T (check the unit: tesla)"));
       }
     }
     samples.push_back({Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])});

@@ -16,7 +16,6 @@ namespace {
 
 // Every setting has a physical range (docs/formats.md, "Coil files"): a typo must not switch a
 // safety off, such as a watchdog of 1e308 s or a power limit no supply can reach.
-constexpr double kMaxCurrent = 100.0;  // A
 constexpr double kMaxWatchdog = 5.0;   // s: longer, and the coils run on unattended
 
 struct CoilSpec {
@@ -66,7 +65,7 @@ CoilSpec read_coil(const JsonReader& j, double supply_voltage) {
   CoilSpec c;
   c.channel.resistance = j.at("resistance").number_in(1e-3, 1e3, "ohm");
   c.channel.inductance = j.at("inductance").number_in(1e-6, 10.0, "H");
-  c.channel.max_current = j.at("max_current").number_in(1e-3, kMaxCurrent, "A");
+  c.channel.max_current = j.at("max_current").number_in(1e-3, kMaxCoilCurrent, "A");
   c.channel.thermal = read_thermal(j.at("thermal"));
   const double headroom = supply_voltage - c.channel.resistance * c.channel.max_current;
   if (!(headroom > 0.0)) {
@@ -144,7 +143,7 @@ CoilDriverConfig read_coil_driver_config(const std::filesystem::path& path) {
     emulator.channels[k] = spec.channel;
   }
   c.limits.max_power = root.at("max_power").number_in(0.1, 1e4, "W");
-  c.command.max_magnitude = root.at("max_field").number_in(1e-6, 0.1, "T");
+  c.command.max_magnitude = root.at("max_field").number_in(1e-6, kMaxCommandedField, "T");
   c.command.pivot_elevation = root.at("pivot_elevation").positive_number();
   if (!(c.command.pivot_elevation < kPi / 2.0)) root.at("pivot_elevation").fail("must be below pi/2");
 

@@ -61,6 +61,13 @@ std::string_view to_string(SlideIn slide_in) {
   return "?";
 }
 
+std::optional<SlideIn> parse_slide_in(std::string_view text) {
+  for (const SlideIn s : kAllSlideIns) {
+    if (to_string(s) == text) return s;
+  }
+  return std::nullopt;
+}
+
 bool in_cave(const Polyomino& shape, CellFace face) {
   const GridPos front = face.cell.neighbour(face.face);
   const Face side = is_north_south(face.face) ? Face::kEast : Face::kNorth;

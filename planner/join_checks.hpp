@@ -6,6 +6,7 @@
 // overlap or form an invalid polyomino, a face sits in a cave, or A has no free way in.
 // Each of these is a named failure, so a planner knows why without simulating a step.
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -32,7 +33,11 @@ std::string_view to_string(JoinFailure failure);
 /// a diagonal); coming in along it from A's side of the join passes no other cell of B's row
 /// at the join's height (kAlongTheWalk).
 enum class SlideIn { kStraight, kFromWest, kFromEast, kAlongTheWalk };
+inline constexpr SlideIn kAllSlideIns[] = {SlideIn::kStraight, SlideIn::kFromWest, SlideIn::kFromEast,
+                                           SlideIn::kAlongTheWalk};
 std::string_view to_string(SlideIn slide_in);
+/// The way in that to_string names `text`, if any.
+std::optional<SlideIn> parse_slide_in(std::string_view text);
 
 struct JoinCheck {
   JoinFailure failure = JoinFailure::kNone;

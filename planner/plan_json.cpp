@@ -1,10 +1,13 @@
 #include "planner/plan_json.hpp"
 
+#include <initializer_list>
+#include <string_view>
 #include <tuple>
 
 #include "core/file_format.hpp"
 #include "core/json_io.hpp"
 #include "core/version.hpp"
+#include "planner/join_checks.hpp"
 
 namespace mmc::planner {
 namespace {
@@ -32,6 +35,62 @@ LocalRequest read_connection(const JsonReader& in) {
   std::tie(r.cube_a, r.face_a) = side("a");
   std::tie(r.cube_b, r.face_b) = side("b");
   return r;
+}
+
+// A plan's account of itself (success, cost, times, counts) does not replay, but it is read as
+// its type all the same: a file that mmc check refuses is refused by every command.
+void read_failure(const JsonReader& in) {
+  const JsonReader failure = in.at("failure");
+  if (!failure.json().is_null()) failure.string();
+}
+
+void read_amounts(const JsonReader& in, std::initializer_list<std::string_view> keys) {
+  for (const std::string_view key : keys) in.at(key).non_negative_number();
+}
+
+void read_counts(const JsonReader& in, std::initializer_list<std::string_view> keys) {
+  for (const std::string_view key : keys) {
+    if (in.at(key).integer() < 0) in.at(key).fail("must be 0 or more");
+  }
+}
+
+void read_version(const JsonReader& in) {
+  if (const auto version = in.find("mmc_version")) version->string();
+}
+
+void read_global_account(const JsonReader& in) {
+  in.at("success").boolean();
+  in.at("robust").boolean();
+  read_failure(in);
+  const std::string strategy = in.at("strategy").string();
+  if (!parse_strategy(strategy)) in.at("strategy").fail("unknown strategy \"" + strategy + "\"");
+  read_amounts(in, {"planning_time_s", "planning_cpu_s", "cost"});
+  read_counts(in, {"n_local", "n_config", "n_plan_stack"});
+  const JsonReader tcsa = in.at("tcsa");
+  tcsa.expect_keys({"nodes", "edges"});
+  read_counts(tcsa, {"nodes", "edges"});
+  const JsonReader outcomes = in.at("local_outcomes");
+  if (!outcomes.json().is_object()) outcomes.fail("must be an object of counts");
+  for (const auto& item : outcomes.json().items()) read_counts(outcomes, {item.key()});
+  if (const auto open_loop = in.find("open_loop")) {
+    for (const JsonReader& check : open_loop->elements()) {
+      check.expect_keys({"perturbation_rc", "replays", "assembled"});
+      read_amounts(check, {"perturbation_rc"});
+      read_counts(check, {"replays", "assembled"});
+    }
+  }
+  read_version(in);
+}
+
+void read_local_account(const JsonReader& in) {
+  in.at("success").boolean();
+  in.at("toward").boolean();
+  read_failure(in);
+  read_amounts(in, {"cost", "planning_time_s", "distance_walked"});
+  read_counts(in, {"sim_steps", "sim_steps_total", "variants"});
+  const std::string slide_in = in.at("slide_in").string();
+  if (!parse_slide_in(slide_in)) in.at("slide_in").fail("unknown way in \"" + slide_in + "\"");
+  read_version(in);
 }
 
 }  // namespace
@@ -103,6 +162,7 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
                     "n_config", "n_plan_stack", "tcsa", "local_outcomes", "start", "settle", "motions",
                     "local_plans", "final"},
                    {"settled", "open_loop", "mmc_version"});
+    read_global_account(in);
     file.is_plan = true;
     file.start = configuration_from_json(in.at("start"));
     const std::vector<Motion> settle = read_motion_list(in.at("settle"));
@@ -115,6 +175,8 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
     for (std::size_t k = 0; k < steps.size(); ++k) {
       const JsonReader& step = steps[k];
       step.expect_keys({"connection", "outcome", "motions", "cost", "planning_time_s", "final"});
+      step.at("outcome").string();
+      read_amounts(step, {"cost", "planning_time_s"});
       const std::string label = step_label(read_connection(step.at("connection")), k, steps.size());
       file.segments.push_back({label, read_motion_list(step.at("motions")), configuration_from_json(step.at("final"))});
     }
@@ -134,6 +196,7 @@ ReplayableFile replayable_from_json(const JsonReader& in) {
     in.expect_keys({"success", "failure", "cost", "planning_time_s", "sim_steps", "sim_steps_total", "variants",
                     "distance_walked", "slide_in", "toward", "start", "motions", "final"},
                    {"mmc_version"});
+    read_local_account(in);
     file.is_plan = true;
     file.start = configuration_from_json(in.at("start"));
     file.segments.push_back({"local plan", read_motion_list(in.at("motions")), configuration_from_json(in.at("final"))});

@@ -100,8 +100,13 @@ TEST(CalibrationCsv, ErrorsNameTheFileAndLine) {
   };
   expect_error("ix,iy,iz,bx,by\n", ":1: the header lacks column \"bz\"");
   expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4,5\n", ":2: expected 6 values, found 5");
-  expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4,5,6\n1,2,x,4,5,6\n", ":3: column iz: \"x\" is not a finite number");
-  expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4,5,nan\n", ":2: column bz");
+  expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4e-3,5e-3,6e-3\n1,2,x,4e-3,5e-3,6e-3\n",
+               ":3: column iz: \"x\" is not a finite number");
+  expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4e-3,5e-3,nan\n", ":2: column bz");
+  // Finite, but no coil carries it, or a field in mT written as T: refused by name, not as a
+  // fit that the rest of the samples cannot determine.
+  expect_error("ix,iy,iz,bx,by,bz\n1e308,2,3,4e-3,5e-3,6e-3\n", ":2: column ix: 1e308 is beyond ±100 A");
+  expect_error("ix,iy,iz,bx,by,bz\n1,2,3,4e-3,-5,6e-3\n", ":2: column by: -5 is beyond ±1 T");
   expect_error("", ": empty");
   EXPECT_THROW(read_calibration_csv(dir.path() / "missing.csv"), UserError);
 }

@@ -57,7 +57,7 @@ TEST(MmcCalibrateCoils, JsonOutput) {
 TEST(MmcCalibrateCoils, BadSamplesExitTwoNamingTheLine) {
   mmc::testing::TempDir dir;
   const auto csv = dir.path() / "s.csv";
-  std::ofstream(csv) << "ix,iy,iz,bx,by,bz\n1,2,3,4,5,6\n1,2,3\n";
+  std::ofstream(csv) << "ix,iy,iz,bx,by,bz\n1,2,3,4e-3,5e-3,6e-3\n1,2,3\n";
   const auto r = mmc({"calibrate-coils", csv.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr(csv.string() + ":3: expected 6 values, found 3"));

@@ -84,5 +84,54 @@ TEST(PlanJson, ALocalPlanAndABareMotionsFileReadBack) {
   EXPECT_FALSE(bare.segments[0].expected.has_value());
 }
 
+// What a plan file says of itself does not replay, but a damaged account is refused by name, as
+// mmc check refuses it.
+void expect_each_refused(const nlohmann::json& plan, const std::vector<std::pair<std::string, nlohmann::json>>& damage) {
+  for (const auto& [pointer, value] : damage) {
+    nlohmann::json bad = plan;
+    bad[nlohmann::json::json_pointer(pointer)] = value;
+    try {
+      round_trip(bad);
+      ADD_FAILURE() << pointer << " = " << value.dump() << " was read";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(pointer), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(PlanJson, APlanWhoseAccountOfItselfIsIllTypedIsRefused) {
+  const Polyomino target = testing::shape_from_rows({"RB"});
+  const Configuration start = scattered(target, 3);
+  const LocalPlan local = plan_local(start, {0, Face::kEast, 1, Face::kWest});
+  ASSERT_TRUE(local.success()) << local.failure_reason();
+  const nlohmann::json local_file = to_json(local, start);
+  EXPECT_NO_THROW(round_trip(local_file));
+  expect_each_refused(local_file, {{"/success", "yes"},
+                                   {"/failure", 3},
+                                   {"/cost", -1.0},
+                                   {"/planning_time_s", "fast"},
+                                   {"/sim_steps", 1.5},
+                                   {"/variants", -2},
+                                   {"/distance_walked", nullptr},
+                                   {"/slide_in", "sideways"},
+                                   {"/toward", 1},
+                                   {"/mmc_version", 7}});
+
+  const GlobalPlan global = plan_global(start, target);
+  ASSERT_TRUE(global.success) << global.failure;
+  const nlohmann::json global_file = to_json(global, start, Strategy::kMinDist, {{0.05 * kR, 10, 9}});
+  EXPECT_NO_THROW(round_trip(global_file));
+  expect_each_refused(global_file, {{"/success", "yes"},
+                                    {"/robust", "no"},
+                                    {"/strategy", "nearest"},
+                                    {"/planning_cpu_s", -3.0},
+                                    {"/n_local", "two"},
+                                    {"/tcsa/edges", -1},
+                                    {"/local_outcomes/success", "one"},
+                                    {"/open_loop/0/replays", -10},
+                                    {"/local_plans/0/outcome", false},
+                                    {"/local_plans/0/cost", "cheap"}});
+}
+
 }  // namespace
 }  // namespace mmc::planner

@@ -29,7 +29,8 @@ int run_log_export(const Args& args) {
   std::cout << fmt::format("{} messages exported into {}:\n", summary.messages, options.out_dir.string());
   for (const auto& [file, rows] : summary.rows) std::cout << fmt::format("  {:<32} {:>8} rows\n", file, rows);
   for (const auto& [channel, count] : summary.unknown) {
-    std::cout << fmt::format("  {:<32} {:>8} messages of no mmc type, not exported\n", channel, count);
+    std::cout << fmt::format("  {:<32} {:>8} messages of no mmc type (another program's, or damaged), not exported\n",
+                             channel, count);
   }
   if (summary.undecodable > 0) std::cout << summary.undecodable << " messages did not decode as their type\n";
   return cli::kExitOk;

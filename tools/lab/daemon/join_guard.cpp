@@ -47,8 +47,7 @@ JoinDecision decide_join(const Configuration& tracked, const std::vector<Motion>
   }
   decision.robust = survives(tracked, chosen.motions, chosen.final_state, options, sim_params);
   if (!decision.robust && !task.request.slide_in) {
-    for (const planner::SlideIn way : {planner::SlideIn::kStraight, planner::SlideIn::kFromWest, planner::SlideIn::kFromEast,
-                                       planner::SlideIn::kAlongTheWalk}) {
+    for (const planner::SlideIn way : planner::kAllSlideIns) {
       if (way == chosen.slide_in) continue;
       planner::LocalRequest only = task.request;
       only.slide_in = way;

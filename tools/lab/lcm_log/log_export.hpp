@@ -28,7 +28,8 @@ struct ExportOptions {
 struct ExportSummary {
   std::map<std::string, std::int64_t> rows;  // by file written (channel name + extension)
   std::int64_t messages = 0;                 // exported
-  std::map<std::string, std::int64_t> unknown;  // messages of no mmc type, by channel
+  // By channel: messages whose fingerprint is of no mmc type (another program's, or damaged).
+  std::map<std::string, std::int64_t> unknown;
   std::int64_t undecodable = 0;  // an mmc fingerprint whose message did not decode
 };
 
