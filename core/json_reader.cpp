@@ -153,6 +153,12 @@ int JsonReader::int32() const {
   return static_cast<int>(v);
 }
 
+std::int64_t JsonReader::count() const {
+  const std::int64_t v = integer();
+  if (v < 0) fail("a count must not be negative");
+  return v;
+}
+
 bool JsonReader::boolean() const {
   if (!value_->is_boolean()) fail("expected true or false, found " + type_name(*value_));
   return value_->get<bool>();

@@ -52,6 +52,7 @@ class JsonReader {
   double number_in(double min, double max, std::string_view unit = "") const;
   std::int64_t integer() const;
   int int32() const;
+  std::int64_t count() const;  // an integer >= 0
   bool boolean() const;
   std::string string() const;
 

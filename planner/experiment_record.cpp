@@ -42,16 +42,11 @@ std::uint64_t seed_from_json(const JsonReader& in) {
   return static_cast<std::uint64_t>(v);
 }
 
-std::size_t size_from_json(const JsonReader& in) {
-  const std::int64_t v = in.integer();
-  if (v < 0) in.fail("a count must not be negative");
-  return static_cast<std::size_t>(v);
-}
+std::size_t size_from_json(const JsonReader& in) { return static_cast<std::size_t>(in.count()); }
 
 int count_from_json(const JsonReader& in) {
-  const int v = in.int32();
-  if (v < 0) in.fail("a count must not be negative");
-  return v;
+  in.count();  // refuses a negative count by name; int32 then refuses one beyond int
+  return in.int32();
 }
 
 }  // namespace

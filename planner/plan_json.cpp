@@ -49,9 +49,7 @@ void read_amounts(const JsonReader& in, std::initializer_list<std::string_view> 
 }
 
 void read_counts(const JsonReader& in, std::initializer_list<std::string_view> keys) {
-  for (const std::string_view key : keys) {
-    if (in.at(key).integer() < 0) in.at(key).fail("must be 0 or more");
-  }
+  for (const std::string_view key : keys) in.at(key).count();
 }
 
 void read_version(const JsonReader& in) {
