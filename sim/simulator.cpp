@@ -66,6 +66,10 @@ struct Cooldown {
 const double kHalfDiagonal = std::sqrt(2.0);
 // Extra room when deciding which cubes could touch something within one step.
 constexpr double kContactMargin = 0.05;
+// A cube that moves farther than this in one step (r_C) could pass into a wall or another cube
+// before its contacts act: such steps run Box2D's time-of-impact pass with the cube as a bullet.
+// Friction keeps every ordinary motion far below it (at most ~0.13 r_C a step in the tests).
+constexpr double kTunnellingStep = 0.5;
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[static_cast<std::size_t>(i)] != i) {
@@ -157,11 +161,13 @@ struct Simulator::Impl {
       b.angle += h * b.angular_velocity;
     }
     if (std::none_of(in_world.begin(), in_world.end(), [](bool b) { return b; })) return;
+    bodies_fast.assign(n, false);
+    for (std::size_t i = 0; i < n; ++i) bodies_fast[i] = in_world[i] && new_velocities[i].linear.norm() * h > kTunnellingStep;
     world.emplace(b2Vec2(0.0f, 0.0f));
     world->SetAllowSleeping(false);
-    // Cubes never move far in one step (friction caps their speed), so the costly
-    // time-of-impact pass against the walls buys nothing.
-    world->SetContinuousPhysics(false);
+    // Friction caps ordinary speeds, so the costly time-of-impact pass runs only in the steps
+    // that need it; without it a cube flung by strong magnets ends up inside a wall.
+    world->SetContinuousPhysics(std::any_of(bodies_fast.begin(), bodies_fast.end(), [](bool b) { return b; }));
     world->SetContactListener(&friction_listener);
     if (near_wall) add_walls();
     bodies.assign(n, nullptr);
@@ -211,6 +217,7 @@ struct Simulator::Impl {
     def.linearVelocity.Set(static_cast<float>(new_velocities[i].linear.x()),
                            static_cast<float>(new_velocities[i].linear.y()));
     def.angularVelocity = static_cast<float>(new_velocities[i].angular);
+    def.bullet = bodies_fast[i];
     b2Body* body = world->CreateBody(&def);
     // Shrink the box by Box2D's skin so that the collision surface is exactly r_C out.
     b2PolygonShape shape;
@@ -622,6 +629,7 @@ struct Simulator::Impl {
   std::vector<b2Body*> bodies;  // per cube, null when not in the world; owned by the world
   std::vector<b2Joint*> joints;  // per bond
   std::vector<bool> in_world;
+  std::vector<bool> bodies_fast;  // in the world and fast enough to tunnel (kTunnellingStep)
 
   // Scratch buffers kept to avoid allocating every step.
   std::vector<std::array<Magnet, 4>> magnets;

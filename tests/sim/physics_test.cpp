@@ -216,11 +216,11 @@ TEST(Bonds, OverloadedBondsBreakAndPartingIsObservable) {
   EXPECT_FALSE(events.front().made);
 }
 
-// Whatever a parameter file may say, the simulation stays finite: each set pushes the
-// parameters that drive the dynamics to an end of their ranges, on a crowded table. (Without
-// any friction the magnets at 500 times their strength squeeze cubes into a wall, so the
-// bound is the walls' outer edge, 4 r_C out, not the workspace.)
-TEST(Limits, ParametersAtTheEndsOfTheirRangesKeepTheTableFinite) {
+// Whatever a parameter file may say, the simulation stays finite and on the table: each set
+// pushes the parameters that drive the dynamics to an end of their ranges, on a crowded table.
+// (Without any friction, magnets at 500 times their strength fling cubes at walls and at each
+// other faster than a cube's width a step.)
+TEST(Limits, ParametersAtTheEndsOfTheirRangesKeepTheCubesOnTheTableAndApart) {
   const std::vector<nlohmann::json> extremes = {
       {{"magnet", {{"strength", 1000.0}, {"min_separation", 0.01}}}},
       {{"magnet", {{"strength", 1000.0}, {"min_separation", 0.01}}},
@@ -238,15 +238,20 @@ TEST(Limits, ParametersAtTheEndsOfTheirRangesKeepTheTableFinite) {
     }
     Simulator sim(c, sim_params_from_json(JsonReader(j, "limits.json")));
     execute(sim, {Rotate{1.0}, PivotWalk{40 * kDeg, 4}, Rotate{-2.5}, PivotWalk{-60 * kDeg, 3}, Wait{2.0}});
+    // A cube's centre is at least its half width, r_C, from a wall's inner face and 2 r_C from
+    // another cube's; Box2D's contacts may yield by a few hundredths.
+    const double half_width = 0.95 * kR;
     for (std::size_t i = 0; i < sim.cube_count(); ++i) {
       const Pose2 pose = sim.cube(i).pose;
-      EXPECT_TRUE(std::isfinite(pose.position.x()) && std::isfinite(pose.position.y()) && std::isfinite(pose.theta))
+      ASSERT_TRUE(std::isfinite(pose.position.x()) && std::isfinite(pose.position.y()) && std::isfinite(pose.theta))
           << j.dump() << " cube " << i;
-      const double wall = 4 * kR;
-      EXPECT_GT(pose.position.x(), -wall) << j.dump();
-      EXPECT_LT(pose.position.x(), c.workspace.width + wall) << j.dump();
-      EXPECT_GT(pose.position.y(), -wall) << j.dump();
-      EXPECT_LT(pose.position.y(), c.workspace.height + wall) << j.dump();
+      EXPECT_GT(pose.position.x(), half_width) << j.dump() << " cube " << i;
+      EXPECT_LT(pose.position.x(), c.workspace.width - half_width) << j.dump() << " cube " << i;
+      EXPECT_GT(pose.position.y(), half_width) << j.dump() << " cube " << i;
+      EXPECT_LT(pose.position.y(), c.workspace.height - half_width) << j.dump() << " cube " << i;
+      for (std::size_t k = i + 1; k < sim.cube_count(); ++k) {
+        EXPECT_GT((sim.cube(k).pose.position - pose.position).norm(), 2.0 * half_width) << j.dump() << " cubes " << i << ", " << k;
+      }
     }
   }
 }
