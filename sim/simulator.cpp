@@ -66,9 +66,10 @@ struct Cooldown {
 const double kHalfDiagonal = std::sqrt(2.0);
 // Extra room when deciding which cubes could touch something within one step.
 constexpr double kContactMargin = 0.05;
-// A cube that moves farther than this in one step (r_C) could pass into a wall or another cube
-// before its contacts act: such steps run Box2D's time-of-impact pass with the cube as a bullet.
-// Friction keeps every ordinary motion far below it (at most ~0.13 r_C a step in the tests).
+// A cube whose corners move farther than this in one step (r_C) could pass into a wall or another
+// cube before its contacts act: such steps run Box2D's time-of-impact pass with the cube as a
+// bullet. Friction keeps ordinary motion far below it (at most 0.16 r_C a step in the planner's
+// and the lab's tests).
 constexpr double kTunnellingStep = 0.5;
 
 int find_root(std::vector<int>& parent, int i) {
@@ -162,7 +163,10 @@ struct Simulator::Impl {
     }
     if (std::none_of(in_world.begin(), in_world.end(), [](bool b) { return b; })) return;
     bodies_fast.assign(n, false);
-    for (std::size_t i = 0; i < n; ++i) bodies_fast[i] = in_world[i] && new_velocities[i].linear.norm() * h > kTunnellingStep;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Twist2& v = new_velocities[i];
+      bodies_fast[i] = in_world[i] && (v.linear.norm() + kHalfDiagonal * std::abs(v.angular)) * h > kTunnellingStep;
+    }
     world.emplace(b2Vec2(0.0f, 0.0f));
     world->SetAllowSleeping(false);
     // Friction caps ordinary speeds, so the costly time-of-impact pass runs only in the steps
