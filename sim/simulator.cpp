@@ -163,15 +163,17 @@ struct Simulator::Impl {
     }
     if (std::none_of(in_world.begin(), in_world.end(), [](bool b) { return b; })) return;
     bodies_fast.assign(n, false);
+    bool any_fast = false;
     for (std::size_t i = 0; i < n; ++i) {
       const Twist2& v = new_velocities[i];
       bodies_fast[i] = in_world[i] && (v.linear.norm() + kHalfDiagonal * std::abs(v.angular)) * h > kTunnellingStep;
+      any_fast = any_fast || bodies_fast[i];
     }
     world.emplace(b2Vec2(0.0f, 0.0f));
     world->SetAllowSleeping(false);
     // Friction caps ordinary speeds, so the costly time-of-impact pass runs only in the steps
     // that need it; without it a cube flung by strong magnets ends up inside a wall.
-    world->SetContinuousPhysics(std::any_of(bodies_fast.begin(), bodies_fast.end(), [](bool b) { return b; }));
+    world->SetContinuousPhysics(any_fast);
     world->SetContactListener(&friction_listener);
     if (near_wall) add_walls();
     bodies.assign(n, nullptr);
